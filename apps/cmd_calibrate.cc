@@ -17,16 +17,17 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
   Progress progress("calibrate");
   progress.Stage("read config, measurements and the filter's estimate");
   const Config config = LoadConfig(FLAGS_config, repeated.set);
-  const SmoothingInputs in = LoadSmoothingInputs(config, repeated.measurements, FLAGS_init);
+  const std::vector<SmoothingCrossing> crossings =
+      LoadSmoothingInputs(config, repeated.measurements, repeated.init);
   OutputFolder folder((fs::path(FLAGS_out) / "calibrate").string(), CalibrationFileNames(),
                       FLAGS_force);
   progress.Stage("solve with " + std::to_string(config.calibration.parameters.size()) +
-                 " parameters free");
-  const CalibrationOutcome outcome =
-      RunCalibration(config, in.crossing, in.measurement_covariance, in.filter);
+                 " parameters free (" + CrossingsSummary(crossings) + ")");
+  const CalibrationOutcome outcome = RunCalibration(config, crossings);
   progress.Stage("write " + FLAGS_out + "/calibrate");
   const std::optional<ParameterVector> truth =
-      in.simulated ? std::optional<ParameterVector>(TrueParameterValues(config)) : std::nullopt;
+      crossings.front().simulated ? std::optional<ParameterVector>(TrueParameterValues(config))
+                                  : std::nullopt;
   WriteSmootherOutputs(outcome.smoother, ConfigToYaml(config), &folder);
   folder.Write("parameters.json",
                [&](std::ostream& out) { out << ParametersJson(outcome, truth); });
@@ -58,9 +59,11 @@ const Command& CalibrateCommand() {
   static const Command command = {
       "calibrate",
       "the batch smoother that also estimates calibration.parameters: calibrate/parameters.json",
-      "railvbi calibrate --config C --measurements M --init DIR --out DIR [--force]\n"
+      "railvbi calibrate --config C --measurements M [--measurements M2 ...] [--init DIR ...]\n"
+      "                  --out DIR [--force]\n"
       "  As smooth, with calibration.parameters (default [k, mc, E]) free under the prior\n"
-      "  calibration.prior_sigma. Writes DIR/calibrate/{profile.csv, parameters.json,\n"
+      "  calibration.prior_sigma, shared by every crossing. Writes DIR/calibrate/{profile.csv, "
+      "parameters.json,\n"
       "  solver.json, run.yaml}. Exit 1 when the solver does not converge.",
       {"config", "out", "force", "init"},
       true,

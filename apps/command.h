@@ -6,6 +6,7 @@
 
 namespace railvbi {
 struct SolverReport;
+struct SmoothingCrossing;
 }  // namespace railvbi
 
 namespace railvbi::app {
@@ -19,6 +20,7 @@ inline constexpr int kExitBadInput = 2;  // a bad file, config or flag
 struct RepeatedFlags {
   std::vector<std::string> set;           // --set key.path=value
   std::vector<std::string> measurements;  // --measurements M
+  std::vector<std::string> init;          // --init DIR (one per --measurements)
   std::vector<std::string> estimates;     // --estimates DIR
 };
 
@@ -44,6 +46,9 @@ const Command& RunCommand();
 // Prints the solver's report and what was written; returns kExitFailed (saying so) when the
 // solver did not converge, kExitOk otherwise.
 int FinishSolve(const char* command, const SolverReport& report, const std::string& wrote);
+
+// "1 crossing, 1153 samples" / "3 crossings, 4212 samples": for the progress lines.
+std::string CrossingsSummary(const std::vector<SmoothingCrossing>& crossings);
 
 // Prints "[name] what ... 0.12 s" lines to stderr: one per stage of a long command.
 class Progress {

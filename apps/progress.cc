@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "railvbi/calibrate/smoother_outcome.h"
+#include "railvbi/pipeline/smoothing_inputs.h"
 
 namespace railvbi::app {
 namespace {
@@ -12,6 +13,14 @@ double NowSeconds() {
 }
 
 }  // namespace
+
+std::string CrossingsSummary(const std::vector<SmoothingCrossing>& crossings) {
+  int samples = 0;
+  for (const SmoothingCrossing& c : crossings) samples += c.crossing.num_samples();
+  return std::to_string(crossings.size()) +
+         (crossings.size() == 1 ? " crossing, " : " crossings, ") + std::to_string(samples) +
+         " samples";
+}
 
 Progress::Progress(std::string command) : command_(std::move(command)) {}
 

@@ -19,7 +19,6 @@
 DEFINE_string(config, "", "YAML config file");
 DEFINE_string(out, "", "output folder");
 DEFINE_string(truth, "", "the --out of a simulate, for compare");
-DEFINE_string(init, "", "the --out of a filter run, for smooth");
 DEFINE_bool(force, false, "replace existing outputs");
 DEFINE_int32(modes_per_span, 0, "modes per span (0: the config's estimator.modes_per_span)");
 
@@ -97,6 +96,8 @@ RepeatedFlags ParseFlags(const Command& command, int argc, char** argv) {
       repeated.set.push_back(value);
     } else if (name == "measurements") {
       repeated.measurements.push_back(value);
+    } else if (name == "init") {
+      repeated.init.push_back(value);
     } else if (name == "estimates") {
       repeated.estimates.push_back(value);
     } else if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {

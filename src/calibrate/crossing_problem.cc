@@ -2,8 +2,10 @@
 
 #include <glog/logging.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -41,71 +43,76 @@ bool SmootherOptions::IsValid(std::string* why) const {
   return text.empty();
 }
 
-CrossingProblem::CrossingProblem(const VbiModel& nominal, const Crossing& crossing,
-                                 const Eigen::Matrix2d& P, const SmootherOptions& options,
-                                 const SmootherStart& start)
-    : options_(options),
-      dynamics_(std::make_unique<CrossingDynamics>(nominal, crossing)),
-      grid_(crossing.x_front_m.minCoeff() - nominal.vehicle().axle_spacing_m(),
-            crossing.x_front_m.maxCoeff(), options.grid_spacing_m) {
+namespace {
+
+// The grid covers every axle's path of every crossing.
+ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
+                    double spacing_m) {
+  CHECK(!crossings.empty());
+  double x_min = std::numeric_limits<double>::infinity();
+  double x_max = -x_min;
+  for (const CrossingInput& c : crossings) {
+    x_min = std::min(x_min, c.crossing->x_front_m.minCoeff() - nominal.vehicle().axle_spacing_m());
+    x_max = std::max(x_max, c.crossing->x_front_m.maxCoeff());
+  }
+  return ProfileGrid(x_min, x_max, spacing_m);
+}
+
+}  // namespace
+
+CrossingProblem::CrossingProblem(const VbiModel& nominal,
+                                 const std::vector<CrossingInput>& crossings,
+                                 const SmootherOptions& options)
+    : options_(options), grid_(GridFor(nominal, crossings, options.grid_spacing_m)) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
-  const int N = dynamics_->num_samples(), n = dynamics_->num_dofs();
-  CHECK_EQ(start.q.rows(), N);
-  CHECK_EQ(start.q.cols(), n);
-  q_ = start.q.transpose();
-  Eigen::VectorXd knot_x(grid_.num_knots());
-  for (int i = 0; i < grid_.num_knots(); ++i) knot_x(i) = grid_.knot_x(i);
-  coefficients_ =
-      InterpolateLinear(start.profile_x_m, start.profile_R_m, knot_x, OutsideRange::kHoldEnds);
-
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(problem_options);
-  const Eigen::Vector2d measurement_info = P.diagonal().cwiseSqrt().cwiseInverse();
-  ceres::LossFunction* loss = nullptr;
-  for (int k = 1; k + 1 < N; ++k) {
-    // Whitening of the force balance: dynamics_sigma times each row's mass.
-    VbiMatrices nominal_k;
-    dynamics_->terms(k).Combine(VbiTerms::Multipliers::Ones(), &nominal_k);
-    const Eigen::VectorXd info = (options.dynamics_sigma * nominal_k.M.diagonal()).cwiseInverse();
-    auto* dynamics = new DynamicsResidual(*dynamics_, k, grid_, info);
-    std::vector<double*> blocks = {q_.col(k - 1).data(), q_.col(k).data(), q_.col(k + 1).data(),
-                                   theta_.data()};
-    for (int knot : dynamics->knots()) blocks.push_back(&coefficients_(knot));
-    problem_->AddResidualBlock(dynamics, nullptr, blocks);
 
-    if (options.huber_scale > 0.0) loss = new ceres::HuberLoss(options.huber_scale);
-    problem_->AddResidualBlock(
-        MeasurementResidual::Create(
-            Eigen::Vector2d(crossing.yc_dd_mps2(k), crossing.theta_dd_radps2(k)), dynamics_->dt_s(),
-            measurement_info, n),
-        loss, {q_.col(k - 1).data(), q_.col(k).data(), q_.col(k + 1).data()});
+  // The profile's initial guess: at each knot the mean of the starts that reach it (held at
+  // the ends beyond every start's range).
+  const int knots = grid_.num_knots();
+  Eigen::VectorXd knot_x(knots), sum = Eigen::VectorXd::Zero(knots), count = sum;
+  for (int i = 0; i < knots; ++i) knot_x(i) = grid_.knot_x(i);
+  for (const CrossingInput& c : crossings) {
+    const Eigen::VectorXd& x = c.start.profile_x_m;
+    const Eigen::VectorXd R =
+        InterpolateLinear(x, c.start.profile_R_m, knot_x, OutsideRange::kHoldEnds);
+    for (int i = 0; i < knots; ++i) {
+      if (knot_x(i) >= x(0) && knot_x(i) <= x(x.size() - 1)) sum(i) += R(i), count(i) += 1.0;
+    }
   }
-  for (int i = 1; i + 1 < grid_.num_knots(); ++i) {
+  coefficients_ =
+      InterpolateLinear(crossings.front().start.profile_x_m, crossings.front().start.profile_R_m,
+                        knot_x, OutsideRange::kHoldEnds);
+  for (int i = 0; i < knots; ++i) {
+    if (count(i) > 0.0) coefficients_(i) = sum(i) / count(i);
+  }
+
+  dynamics_.reserve(crossings.size());
+  q_.resize(crossings.size());
+  for (size_t c = 0; c < crossings.size(); ++c) {
+    dynamics_.push_back(std::make_unique<CrossingDynamics>(nominal, *crossings[c].crossing));
+    AddCrossing(static_cast<int>(c), crossings[c]);
+  }
+
+  for (int i = 1; i + 1 < knots; ++i) {
     problem_->AddResidualBlock(RoughnessResidual::Create(options.roughness_sigma_m), nullptr,
                                &coefficients_(i - 1), &coefficients_(i), &coefficients_(i + 1));
   }
-  if (n > 2) {
-    for (int k = 0; k < 2; ++k) {
-      problem_->AddResidualBlock(
-          InitialBridgeStateResidual::Create(q_.col(k), options.initial_bridge_sigma_m), nullptr,
-          q_.col(k).data());
-    }
-  }
   // The gauge: the profile's mean and slope over the grid stay those of the initial guess.
-  const double mid = 0.5 * (grid_.num_knots() - 1);
+  const double mid = 0.5 * (knots - 1);
   double mean0 = coefficients_.mean(), slope0 = 0.0, s2 = 0.0;
-  for (int i = 0; i < grid_.num_knots(); ++i) {
+  for (int i = 0; i < knots; ++i) {
     slope0 += (i - mid) * coefficients_(i);
     s2 += (i - mid) * (i - mid);
   }
   slope0 /= s2;
   std::vector<double*> all_knots;
-  for (int i = 0; i < grid_.num_knots(); ++i) all_knots.push_back(&coefficients_(i));
-  problem_->AddResidualBlock(
-      GaugeResidual::Create(grid_.num_knots(), mean0, slope0, options.gauge_sigma_m), nullptr,
-      all_knots);
+  for (int i = 0; i < knots; ++i) all_knots.push_back(&coefficients_(i));
+  problem_->AddResidualBlock(GaugeResidual::Create(knots, mean0, slope0, options.gauge_sigma_m),
+                             nullptr, all_knots);
 
   if (options.calibrated.empty()) {
     problem_->SetParameterBlockConstant(theta_.data());
@@ -126,24 +133,73 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal, const Crossing& crossi
   }
 }
 
+void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
+  const CrossingDynamics& dynamics = *dynamics_[c];
+  const Crossing& crossing = *input.crossing;
+  const int N = dynamics.num_samples(), n = dynamics.num_dofs();
+  CHECK_EQ(input.start.q.rows(), N);
+  CHECK_EQ(input.start.q.cols(), n);
+  Eigen::MatrixXd& q = q_[c];
+  q = input.start.q.transpose();
+  const Eigen::Vector2d measurement_info =
+      input.measurement_covariance.diagonal().cwiseSqrt().cwiseInverse();
+  for (int k = 1; k + 1 < N; ++k) {
+    // Whitening of the force balance: dynamics_sigma times each row's mass.
+    VbiMatrices nominal_k;
+    dynamics.terms(k).Combine(VbiTerms::Multipliers::Ones(), &nominal_k);
+    const Eigen::VectorXd info = (options_.dynamics_sigma * nominal_k.M.diagonal()).cwiseInverse();
+    auto* residual = new DynamicsResidual(dynamics, k, grid_, info);
+    std::vector<double*> blocks = {q.col(k - 1).data(), q.col(k).data(), q.col(k + 1).data(),
+                                   theta_.data()};
+    for (int knot : residual->knots()) blocks.push_back(&coefficients_(knot));
+    problem_->AddResidualBlock(residual, nullptr, blocks);
+
+    ceres::LossFunction* loss =
+        options_.huber_scale > 0.0 ? new ceres::HuberLoss(options_.huber_scale) : nullptr;
+    problem_->AddResidualBlock(
+        MeasurementResidual::Create(
+            Eigen::Vector2d(crossing.yc_dd_mps2(k), crossing.theta_dd_radps2(k)), dynamics.dt_s(),
+            measurement_info, n),
+        loss, {q.col(k - 1).data(), q.col(k).data(), q.col(k + 1).data()});
+  }
+  if (n > 2) {
+    for (int k = 0; k < 2; ++k) {
+      problem_->AddResidualBlock(
+          InitialBridgeStateResidual::Create(q.col(k), options_.initial_bridge_sigma_m), nullptr,
+          q.col(k).data());
+    }
+  }
+}
+
 ceres::Solver::Summary CrossingProblem::Solve(bool verbose) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.max_num_iterations = options_.max_iterations;
-  // Nearly linear (bilinear in states and parameters): start with Gauss-Newton steps.
-  options.initial_trust_region_radius = 1e12;
-  // The whitened cost is a chi^2 / 2 of about half the number of residuals: a relative change
-  // below 1e-5 is a change of chi^2 far below 1, i.e. of every estimate far below its standard
-  // deviation. Tighter, the normal equations' rounding (docs/calibration.md) makes the last
-  // digits creep for dozens of iterations without changing any figure.
-  options.function_tolerance = 1e-5;
+  // Linear in states and profile, bilinear with the parameters: Gauss-Newton steps. The
+  // Levenberg-Marquardt damping is diag(J^T J) / radius, and the well-determined directions
+  // outweigh the long profile waves by about 1e16 in J^T J: at a radius of 1e12 the damping
+  // truncated the weak directions and the linear smoother took 5-8 iterations; at 1e20 it
+  // takes one (and a second that confirms it).
+  options.initial_trust_region_radius = 1e20;
+  options.max_trust_region_radius = 1e32;
+  options.function_tolerance = 1e-10;
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-10;
   options.minimizer_progress_to_stdout = false;
   options.logging_type = verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, problem_.get(), &summary);
+  return summary;
+}
+
+VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
+  CHECK(calibrating());
+  VariableProjectionOptions options;
+  options.max_iterations = options_.max_iterations;
+  VariableProjectionSummary summary =
+      SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
+  reduced_information_ = summary.reduced_information;
   return summary;
 }
 
@@ -184,6 +240,20 @@ std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
 
 std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
 CrossingProblem::ParameterCovariance() {
+  if (reduced_information_) {
+    const Eigen::MatrixXd& info = *reduced_information_;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
+    const Eigen::MatrixXd free = ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols()));
+    Eigen::Matrix<double, kNumModelParameters, kNumModelParameters> full;
+    full.setZero();
+    std::vector<int> order(options_.calibrated.begin(), options_.calibrated.end());
+    std::sort(order.begin(), order.end());  // the SubsetManifold's tangent order
+    for (size_t i = 0; i < order.size(); ++i) {
+      for (size_t j = 0; j < order.size(); ++j) full(order[i], order[j]) = free(i, j);
+    }
+    return full;
+  }
   using Matrix = Eigen::Matrix<double, kNumModelParameters, kNumModelParameters, Eigen::RowMajor>;
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::SPARSE_QR;

@@ -123,6 +123,8 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("dynamics_sigma", &p.dynamics_sigma);
   v.Value("roughness_sigma_m", &p.roughness_sigma_m);
   v.Value("max_iterations", &p.max_iterations);
+  v.Value("huber_scale", &p.huber_scale);
+  v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("parameters", &p.parameters);
   v.Section("prior_sigma", [&p](V& s) {
     for (auto& [name, sigma] : p.prior_sigma) s.Value(name.c_str(), &sigma);
@@ -530,6 +532,14 @@ void Validate(const Config& c, ReadContext* context) {
   if (c.calibration.max_iterations < 1) {
     more << "calibration.max_iterations must be >= 1, found " << c.calibration.max_iterations
          << "\n";
+  }
+  if (!(c.calibration.huber_scale >= 0.0)) {
+    more << "calibration.huber_scale must be >= 0 (0: no robust loss), found "
+         << c.calibration.huber_scale << "\n";
+  }
+  if (c.calibration.coarse_modes_per_span < 0) {
+    more << "calibration.coarse_modes_per_span must be >= 0 (0: no coarse stage), found "
+         << c.calibration.coarse_modes_per_span << "\n";
   }
   if (!c.evaluate.range_m.empty() &&
       (c.evaluate.range_m.size() != 2 || !(c.evaluate.range_m[1] > c.evaluate.range_m[0]))) {

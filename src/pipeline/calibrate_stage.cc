@@ -41,8 +41,8 @@ ParameterVector TrueParameterValues(const Config& config) {
   return Values(config.vehicle, config.bridge);
 }
 
-CalibrationOutcome RunCalibration(const Config& config, const Crossing& crossing,
-                                  const Eigen::Matrix2d& P, const MethodEstimate& filter) {
+CalibrationOutcome RunCalibration(const Config& config,
+                                  const std::vector<SmoothingCrossing>& crossings) {
   SmootherOptions options = SmootherOptionsFrom(config);
   for (const std::string& name : config.calibration.parameters) {
     options.calibrated.push_back(ParameterNamed(name));
@@ -52,11 +52,33 @@ CalibrationOutcome RunCalibration(const Config& config, const Crossing& crossing
         config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
   }
   const VbiModel model = MakeEstimatorModel(config, true);
-  CrossingProblem problem(
-      model, crossing, P, options,
-      StartFromFilter(filter, model.num_dofs(), config.vehicle.axle_spacing_m()));
+  const std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
   CalibrationOutcome out;
+  ParameterVector theta = ParameterVector::Zero();
+  std::string coarse_note;
+  double coarse_time_s = 0.0;
+  const int coarse_modes = config.calibration.coarse_modes_per_span;
+  if (!options.calibrated.empty() && coarse_modes > 0 &&
+      coarse_modes < config.estimator.modes_per_span) {
+    Config coarse_config = config;
+    coarse_config.estimator.modes_per_span = coarse_modes;
+    const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
+    std::vector<CrossingInput> coarse_inputs = inputs;
+    for (CrossingInput& in : coarse_inputs) {
+      in.start = ProjectStart(in.start, *model.bridge_basis(), *coarse.bridge_basis());
+    }
+    CrossingProblem coarse_problem(coarse, coarse_inputs, options);
+    const VariableProjectionSummary s = coarse_problem.Calibrate(/*verbose=*/true);
+    theta = coarse_problem.theta();
+    coarse_time_s = s.time_s;
+    coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
+                  " modes per span): " + std::to_string(s.iterations) + " steps, " + s.message;
+  }
+  CrossingProblem problem(model, inputs, options);
+  problem.set_theta(theta);
   out.smoother = SolveAndReport(&problem);
+  out.smoother.report.message += coarse_note;
+  out.smoother.report.solve_time_s += coarse_time_s;
   out.nominal = EstimatorParameterValues(config);
   out.estimate = out.nominal.array() * problem.theta().array().exp();
   if (!options.calibrated.empty()) {

@@ -28,7 +28,7 @@ PipelineResult RunPipeline(const Config& config,
   for (const MethodEstimate& e : result.estimates) {
     if (e.method != "filter" || !config.calibration.run_smoother) continue;
     tell("smooth (Ceres, parameters fixed)");
-    result.smoother = RunSmoother(config, c.measured, P, e);
+    result.smoother = RunSmoother(config, {{"", c.measured, P, e, true}});
   }
 
   tell("compare with the truth and draw");

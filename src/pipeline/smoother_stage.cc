@@ -15,13 +15,27 @@ SmootherOptions SmootherOptionsFrom(const Config& config) {
   options.dynamics_sigma = config.calibration.dynamics_sigma;
   options.roughness_sigma_m = config.calibration.roughness_sigma_m;
   options.max_iterations = config.calibration.max_iterations;
+  options.huber_scale = config.calibration.huber_scale;
   return options;
 }
 
-SmootherOutcome SolveAndReport(CrossingProblem* problem) {
+SolverReport SolveProblem(CrossingProblem* problem) {
+  SolverReport r;
+  r.num_parameters = problem->problem().NumParameters();
+  r.num_residuals = problem->problem().NumResiduals();
+  if (problem->calibrating()) {
+    const VariableProjectionSummary summary = problem->Calibrate(/*verbose=*/true);
+    r.termination = summary.converged ? "CONVERGENCE" : "NO_CONVERGENCE";
+    r.converged = summary.converged;
+    r.iterations = summary.iterations;
+    r.initial_cost = summary.initial_cost;
+    r.final_cost = summary.final_cost;
+    r.solve_time_s = summary.time_s;
+    r.linear_solver = "VARIABLE_PROJECTION (CHOLMOD normal Cholesky)";
+    r.message = summary.message;
+    return r;
+  }
   const ceres::Solver::Summary summary = problem->Solve(/*verbose=*/true);
-  SmootherOutcome out;
-  SolverReport& r = out.report;
   r.termination = ceres::TerminationTypeToString(summary.termination_type);
   r.converged = summary.termination_type == ceres::CONVERGENCE;
   r.iterations = static_cast<int>(summary.iterations.size()) - 1;
@@ -29,9 +43,14 @@ SmootherOutcome SolveAndReport(CrossingProblem* problem) {
   r.final_cost = summary.final_cost;
   r.solve_time_s = summary.total_time_in_seconds;
   r.linear_solver = ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
-  r.num_parameters = summary.num_parameters;
-  r.num_residuals = summary.num_residuals;
   r.message = summary.message;
+  return r;
+}
+
+SmootherOutcome SolveAndReport(CrossingProblem* problem) {
+  SmootherOutcome out;
+  out.report = SolveProblem(problem);
+  SolverReport& r = out.report;
 
   const int knots = problem->grid().num_knots();
   out.x_m.resize(knots);
@@ -50,12 +69,20 @@ SmootherOutcome SolveAndReport(CrossingProblem* problem) {
   return out;
 }
 
-SmootherOutcome RunSmoother(const Config& config, const Crossing& crossing,
-                            const Eigen::Matrix2d& P, const MethodEstimate& filter) {
-  const VbiModel model = MakeEstimatorModel(config, true);
-  CrossingProblem problem(
-      model, crossing, P, SmootherOptionsFrom(config),
-      StartFromFilter(filter, model.num_dofs(), config.vehicle.axle_spacing_m()));
+std::vector<CrossingInput> CrossingInputs(const Config& config,
+                                          const std::vector<SmoothingCrossing>& crossings) {
+  const int n = MakeEstimatorModel(config, true).num_dofs();
+  std::vector<CrossingInput> inputs;
+  for (const SmoothingCrossing& c : crossings) {
+    inputs.push_back({&c.crossing, c.measurement_covariance,
+                      StartFromFilter(c.filter, n, config.vehicle.axle_spacing_m())});
+  }
+  return inputs;
+}
+
+SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
+  CrossingProblem problem(MakeEstimatorModel(config, true), CrossingInputs(config, crossings),
+                          SmootherOptionsFrom(config));
   return SolveAndReport(&problem);
 }
 

@@ -1,5 +1,6 @@
 #include "railvbi/pipeline/smoother_start.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -25,6 +26,24 @@ SmootherStart StartFromFilter(const MethodEstimate& f, int num_dofs, double axle
   start.profile_x_m = Eigen::Map<Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
   start.profile_R_m = Eigen::Map<Eigen::VectorXd>(R.data(), static_cast<Eigen::Index>(R.size()));
   return start;
+}
+
+SmootherStart ProjectStart(const SmootherStart& start, const ModalBasis& from,
+                           const ModalBasis& to) {
+  // Enough points to resolve the highest of `from`'s modes on every span.
+  const int points = 8 * (from.num_modes() + to.num_modes());
+  Eigen::MatrixXd phi_from(points, from.num_modes()), phi_to(points, to.num_modes());
+  for (int i = 0; i < points; ++i) {
+    const double x = (i + 0.5) * from.length_m() / points;
+    phi_from.row(i) = from.Evaluate(x).phi.transpose();
+    phi_to.row(i) = to.Evaluate(x).phi.transpose();
+  }
+  const Eigen::MatrixXd transfer = phi_to.colPivHouseholderQr().solve(phi_from);
+  SmootherStart out = start;
+  out.q.resize(start.q.rows(), 2 + to.num_modes());
+  out.q.leftCols(2) = start.q.leftCols(2);
+  out.q.rightCols(to.num_modes()) = start.q.rightCols(from.num_modes()) * transfer.transpose();
+  return out;
 }
 
 }  // namespace railvbi

@@ -9,38 +9,59 @@
 #include "railvbi/pipeline/filter_stage.h"
 
 namespace railvbi {
+namespace {
 
-SmoothingInputs LoadSmoothingInputs(const Config& config,
-                                    const std::vector<std::string>& measurements,
-                                    const std::string& init_dir) {
+MethodEstimate ReadFilterStart(const Config& config, const std::string& init_dir,
+                               const SmoothingCrossing& in) {
   namespace fs = std::filesystem;
-  if (measurements.size() != 1) {
-    throw InputError(
-        "flag --measurements: expected exactly one (several crossings in one "
-        "problem are not built yet), found " +
-        std::to_string(measurements.size()));
-  }
-  if (init_dir.empty()) {
-    throw InputError("flag --init: required (the --out of a filter run), found nothing");
-  }
-  SmoothingInputs in;
-  const fs::path m(measurements.front());
-  in.measurements_csv = fs::is_directory(m) ? (m / "measurements.csv").string() : m.string();
-  in.crossing = ReadCrossingCsv(in.measurements_csv, config.run.start_x_m);
-  const auto recorded = ReadRecordedMeasurementCovariance(in.measurements_csv);
-  in.simulated = recorded.has_value();
-  in.measurement_covariance = FilterMeasurementCovariance(config, recorded, in.measurements_csv);
   const std::string estimate = (fs::path(init_dir) / "filter" / "estimate.csv").string();
-  in.filter = ReadMethodEstimate(estimate, "filter");
+  MethodEstimate filter = ReadMethodEstimate(estimate, "filter");
   const int n = MakeEstimatorModel(config, true).num_dofs();
-  if (in.filter.states.cols() != 2 * n || in.filter.t_s.size() != in.crossing.t_s.size()) {
+  if (filter.states.cols() != 2 * n || filter.t_s.size() != in.crossing.t_s.size()) {
     throw InputError(estimate + ": expected the filter's states of this config's estimator (" +
                      std::to_string(2 * n) + " state columns) at the " +
                      std::to_string(in.crossing.num_samples()) + " samples of " +
-                     in.measurements_csv + ", found " + std::to_string(in.filter.states.cols()) +
-                     " columns and " + std::to_string(in.filter.t_s.size()) + " rows");
+                     in.measurements_csv + ", found " + std::to_string(filter.states.cols()) +
+                     " columns and " + std::to_string(filter.t_s.size()) + " rows");
   }
-  return in;
+  return filter;
+}
+
+}  // namespace
+
+std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
+                                                   const std::vector<std::string>& measurements,
+                                                   const std::vector<std::string>& init_dirs) {
+  namespace fs = std::filesystem;
+  if (measurements.empty()) {
+    throw InputError("flag --measurements: expected at least one, found none");
+  }
+  if (!init_dirs.empty() && init_dirs.size() != measurements.size()) {
+    throw InputError(
+        "flag --init: expected none (the filter runs here) or one per "
+        "--measurements (" +
+        std::to_string(measurements.size()) + "), found " + std::to_string(init_dirs.size()));
+  }
+  Config filter_config = config;
+  filter_config.filter.methods = {"vbi"};
+  std::vector<SmoothingCrossing> crossings(measurements.size());
+  for (size_t i = 0; i < measurements.size(); ++i) {
+    SmoothingCrossing& in = crossings[i];
+    const fs::path m(measurements[i]);
+    in.measurements_csv = fs::is_directory(m) ? (m / "measurements.csv").string() : m.string();
+    in.crossing = ReadCrossingCsv(in.measurements_csv, config.run.start_x_m);
+    const auto recorded = ReadRecordedMeasurementCovariance(in.measurements_csv);
+    in.simulated = recorded.has_value();
+    in.measurement_covariance = FilterMeasurementCovariance(config, recorded, in.measurements_csv);
+    if (init_dirs.empty()) {
+      std::vector<std::string> notes;
+      in.filter =
+          RunFilterMethods(filter_config, in.crossing, in.measurement_covariance, &notes).front();
+    } else {
+      in.filter = ReadFilterStart(config, init_dirs[i], in);
+    }
+  }
+  return crossings;
 }
 
 }  // namespace railvbi

@@ -284,10 +284,11 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
                        " --set 'filter.methods=[vbi]'")
                 .exit_code,
             0);
-  const Result no_init =
-      RunRailvbi("smooth --config " + config + " --measurements " + dir + " --out " + dir);
-  EXPECT_EQ(no_init.exit_code, 2);
-  EXPECT_THAT(no_init.output, HasSubstr("--init"));
+  // One --init per --measurements (or none: the filter then runs in smooth itself).
+  const Result two_inits = RunRailvbi("smooth --config " + config + " --measurements " + dir +
+                                      " --init " + dir + " --init " + dir + " --out " + dir);
+  EXPECT_EQ(two_inits.exit_code, 2);
+  EXPECT_THAT(two_inits.output, HasSubstr("flag --init: expected none"));
 
   const Result smooth = RunRailvbi("smooth --config " + config + " --measurements " + dir +
                                    " --init " + dir + " --out " + dir);
@@ -327,6 +328,15 @@ TEST_F(RailvbiCli, CalibrateWritesParametersWithTheirStandardDeviations) {
   for (const char* file : {"profile.csv", "solver.json", "run.yaml"}) {
     EXPECT_TRUE(fs::exists(dir_ / "k" / "calibrate" / file)) << file;
   }
+
+  // Stopped by the iteration limit (acceptance 10): exit 1, said, and solver.json says so.
+  const Result stopped =
+      RunRailvbi("calibrate --config " + config + " --measurements " + dir + " --out " + dir +
+                 " --force --set calibration.max_iterations=1");
+  EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
+  EXPECT_THAT(stopped.output, HasSubstr("did not converge"));
+  EXPECT_THAT(ReadFile(dir_ / "k" / "calibrate" / "solver.json"),
+              HasSubstr("\"converged\": false"));
 }
 
 }  // namespace

@@ -77,34 +77,5 @@ TEST(CrossingProblem, SmootherHalvesTheFiltersErrorOnTheDefaultJob) {
   EXPECT_LE(smoother->detrended.rms_error_mm, 0.05);
 }
 
-// Issue 4's uncertainty study, one case (acceptance 4, k): the estimator's k at 0.75 of the
-// truth, k, mc and E calibrated on example 2 at 5% noise: k within 3%, mc and E within 1.5%
-// of the truth (the Cramer-Rao sigmas are about 1.1%, 0.5%, 0.5%).
-TEST(CrossingProblem, CalibrationRecoversASuspensionStiffness25PercentOff) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
-  c.filter.methods = {"vbi"};
-  c.calibration.run_smoother = false;
-  c.estimator.parameter_factors.k = 0.75;
-  const PipelineResult filtered = RunPipeline(c);
-  const VbiModel model = MakeEstimatorModel(c, true);
-  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
-  SmootherOptions options;
-  options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
-  CrossingProblem problem(
-      model, filtered.crossing.measured, P, options,
-      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m()));
-  const ceres::Solver::Summary summary = problem.Solve();
-  EXPECT_EQ(summary.termination_type, ceres::CONVERGENCE) << summary.BriefReport();
-  // Estimate over truth: the nominal value (0.75 of the truth for k) times exp(theta).
-  const double k = 0.75 * std::exp(problem.theta()(kSpringK));
-  const double mc = std::exp(problem.theta()(kBodyMassMc));
-  const double E = std::exp(problem.theta()(kModulusE));
-  std::printf("calibrated / true: k %.4f, mc %.4f, E %.4f (%d iterations)\n", k, mc, E,
-              static_cast<int>(summary.iterations.size()) - 1);
-  EXPECT_NEAR(k, 1.0, 0.03);
-  EXPECT_NEAR(mc, 1.0, 0.015);
-  EXPECT_NEAR(E, 1.0, 0.015);
-}
-
 }  // namespace
 }  // namespace railvbi

@@ -2,11 +2,11 @@
 // paper's figures are printed beside ours, never asserted (docs/paper-reproduction.md has the
 // full tables, from scripts/paper-reproduction.sh).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
-
-#include <gtest/gtest.h>
 
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/run_pipeline.h"
@@ -40,10 +40,11 @@ TEST(PaperStudies, Table2CellsNoiseIsBroadbandAndTheBandLimitedErrorIsSmall) {
     c.track.wavelength_m = wavelength;
     c.run.speed_kmh = speed;
     const ProfileMetrics m = Score(c).at("filter");
-    std::printf("%2.0f m, %3.0f km/h: peak %.2f%% raw, %.2f%% band-limited; rms %.3f mm raw, "
-                "%.3f mm band-limited\n",
-                wavelength, speed, m.peak_error_pct, m.bandlimited.peak_error_pct, m.rms_error_mm,
-                m.bandlimited.rms_error_mm);
+    std::printf(
+        "%2.0f m, %3.0f km/h: peak %.2f%% raw, %.2f%% band-limited; rms %.3f mm raw, "
+        "%.3f mm band-limited\n",
+        wavelength, speed, m.peak_error_pct, m.bandlimited.peak_error_pct, m.rms_error_mm,
+        m.bandlimited.rms_error_mm);
     EXPECT_LT(m.bandlimited.rms_error_mm, 0.3 * m.rms_error_mm);
     EXPECT_GT(m.rms_error_mm, 0.1);  // the noise does pass: 5% at 1 kHz is not small here
   }

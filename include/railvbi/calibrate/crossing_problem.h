@@ -12,6 +12,7 @@
 #include "railvbi/calibrate/crossing_dynamics.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/variable_projection.h"
 
 namespace railvbi {
 
@@ -39,31 +40,53 @@ struct SmootherOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The initial guess: the filter's states (samples x n, the estimator's coordinates) and its
-// profile merged from both axles (x increasing).
+// One crossing's initial guess: the filter's states (samples x n, the estimator's coordinates)
+// and its profile merged from both axles (x increasing).
 struct SmootherStart {
   Eigen::MatrixXd q;
   Eigen::VectorXd profile_x_m, profile_R_m;
 };
 
-// One crossing's least-squares problem (MODEL.md 9): the states q_k at every sample, one
-// profile shared by both axles, and the log-multipliers theta; residuals: measurements,
-// dynamics, roughness, gauge and parameter prior. Owns its blocks; build, solve and read back
-// are separate steps.
+// One crossing of the problem: its measurements (with their own speed profile), the noise
+// covariance of the two car-body channels, and the initial guess.
+struct CrossingInput {
+  const Crossing* crossing;
+  Eigen::Matrix2d measurement_covariance;
+  SmootherStart start;
+};
+
+// The batch smoother's least-squares problem over one or several crossings of the same bridge
+// by the same vehicle (MODEL.md 9): the states q_k at every sample of every crossing, one
+// profile shared by both axles and by every crossing (aligned by x), and the log-multipliers
+// theta shared by all; residuals: measurements, dynamics, roughness, gauge, initial bridge
+// states and the parameter prior. Owns its blocks; build, solve and read back are separate
+// steps.
 class CrossingProblem {
  public:
+  CrossingProblem(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
+                  const SmootherOptions& options);
   CrossingProblem(const VbiModel& nominal, const Crossing& crossing,
                   const Eigen::Matrix2d& measurement_covariance, const SmootherOptions& options,
-                  const SmootherStart& start);
+                  const SmootherStart& start)
+      : CrossingProblem(nominal, {{&crossing, measurement_covariance, start}}, options) {}
 
   ceres::Problem& problem() { return *problem_; }
   const ProfileGrid& grid() const { return grid_; }
-  const CrossingDynamics& dynamics() const { return *dynamics_; }
+  int num_crossings() const { return static_cast<int>(dynamics_.size()); }
+  const CrossingDynamics& dynamics(int crossing = 0) const { return *dynamics_[crossing]; }
+  bool calibrating() const { return !options_.calibrated.empty(); }
 
-  // Solves with sparse normal Cholesky (SuiteSparse); the summary says whether it converged.
+  // The smoother (parameters fixed): Ceres with sparse normal Cholesky (SuiteSparse); the
+  // summary says whether it converged. With parameters free this is the joint Gauss-Newton
+  // iteration, which stalls in the mc-E valley: calibrate with Calibrate().
   ceres::Solver::Summary Solve(bool verbose = false);
+  // The calibrator: variable projection over theta (calibrate/variable_projection.h), from the
+  // current theta (set_theta). Requires calibrating().
+  VariableProjectionSummary Calibrate(bool verbose = false);
 
   const ParameterVector& theta() const { return theta_; }
+  // Starts the calibrator elsewhere than at the nominal values (prior stays at theta = 0).
+  void set_theta(const ParameterVector& theta) { theta_ = theta; }
   const Eigen::VectorXd& coefficients() const { return coefficients_; }
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients_); }
   // The standard deviation of the profile's value at every knot, from the covariance of the
@@ -71,19 +94,24 @@ class CrossingProblem {
   // compute it (a rank-deficient problem). Given the gauge: the unobservable mean and slope
   // are not in it.
   std::optional<Eigen::VectorXd> ProfileStdAtKnots();
-  // The covariance of theta at the solution (ceres::Covariance; zero rows and columns for the
-  // parameters held fixed); nothing when Ceres cannot compute it.
+  // The covariance of theta at the solution (zero rows and columns for the parameters held
+  // fixed): after Calibrate() the inverse of its reduced information (the Schur complement of
+  // the states and profile in J^T J, exactly what ceres::Covariance computes, tested), else
+  // ceres::Covariance; nothing when it cannot be computed.
   std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
   ParameterCovariance();
-  const Eigen::MatrixXd& states() const { return q_; }  // n x samples
+  const Eigen::MatrixXd& states(int crossing = 0) const { return q_[crossing]; }  // n x samples
 
  private:
+  void AddCrossing(int c, const CrossingInput& input);
+
   SmootherOptions options_;
-  std::unique_ptr<CrossingDynamics> dynamics_;
+  std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
   ProfileGrid grid_;
-  Eigen::MatrixXd q_;  // column k: q_k
+  std::vector<Eigen::MatrixXd> q_;  // per crossing, column k: q_k
   Eigen::VectorXd coefficients_;
   ParameterVector theta_ = ParameterVector::Zero();
+  std::optional<Eigen::MatrixXd> reduced_information_;  // after Calibrate(), free parameters
   std::unique_ptr<ceres::Problem> problem_;
 };
 

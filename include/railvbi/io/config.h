@@ -78,6 +78,12 @@ struct CalibrationConfig {
   double dynamics_sigma = 1e-3;     // trust in the force balance (m/s^2 per degree of freedom)
   double roughness_sigma_m = 5e-5;  // expected second difference of the profile's coefficients
   int max_iterations = 50;
+  // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
+  double huber_scale = 0.0;
+  // `calibrate` first solves with this many modes per span (0: skip), then with the
+  // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
+  // (the high modes' phases), smooth with 2 (docs/calibration.md).
+  int coarse_modes_per_span = 2;
   // `calibrate`: which parameters are free (any of k, mc, E, c, zeta, mb, Jc) and the prior's
   // standard deviation of each one's log-multiplier (0.25: about 25%).
   std::vector<std::string> parameters = {"k", "mc", "E"};

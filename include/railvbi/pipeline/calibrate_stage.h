@@ -2,10 +2,12 @@
 #define RAILVBI_PIPELINE_CALIBRATE_STAGE_H_
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "railvbi/calibrate/calibration_outcome.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
+#include "railvbi/pipeline/smoothing_inputs.h"
 #include "railvbi/simulate/crossing.h"
 
 namespace railvbi {
@@ -16,10 +18,11 @@ ParameterVector EstimatorParameterValues(const Config& config);
 // The truth's values (the config's vehicle and bridge, before the estimator's factors).
 ParameterVector TrueParameterValues(const Config& config);
 
-// The batch smoother with calibration.parameters free (MODEL.md 9), started from the filter.
-CalibrationOutcome RunCalibration(const Config& config, const Crossing& crossing,
-                                  const Eigen::Matrix2d& measurement_covariance,
-                                  const MethodEstimate& filter);
+// The batch smoother with calibration.parameters free (MODEL.md 9) over one or several
+// crossings (one profile, shared parameters), started from the filters: first with
+// calibration.coarse_modes_per_span modes, then from there with the estimator's.
+CalibrationOutcome RunCalibration(const Config& config,
+                                  const std::vector<SmoothingCrossing>& crossings);
 
 }  // namespace railvbi
 

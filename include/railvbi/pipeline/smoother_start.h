@@ -3,6 +3,7 @@
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/estimate/method_estimate.h"
+#include "railvbi/model/modal_basis.h"
 
 namespace railvbi {
 
@@ -10,6 +11,12 @@ namespace railvbi {
 // columns: positions) and its front and rear estimates merged along x (the rear one at
 // x_front - Lc; where both axles passed the same x, the earlier sample is kept).
 SmootherStart StartFromFilter(const MethodEstimate& filter, int num_dofs, double axle_spacing_m);
+
+// The same start for a model of the same bridge with another modal basis: the vehicle's
+// coordinates as they are, the bridge's deflection projected onto `to`'s modes (least squares
+// over points along the bridge). For a calibrator's coarse stage.
+SmootherStart ProjectStart(const SmootherStart& start, const ModalBasis& from,
+                           const ModalBasis& to);
 
 }  // namespace railvbi
 

@@ -11,10 +11,10 @@
 
 namespace railvbi {
 
-// What `smooth` and `calibrate` read: one crossing, its noise covariance, the filter's estimate
-// that starts the solve, and whether the crossing was simulated (then the config's vehicle
-// and bridge are the truth).
-struct SmoothingInputs {
+// One crossing that `smooth` and `calibrate` read: the measurements, their noise covariance,
+// the filter's estimate that starts the solve, and whether the crossing was simulated (then
+// the config's vehicle and bridge are the truth).
+struct SmoothingCrossing {
   std::string measurements_csv;
   Crossing crossing;
   Eigen::Matrix2d measurement_covariance;
@@ -22,13 +22,14 @@ struct SmoothingInputs {
   bool simulated = false;
 };
 
-// `measurements` holds one measurements.csv or a folder holding one (several crossings in one
-// problem are not built yet); `init_dir` is the --out of a filter run. Throws InputError naming
-// the file when anything is missing or inconsistent (the filter's states must be this config's
-// estimator's, at the same samples).
-SmoothingInputs LoadSmoothingInputs(const Config& config,
-                                    const std::vector<std::string>& measurements,
-                                    const std::string& init_dir);
+// `measurements`: one or more measurements.csv files or folders holding one, each crossing
+// with its own speed profile. `init_dirs`: none (the paper's filter then runs here on every
+// crossing) or one --out of a filter run per measurement, in the same order. Throws
+// InputError naming the file when anything is missing or inconsistent (the filter's states
+// must be this config's estimator's, at the same samples).
+std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
+                                                   const std::vector<std::string>& measurements,
+                                                   const std::vector<std::string>& init_dirs);
 
 }  // namespace railvbi
 

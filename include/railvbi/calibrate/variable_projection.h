@@ -1,0 +1,50 @@
+#ifndef RAILVBI_CALIBRATE_VARIABLE_PROJECTION_H_
+#define RAILVBI_CALIBRATE_VARIABLE_PROJECTION_H_
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace railvbi {
+
+struct VariableProjectionOptions {
+  int max_iterations = 50;
+  // Converged when no step changes any free parameter by more than this (log-multipliers:
+  // 1e-6 is a relative change of 1e-6) or the cost by less than cost_tolerance relative.
+  double step_tolerance = 1e-6;
+  double cost_tolerance = 1e-12;
+  // Robust losses make the inner problem nonlinear: it is then iterated (reweighted least
+  // squares) at most this many times per outer step.
+  int max_inner_iterations = 10;
+};
+
+struct VariableProjectionSummary {
+  bool converged = false;
+  int iterations = 0;  // outer (parameter) steps taken, accepted or not
+  double initial_cost = 0.0, final_cost = 0.0;
+  double time_s = 0.0;
+  std::string message;
+  // The Gauss-Newton information of the free parameters at the solution, with the inner
+  // unknowns eliminated (the Schur complement D^T D, D = P_perp J_theta): its inverse is the
+  // parameters' marginal covariance.
+  Eigen::MatrixXd reduced_information;
+};
+
+// Minimizes a ceres::Problem whose residuals are linear in every parameter block but one,
+// `nonlinear_block` (a calibrator's theta, possibly on a SubsetManifold), by variable
+// projection (Golub and Pereyra; Kaufman's Jacobian): for each theta the inner unknowns are
+// the exact linear least-squares solution (one sparse Cholesky of J_z^T J_z), and theta takes
+// Levenberg-Marquardt steps on the reduced cost, whose Jacobian is J_theta projected off the
+// range of J_z. The joint iteration zig-zags along the valleys that the products of states and
+// parameters make (mc and E move together); the projected one does not. Leaves the solution
+// in the problem's blocks; `verbose` logs one line per step (glog INFO).
+VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
+                                                    double* nonlinear_block,
+                                                    const VariableProjectionOptions& options,
+                                                    bool verbose = false);
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_CALIBRATE_VARIABLE_PROJECTION_H_

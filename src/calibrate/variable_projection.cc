@@ -1,0 +1,291 @@
+#include "railvbi/calibrate/variable_projection.h"
+
+#include <glog/logging.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace railvbi {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// The problem seen as r(z, theta): z every non-constant block but theta, stacked in the order
+// of `blocks`, theta in its tangent space (the free parameters).
+class SeparableProblem {
+ public:
+  SeparableProblem(ceres::Problem* problem, double* theta) : problem_(problem), theta_(theta) {
+    std::vector<double*> all;
+    problem->GetParameterBlocks(&all);
+    for (double* block : all) {
+      if (block == theta || problem->IsParameterBlockConstant(block)) continue;
+      CHECK(!problem->HasManifold(block)) << "variable projection: the inner blocks are linear";
+      inner_.push_back(block);
+      num_inner_ += problem->ParameterBlockSize(block);
+    }
+    num_theta_ = problem->ParameterBlockTangentSize(theta);
+    std::vector<ceres::ResidualBlockId> residual_blocks;
+    problem->GetResidualBlocks(&residual_blocks);
+    for (ceres::ResidualBlockId id : residual_blocks) {
+      if (problem->GetLossFunctionForResidualBlock(id) != nullptr) linear_in_z_ = false;
+    }
+    evaluate_options_.parameter_blocks = inner_;
+    evaluate_options_.parameter_blocks.push_back(theta);
+    evaluate_options_.num_threads = 2;
+  }
+
+  int num_inner() const { return num_inner_; }
+  int num_theta() const { return num_theta_; }
+  bool linear_in_z() const { return linear_in_z_; }
+
+  Eigen::VectorXd GetZ() const {
+    Eigen::VectorXd z(num_inner_);
+    int offset = 0;
+    for (double* block : inner_) {
+      const int size = problem_->ParameterBlockSize(block);
+      z.segment(offset, size) = Eigen::Map<const Eigen::VectorXd>(block, size);
+      offset += size;
+    }
+    return z;
+  }
+  void SetZ(const Eigen::VectorXd& z) {
+    int offset = 0;
+    for (double* block : inner_) {
+      const int size = problem_->ParameterBlockSize(block);
+      Eigen::Map<Eigen::VectorXd>(block, size) = z.segment(offset, size);
+      offset += size;
+    }
+  }
+  Eigen::VectorXd GetTheta() const {
+    return Eigen::Map<const Eigen::VectorXd>(theta_, problem_->ParameterBlockSize(theta_));
+  }
+  void SetTheta(const Eigen::VectorXd& theta) {
+    Eigen::Map<Eigen::VectorXd>(theta_, theta.size()) = theta;
+  }
+  // theta moved by a step in the tangent space.
+  Eigen::VectorXd ThetaPlus(const Eigen::VectorXd& theta, const Eigen::VectorXd& step) const {
+    const ceres::Manifold* manifold = problem_->GetManifold(theta_);
+    if (manifold == nullptr) return theta + step;
+    Eigen::VectorXd moved(theta.size());
+    manifold->Plus(theta.data(), step.data(), moved.data());
+    return moved;
+  }
+
+  // Residuals, J_z transposed (sparse) and J_theta (dense) at the blocks' current values; the
+  // cost.
+  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta) const {
+    double cost = 0.0;
+    std::vector<double> residuals;
+    ceres::CRSMatrix crs;
+    problem_->Evaluate(evaluate_options_, &cost, &residuals, nullptr, &crs);
+    *r = Eigen::Map<const Eigen::VectorXd>(residuals.data(), residuals.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(crs.values.size());
+    J_theta->setZero(crs.num_rows, num_theta_);
+    for (int row = 0; row < crs.num_rows; ++row) {
+      for (int i = crs.rows[row]; i < crs.rows[row + 1]; ++i) {
+        const int col = crs.cols[i];
+        if (col < num_inner_) {
+          entries.emplace_back(col, row, crs.values[i]);
+        } else {
+          (*J_theta)(row, col - num_inner_) = crs.values[i];
+        }
+      }
+    }
+    J_z_t->resize(num_inner_, crs.num_rows);
+    J_z_t->setFromTriplets(entries.begin(), entries.end());
+    return cost;
+  }
+
+ private:
+  ceres::Problem* problem_;
+  double* theta_;
+  std::vector<double*> inner_;
+  int num_inner_ = 0, num_theta_ = 0;
+  bool linear_in_z_ = true;
+  ceres::Problem::EvaluateOptions evaluate_options_;
+};
+
+// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, formed by
+// CHOLMOD from J_z^T (what Ceres' SPARSE_NORMAL_CHOLESKY does), Jacobi-scaled. The ordering and
+// symbolic factorization are computed once: J_z's structure does not depend on theta.
+class InnerSolver {
+ public:
+  InnerSolver() { cholmod_start(&common_); }
+  ~InnerSolver() {
+    if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
+    cholmod_finish(&common_);
+  }
+  InnerSolver(const InnerSolver&) = delete;
+  InnerSolver& operator=(const InnerSolver&) = delete;
+
+  // J_z_t: J_z transposed (column j holds row j of J_z).
+  void Factorize(const SparseMatrix& J_z_t) {
+    J_z_t_ = &J_z_t;
+    const Eigen::VectorXd norms = J_z_t.cwiseAbs2() * Eigen::VectorXd::Ones(J_z_t.cols());
+    scale_ = (norms.array().sqrt() + 1e-300).inverse().matrix();
+    scaled_ = scale_.asDiagonal() * J_z_t;
+    scaled_.makeCompressed();
+    cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
+    if (factor_ == nullptr) factor_ = cholmod_analyze(&A, &common_);
+    cholmod_factorize(&A, factor_, &common_);
+    CHECK_EQ(common_.status, CHOLMOD_OK) << "variable projection: J_z^T J_z is not positive "
+                                            "definite (the inner unknowns are not determined)";
+  }
+
+  // The residuals B - J_z X of the least-squares fit X of B's columns by J_z's (factorized
+  // last), and X. J_z^T J_z is ill conditioned (long profile waves against the dynamics'
+  // stiffness), so the normal equations' solution is refined on the residuals, which are
+  // exact, while the correction keeps shrinking.
+  Eigen::MatrixXd FitResiduals(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) {
+    const SparseMatrix& J_z_t = *J_z_t_;
+    Eigen::MatrixXd residual = B;
+    X->setZero(J_z_t.rows(), B.cols());
+    double previous = std::numeric_limits<double>::infinity();
+    for (int pass = 0; pass < 4; ++pass) {
+      const Eigen::MatrixXd correction = Solve(J_z_t * residual);
+      *X += correction;
+      residual.noalias() -= J_z_t.transpose() * correction;
+      const double size = correction.norm();
+      if (size <= 1e-14 * X->norm() || size > 0.5 * previous) break;
+      previous = size;
+    }
+    return residual;
+  }
+
+ private:
+  // (J_z^T J_z)^-1 b for the columns b of Jt_b.
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& Jt_b) {
+    Eigen::MatrixXd scaled = scale_.asDiagonal() * Jt_b;
+    cholmod_dense b = Eigen::viewAsCholmod(scaled);
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
+    Eigen::MatrixXd out = scale_.asDiagonal() *
+                          Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), x->nrow, x->ncol);
+    cholmod_free_dense(&x, &common_);
+    return out;
+  }
+
+  cholmod_common common_;
+  cholmod_factor* factor_ = nullptr;
+  const SparseMatrix* J_z_t_ = nullptr;
+  SparseMatrix scaled_;
+  Eigen::VectorXd scale_;
+};
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
+                                                    double* nonlinear_block,
+                                                    const VariableProjectionOptions& options,
+                                                    bool verbose) {
+  const auto start = std::chrono::steady_clock::now();
+  SeparableProblem separable(problem, nonlinear_block);
+  InnerSolver inner;
+  Eigen::VectorXd r;
+  SparseMatrix J_z_t;
+  Eigen::MatrixXd J_theta;
+
+  // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
+  // With a robust loss: reweighted least squares until the cost stops falling.
+  const auto project = [&]() {
+    double cost = separable.Linearize(&r, &J_z_t, &J_theta);
+    for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
+      inner.Factorize(J_z_t);
+      Eigen::MatrixXd step;
+      inner.FitResiduals(-r, &step);
+      separable.SetZ(separable.GetZ() + step);
+      const double previous = cost;
+      cost = separable.Linearize(&r, &J_z_t, &J_theta);
+      if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
+    }
+    if (!separable.linear_in_z()) inner.Factorize(J_z_t);  // at the final weights
+    return cost;
+  };
+
+  VariableProjectionSummary summary;
+  Eigen::VectorXd theta = separable.GetTheta();
+  double cost = project();
+  summary.initial_cost = cost;
+  double mu = 1e-10;  // Levenberg-Marquardt damping, relative to diag(D^T D)
+  // The reduced cost's Hessian is D^T D plus terms weighted by the residuals, which are not
+  // small here (measurement noise): Kaufman's D^T D alone over-estimated the curvature along
+  // the mc-E valley 2.4-fold and the steps converged linearly (ratio 0.6). As NL2SOL does, the
+  // residual part S is learnt by a symmetric rank-one secant update from the exact gradients.
+  Eigen::MatrixXd S, previous_step;
+  Eigen::VectorXd previous_gradient;
+  for (;;) {
+    // Kaufman's reduced Jacobian at (z*(theta), theta): J_theta off the range of J_z, with the
+    // factorization project() left at this theta (J_z does not depend on z).
+    Eigen::MatrixXd unused;
+    const Eigen::MatrixXd D = inner.FitResiduals(J_theta, &unused);
+    summary.reduced_information = D.transpose() * D;
+    const Eigen::VectorXd gradient = D.transpose() * r;
+    if (S.size() == 0) S.setZero(gradient.size(), gradient.size());
+    if (previous_step.size() > 0) {
+      const Eigen::VectorXd s_k = previous_step.col(0);
+      const Eigen::VectorXd v =
+          gradient - previous_gradient - summary.reduced_information * s_k - S * s_k;
+      if (std::abs(v.dot(s_k)) > 1e-8 * v.norm() * s_k.norm()) S += v * v.transpose() / v.dot(s_k);
+      previous_step.resize(0, 0);
+    }
+    if (summary.converged) break;
+    if (summary.iterations >= options.max_iterations) {
+      summary.message = "the iteration limit was reached";
+      break;
+    }
+    ++summary.iterations;
+    Eigen::MatrixXd damped = summary.reduced_information + S;
+    damped.diagonal() += mu * summary.reduced_information.diagonal();
+    Eigen::LLT<Eigen::MatrixXd> llt(damped);
+    if (llt.info() != Eigen::Success) {  // the secant part made it indefinite: drop it
+      S.setZero();
+      damped = summary.reduced_information;
+      damped.diagonal() *= 1.0 + mu;
+      llt.compute(damped);
+    }
+    const Eigen::VectorXd step = -llt.solve(gradient);
+    const Eigen::VectorXd z = separable.GetZ();
+    separable.SetTheta(separable.ThetaPlus(theta, step));
+    const double trial = project();
+    const bool small_step = step.lpNorm<Eigen::Infinity>() < options.step_tolerance;
+    if (verbose) {
+      VLOG(1) << "variable projection step " << summary.iterations << ": cost " << trial << " (was "
+              << cost << "), |step| " << step.lpNorm<Eigen::Infinity>() << ", damping " << mu
+              << ", " << Seconds(start) << " s";
+    }
+    if (trial <= cost) {
+      const bool small_decrease = cost - trial <= options.cost_tolerance * cost;
+      summary.converged = small_step || small_decrease;
+      theta = separable.GetTheta();
+      cost = trial;
+      mu = std::max(mu / 10.0, 1e-12);
+      previous_step = step;
+      previous_gradient = gradient;
+    } else {  // back to the best theta; a vanishing step that does not descend is the minimum
+      separable.SetTheta(theta);
+      separable.SetZ(z);
+      project();
+      mu *= 10.0;
+      summary.converged = small_step;
+    }
+    if (summary.converged) {
+      summary.message = small_step ? "the parameters' step fell below the tolerance"
+                                   : "the cost's decrease fell below the tolerance";
+    }
+  }
+  summary.final_cost = cost;
+  summary.time_s = Seconds(start);
+  return summary;
+}
+
+}  // namespace railvbi

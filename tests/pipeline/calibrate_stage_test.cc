@@ -1,0 +1,110 @@
+#include "railvbi/pipeline/calibrate_stage.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "railvbi/evaluate/profile_metrics.h"
+#include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/filter_stage.h"
+#include "railvbi/pipeline/run_pipeline.h"
+#include "railvbi/pipeline/simulation.h"
+
+namespace railvbi {
+namespace {
+
+Config DefaultJob() {
+  return LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
+}
+
+// A simulated crossing of `config` as `calibrate` reads it (the filter run on it).
+struct Simulated {
+  SimulatedCrossing sim;
+  SmoothingCrossing input;
+};
+Simulated Simulate(const Config& config) {
+  Simulated s;
+  s.sim = SimulateFromConfig(config);
+  const auto& noise = s.sim.noise;
+  const Eigen::Matrix2d P =
+      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
+          .asDiagonal();
+  Config filter_config = config;
+  filter_config.filter.methods = {"vbi"};
+  std::vector<std::string> notes;
+  s.input = {"", s.sim.measured, P,
+             RunFilterMethods(filter_config, s.sim.measured, P, &notes).front(), true};
+  return s;
+}
+
+// Estimate over truth of parameter p.
+double Ratio(const Config& config, const CalibrationOutcome& out, ModelParameter p) {
+  return out.estimate(p) / TrueParameterValues(config)(p);
+}
+
+double DetrendedMaxAbsErrorMm(const Config& config, const SimulatedCrossing& sim,
+                              const CalibrationOutcome& out) {
+  const auto [x0, x1] = EvaluatedRange(config);
+  return EvaluateProfile({out.smoother.x_m, out.smoother.R_m}, {sim.profile_x_m, sim.profile_R_m},
+                         x0, x1)
+      .detrended.max_abs_error_mm;
+}
+
+// Issue 4's acceptance 4, the paper's uncertainty study (example 2 at 250 km/h, 5% noise, a
+// full-fidelity truth): the estimator's k, mc or E at 0.75 of the truth, one at a time, all
+// three calibrated: k within 3%, mc and E within 1.5%, the detrended profile max abs error at
+// most 0.1 mm (the paper's filter: 0.40-0.48 mm).
+class UncertaintyStudy : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UncertaintyStudy, CalibrationRecoversAParameter25PercentOff) {
+  Config c = DefaultJob();
+  const std::string off = GetParam();
+  if (off == "k") c.estimator.parameter_factors.k = 0.75;
+  if (off == "mc") c.estimator.parameter_factors.mc = 0.75;
+  if (off == "E") c.estimator.parameter_factors.E = 0.75;
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  const double k = Ratio(c, out, kSpringK), mc = Ratio(c, out, kBodyMassMc),
+               E = Ratio(c, out, kModulusE);
+  const double max_abs = DetrendedMaxAbsErrorMm(c, s.sim, out);
+  std::printf("%s at 0.75 -> k %.4f, mc %.4f, E %.4f of the truth; max abs %.4f mm; %d steps\n",
+              off.c_str(), k, mc, E, max_abs, out.smoother.report.iterations);
+  EXPECT_NEAR(k, 1.0, 0.03);
+  EXPECT_NEAR(mc, 1.0, 0.015);
+  EXPECT_NEAR(E, 1.0, 0.015);
+  EXPECT_LE(max_abs, 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(OneAtATime, UncertaintyStudy, ::testing::Values("k", "mc", "E"));
+
+// Acceptance 5: k 0.8, mc 1.2, E 0.85 at once: the same bounds, and each truth inside the
+// reported 2 sigma.
+TEST(Calibration, RecoversThreeParametersOffAtOnce) {
+  Config c = DefaultJob();
+  c.estimator.parameter_factors.k = 0.8;
+  c.estimator.parameter_factors.mc = 1.2;
+  c.estimator.parameter_factors.E = 0.85;
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  ASSERT_TRUE(out.report.has_value());
+  const double max_abs = DetrendedMaxAbsErrorMm(c, s.sim, out);
+  const double bound[] = {0.03, 0.015, 0.015};
+  for (size_t i = 0; i < out.report->calibrated.size(); ++i) {
+    const ModelParameter p = out.report->calibrated[i];
+    const double ratio = Ratio(c, out, p);
+    // theta's std is the relative std of the estimate.
+    const double sigma = out.report->theta_std(static_cast<Eigen::Index>(i));
+    std::printf("%s: %.4f of the truth, reported std %.2f%%\n", ModelParameterName(p), ratio,
+                100.0 * sigma);
+    EXPECT_NEAR(ratio, 1.0, bound[p]) << ModelParameterName(p);
+    EXPECT_LE(std::abs(std::log(ratio)), 2.0 * sigma) << ModelParameterName(p);
+  }
+  std::printf("detrended max abs %.4f mm\n", max_abs);
+  EXPECT_LE(max_abs, 0.1);
+}
+
+}  // namespace
+}  // namespace railvbi
