@@ -193,13 +193,28 @@ ceres::Solver::Summary CrossingProblem::Solve(bool verbose) {
   return summary;
 }
 
+std::vector<LinearCombination> CrossingProblem::KnotValues() const {
+  const int n = grid_.num_knots();
+  std::vector<LinearCombination> values(n);
+  for (int i = 0; i < n; ++i) {
+    // (c_{i-1} + 4 c_i + c_{i+1}) / 6, mirrored at the ends as Values() does.
+    const int l = i > 0 ? i - 1 : i + 1, r = i + 1 < n ? i + 1 : i - 1;
+    values[i] = {{&coefficients_(l), 1.0 / 6.0},
+                 {&coefficients_(i), 4.0 / 6.0},
+                 {&coefficients_(r), 1.0 / 6.0}};
+  }
+  return values;
+}
+
 VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
   CHECK(calibrating());
   VariableProjectionOptions options;
   options.max_iterations = options_.max_iterations;
+  options.variance_of = KnotValues();
   VariableProjectionSummary summary =
       SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
   reduced_information_ = summary.reduced_information;
+  profile_variance_ = summary.variance;
   return summary;
 }
 
@@ -208,34 +223,15 @@ VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
 namespace railvbi {
 
 std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
-  const int n = grid_.num_knots();
-  // value_i = (c_{i-1} + 4 c_i + c_{i+1}) / 6 needs the covariances of coefficients up to two
-  // knots apart.
-  std::vector<std::pair<const double*, const double*>> pairs;
-  for (int i = 0; i < n; ++i) {
-    for (int d = 0; d <= 2 && i + d < n; ++d)
-      pairs.emplace_back(&coefficients_(i), &coefficients_(i + d));
+  if (!profile_variance_) {
+    // The smoother: the same factorization with theta held, no parameter step (the inner
+    // solve repeats Ceres' solution of the same linear problem).
+    VariableProjectionOptions options;
+    options.variance_of = KnotValues();
+    profile_variance_ = SolveByVariableProjection(problem_.get(), theta_.data(), options).variance;
   }
-  ceres::Covariance::Options options;
-  options.algorithm_type = ceres::SPARSE_QR;
-  options.num_threads = 2;
-  ceres::Covariance covariance(options);
-  if (!covariance.Compute(pairs, problem_.get())) return std::nullopt;
-  const auto cov = [&](int i, int j) {
-    double v = 0.0;
-    covariance.GetCovarianceBlock(&coefficients_(std::min(i, j)), &coefficients_(std::max(i, j)),
-                                  &v);
-    return v;
-  };
-  Eigen::VectorXd std_m(n);
-  for (int i = 0; i < n; ++i) {
-    const int l = i > 0 ? i - 1 : i + 1, r = i + 1 < n ? i + 1 : i - 1;  // as Values() at the ends
-    const double var = (cov(l, l) + 16.0 * cov(i, i) + cov(r, r) + 8.0 * cov(l, i) +
-                        8.0 * cov(i, r) + 2.0 * cov(l, r)) /
-                       36.0;
-    std_m(i) = std::sqrt(std::max(var, 0.0));
-  }
-  return std_m;
+  if (!profile_variance_->allFinite()) return std::nullopt;
+  return profile_variance_->cwiseMax(0.0).cwiseSqrt();
 }
 
 std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>

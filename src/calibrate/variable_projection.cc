@@ -11,106 +11,12 @@
 #include <limits>
 #include <sstream>
 
+#include "railvbi/calibrate/separable_problem.h"
+
 namespace railvbi {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-// The problem seen as r(z, theta): z every non-constant block but theta, stacked in the order
-// of `blocks`, theta in its tangent space (the free parameters).
-class SeparableProblem {
- public:
-  SeparableProblem(ceres::Problem* problem, double* theta) : problem_(problem), theta_(theta) {
-    std::vector<double*> all;
-    problem->GetParameterBlocks(&all);
-    for (double* block : all) {
-      if (block == theta || problem->IsParameterBlockConstant(block)) continue;
-      CHECK(!problem->HasManifold(block)) << "variable projection: the inner blocks are linear";
-      inner_.push_back(block);
-      num_inner_ += problem->ParameterBlockSize(block);
-    }
-    num_theta_ = problem->ParameterBlockTangentSize(theta);
-    std::vector<ceres::ResidualBlockId> residual_blocks;
-    problem->GetResidualBlocks(&residual_blocks);
-    for (ceres::ResidualBlockId id : residual_blocks) {
-      if (problem->GetLossFunctionForResidualBlock(id) != nullptr) linear_in_z_ = false;
-    }
-    evaluate_options_.parameter_blocks = inner_;
-    evaluate_options_.parameter_blocks.push_back(theta);
-    evaluate_options_.num_threads = 2;
-  }
-
-  int num_inner() const { return num_inner_; }
-  int num_theta() const { return num_theta_; }
-  bool linear_in_z() const { return linear_in_z_; }
-
-  Eigen::VectorXd GetZ() const {
-    Eigen::VectorXd z(num_inner_);
-    int offset = 0;
-    for (double* block : inner_) {
-      const int size = problem_->ParameterBlockSize(block);
-      z.segment(offset, size) = Eigen::Map<const Eigen::VectorXd>(block, size);
-      offset += size;
-    }
-    return z;
-  }
-  void SetZ(const Eigen::VectorXd& z) {
-    int offset = 0;
-    for (double* block : inner_) {
-      const int size = problem_->ParameterBlockSize(block);
-      Eigen::Map<Eigen::VectorXd>(block, size) = z.segment(offset, size);
-      offset += size;
-    }
-  }
-  Eigen::VectorXd GetTheta() const {
-    return Eigen::Map<const Eigen::VectorXd>(theta_, problem_->ParameterBlockSize(theta_));
-  }
-  void SetTheta(const Eigen::VectorXd& theta) {
-    Eigen::Map<Eigen::VectorXd>(theta_, theta.size()) = theta;
-  }
-  // theta moved by a step in the tangent space.
-  Eigen::VectorXd ThetaPlus(const Eigen::VectorXd& theta, const Eigen::VectorXd& step) const {
-    const ceres::Manifold* manifold = problem_->GetManifold(theta_);
-    if (manifold == nullptr) return theta + step;
-    Eigen::VectorXd moved(theta.size());
-    manifold->Plus(theta.data(), step.data(), moved.data());
-    return moved;
-  }
-
-  // Residuals, J_z transposed (sparse) and J_theta (dense) at the blocks' current values; the
-  // cost.
-  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta) const {
-    double cost = 0.0;
-    std::vector<double> residuals;
-    ceres::CRSMatrix crs;
-    problem_->Evaluate(evaluate_options_, &cost, &residuals, nullptr, &crs);
-    *r = Eigen::Map<const Eigen::VectorXd>(residuals.data(), residuals.size());
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(crs.values.size());
-    J_theta->setZero(crs.num_rows, num_theta_);
-    for (int row = 0; row < crs.num_rows; ++row) {
-      for (int i = crs.rows[row]; i < crs.rows[row + 1]; ++i) {
-        const int col = crs.cols[i];
-        if (col < num_inner_) {
-          entries.emplace_back(col, row, crs.values[i]);
-        } else {
-          (*J_theta)(row, col - num_inner_) = crs.values[i];
-        }
-      }
-    }
-    J_z_t->resize(num_inner_, crs.num_rows);
-    J_z_t->setFromTriplets(entries.begin(), entries.end());
-    return cost;
-  }
-
- private:
-  ceres::Problem* problem_;
-  double* theta_;
-  std::vector<double*> inner_;
-  int num_inner_ = 0, num_theta_ = 0;
-  bool linear_in_z_ = true;
-  ceres::Problem::EvaluateOptions evaluate_options_;
-};
 
 // Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, formed by
 // CHOLMOD from J_z^T (what Ceres' SPARSE_NORMAL_CHOLESKY does), Jacobi-scaled. The ordering and
@@ -159,7 +65,6 @@ class InnerSolver {
     return residual;
   }
 
- private:
   // (J_z^T J_z)^-1 b for the columns b of Jt_b.
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& Jt_b) {
     Eigen::MatrixXd scaled = scale_.asDiagonal() * Jt_b;
@@ -171,12 +76,50 @@ class InnerSolver {
     return out;
   }
 
+ private:
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   const SparseMatrix* J_z_t_ = nullptr;
   SparseMatrix scaled_;
   Eigen::VectorXd scale_;
 };
+
+// The variances of `combinations` of z, marginal over theta (VariableProjectionSummary), in
+// batches of right-hand sides.
+Eigen::VectorXd Variances(const SeparableProblem& separable,
+                          const std::vector<LinearCombination>& combinations,
+                          const Eigen::MatrixXd& X, const Eigen::MatrixXd& theta_information,
+                          InnerSolver* inner) {
+  const int m = static_cast<int>(combinations.size());
+  Eigen::VectorXd variance(m);
+  if (m == 0) return variance;
+  const Eigen::MatrixXd theta_covariance = X.cols() > 0
+                                               ? Eigen::MatrixXd(theta_information.ldlt().solve(
+                                                     Eigen::MatrixXd::Identity(X.cols(), X.cols())))
+                                               : Eigen::MatrixXd();
+  constexpr int kBatch = 64;
+  for (int first = 0; first < m; first += kBatch) {
+    const int count = std::min(kBatch, m - first);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(separable.num_inner(), count);
+    for (int j = 0; j < count; ++j) {
+      for (const auto& [value, weight] : combinations[first + j]) {
+        const int z = separable.ZIndexOf(value);
+        CHECK_GE(z, 0) << "variable projection: a reported combination reads a fixed value";
+        E(z, j) += weight;
+      }
+    }
+    const Eigen::MatrixXd W = inner->Solve(E);
+    for (int j = 0; j < count; ++j) {
+      double v = E.col(j).dot(W.col(j));
+      if (X.cols() > 0) {
+        const Eigen::VectorXd eX = X.transpose() * E.col(j);
+        v += eX.dot(theta_covariance * eX);
+      }
+      variance(first + j) = v;
+    }
+  }
+  return variance;
+}
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -221,14 +164,14 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   // small here (measurement noise): Kaufman's D^T D alone over-estimated the curvature along
   // the mc-E valley 2.4-fold and the steps converged linearly (ratio 0.6). As NL2SOL does, the
   // residual part S is learnt by a symmetric rank-one secant update from the exact gradients.
-  Eigen::MatrixXd S, previous_step;
+  Eigen::MatrixXd S, previous_step, X;
   Eigen::VectorXd previous_gradient;
   for (;;) {
     // Kaufman's reduced Jacobian at (z*(theta), theta): J_theta off the range of J_z, with the
     // factorization project() left at this theta (J_z does not depend on z).
-    Eigen::MatrixXd unused;
-    const Eigen::MatrixXd D = inner.FitResiduals(J_theta, &unused);
+    const Eigen::MatrixXd D = inner.FitResiduals(J_theta, &X);
     summary.reduced_information = D.transpose() * D;
+    if (separable.num_theta() == 0) summary.converged = true;  // nothing but the inner solve
     const Eigen::VectorXd gradient = D.transpose() * r;
     if (S.size() == 0) S.setZero(gradient.size(), gradient.size());
     if (previous_step.size() > 0) {
@@ -257,7 +200,16 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     const Eigen::VectorXd z = separable.GetZ();
     separable.SetTheta(separable.ThetaPlus(theta, step));
     const double trial = project();
-    const bool small_step = step.lpNorm<Eigen::Infinity>() < options.step_tolerance;
+    // Small against the parameters' standard deviations (from D^T D): any further step would
+    // change no estimate by more than a fraction of its uncertainty.
+    const Eigen::VectorXd sigma = summary.reduced_information.ldlt()
+                                      .solve(Eigen::MatrixXd::Identity(step.size(), step.size()))
+                                      .diagonal()
+                                      .cwiseMax(0.0)
+                                      .cwiseSqrt();
+    const bool small_step = (step.cwiseAbs().array() <= options.step_tolerance * sigma.array() ||
+                             step.cwiseAbs().array() <= 1e-12)
+                                .all();
     if (verbose) {
       VLOG(1) << "variable projection step " << summary.iterations << ": cost " << trial << " (was "
               << cost << "), |step| " << step.lpNorm<Eigen::Infinity>() << ", damping " << mu
@@ -275,7 +227,10 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       separable.SetTheta(theta);
       separable.SetZ(z);
       project();
-      mu *= 10.0;
+      // The secant part misled the step or the model is poor this far out: plain Gauss-Newton,
+      // damped at least enough to matter.
+      S.setZero();
+      mu = std::max(10.0 * mu, 1e-4);
       summary.converged = small_step;
     }
     if (summary.converged) {
@@ -283,6 +238,8 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
                                    : "the cost's decrease fell below the tolerance";
     }
   }
+  summary.variance =
+      Variances(separable, options.variance_of, X, summary.reduced_information, &inner);
   summary.final_cost = cost;
   summary.time_s = Seconds(start);
   return summary;

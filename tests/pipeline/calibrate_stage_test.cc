@@ -106,5 +106,55 @@ TEST(Calibration, RecoversThreeParametersOffAtOnce) {
   EXPECT_LE(max_abs, 0.1);
 }
 
+// Acceptance 6: three crossings at 150, 200 and 250 km/h (each with its own noise) in one
+// problem sharing the profile and the parameters, from k 0.8, mc 1.2, E 0.85: each parameter
+// within 0.3% of the truth.
+TEST(Calibration, ThreeCrossingsPinEveryParameterWithinAFewPerMille) {
+  Config c = DefaultJob();
+  c.estimator.parameter_factors.k = 0.8;
+  c.estimator.parameter_factors.mc = 1.2;
+  c.estimator.parameter_factors.E = 0.85;
+  std::vector<Simulated> runs;
+  std::vector<SmoothingCrossing> inputs;
+  for (double speed : {150.0, 200.0, 250.0}) {
+    Config at = c;
+    at.run.speed_kmh = speed;
+    at.measurement.seed = static_cast<std::uint64_t>(speed);
+    runs.push_back(Simulate(at));
+    inputs.push_back(runs.back().input);
+  }
+  const CalibrationOutcome out = RunCalibration(c, inputs);
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  ASSERT_TRUE(out.report.has_value());
+  for (size_t i = 0; i < out.report->calibrated.size(); ++i) {
+    const ModelParameter p = out.report->calibrated[i];
+    std::printf("%s: %.5f of the truth, reported std %.3f%%\n", ModelParameterName(p),
+                Ratio(c, out, p), 100.0 * out.report->theta_std(static_cast<Eigen::Index>(i)));
+    EXPECT_NEAR(Ratio(c, out, p), 1.0, 0.003) << ModelParameterName(p);
+  }
+  std::printf("%d steps, %.1f s\n", out.smoother.report.iterations,
+              out.smoother.report.solve_time_s);
+}
+
+// Acceptance 7: with k, mc, E, c, zeta and mb free the report says that E and mb are not
+// separately determined (the bridge's frequencies go with E / mb, and the car body hardly
+// feels anything else of the bridge's mass).
+TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
+  Config c = DefaultJob();
+  c.calibration.parameters = {"k", "mc", "E", "c", "zeta", "mb"};
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  ASSERT_TRUE(out.report.has_value());
+  bool flagged = false;
+  for (const std::string& w : out.report->warnings) {
+    std::printf("warning: %s\n", w.c_str());
+    if (w.find("E and mb are not separately determined") != std::string::npos) flagged = true;
+  }
+  EXPECT_TRUE(flagged);
+  // With only k, mc and E free (the default) nothing is flagged.
+  EXPECT_EQ(RunCalibration(DefaultJob(), {s.input}).report->verdict, "all determined");
+}
+
 }  // namespace
 }  // namespace railvbi

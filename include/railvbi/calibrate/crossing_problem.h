@@ -89,10 +89,10 @@ class CrossingProblem {
   void set_theta(const ParameterVector& theta) { theta_ = theta; }
   const Eigen::VectorXd& coefficients() const { return coefficients_; }
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients_); }
-  // The standard deviation of the profile's value at every knot, from the covariance of the
-  // coefficients at the solution (ceres::Covariance, sparse QR); nothing when Ceres cannot
-  // compute it (a rank-deficient problem). Given the gauge: the unobservable mean and slope
-  // are not in it.
+  // The standard deviation of the profile's value at every knot at the solution, from the
+  // factorized normal equations (marginal over the free parameters after Calibrate();
+  // ceres::Covariance gives the same, tested); nothing when it cannot be computed. Given the
+  // gauge: the unobservable mean and slope are not in it.
   std::optional<Eigen::VectorXd> ProfileStdAtKnots();
   // The covariance of theta at the solution (zero rows and columns for the parameters held
   // fixed): after Calibrate() the inverse of its reduced information (the Schur complement of
@@ -104,6 +104,8 @@ class CrossingProblem {
 
  private:
   void AddCrossing(int c, const CrossingInput& input);
+  // The profile's value at every knot as a combination of the coefficients.
+  std::vector<LinearCombination> KnotValues() const;
 
   SmootherOptions options_;
   std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
@@ -112,6 +114,7 @@ class CrossingProblem {
   Eigen::VectorXd coefficients_;
   ParameterVector theta_ = ParameterVector::Zero();
   std::optional<Eigen::MatrixXd> reduced_information_;  // after Calibrate(), free parameters
+  std::optional<Eigen::VectorXd> profile_variance_;     // at the knots
   std::unique_ptr<ceres::Problem> problem_;
 };
 

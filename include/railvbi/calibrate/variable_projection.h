@@ -5,19 +5,27 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace railvbi {
 
+// A linear combination of scalar unknowns: (pointer into a parameter block, weight) terms.
+using LinearCombination = std::vector<std::pair<const double*, double>>;
+
 struct VariableProjectionOptions {
   int max_iterations = 50;
-  // Converged when no step changes any free parameter by more than this (log-multipliers:
-  // 1e-6 is a relative change of 1e-6) or the cost by less than cost_tolerance relative.
-  double step_tolerance = 1e-6;
+  // Converged when a step changes no free parameter by more than this many of its standard
+  // deviations (from the reduced information), or the cost by less than cost_tolerance
+  // relative.
+  double step_tolerance = 1e-2;
   double cost_tolerance = 1e-12;
   // Robust losses make the inner problem nonlinear: it is then iterated (reweighted least
   // squares) at most this many times per outer step.
   int max_inner_iterations = 10;
+  // Combinations of the inner unknowns (e.g. the profile's values at its knots) whose variance
+  // to report at the solution, marginal over theta.
+  std::vector<LinearCombination> variance_of;
 };
 
 struct VariableProjectionSummary {
@@ -30,6 +38,10 @@ struct VariableProjectionSummary {
   // unknowns eliminated (the Schur complement D^T D, D = P_perp J_theta): its inverse is the
   // parameters' marginal covariance.
   Eigen::MatrixXd reduced_information;
+  // The variances of options.variance_of: e^T (J_z^T J_z)^-1 e + (e^T X) C_theta (X^T e) with
+  // X = (J_z^T J_z)^-1 J_z^T J_theta and C_theta the inverse reduced information (the
+  // Gauss-Newton marginal covariance, what ceres::Covariance gives for the joint problem).
+  Eigen::VectorXd variance;
 };
 
 // Minimizes a ceres::Problem whose residuals are linear in every parameter block but one,

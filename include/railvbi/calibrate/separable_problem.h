@@ -1,0 +1,69 @@
+#ifndef RAILVBI_CALIBRATE_SEPARABLE_PROBLEM_H_
+#define RAILVBI_CALIBRATE_SEPARABLE_PROBLEM_H_
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <map>
+#include <vector>
+
+namespace railvbi {
+
+// A ceres::Problem seen as r(z, theta) for variable projection: z is every non-constant
+// parameter block but theta (stacked in the problem's block order), theta one block in its
+// tangent space (the free parameters of a SubsetManifold). Linearize() evaluates the residual
+// blocks directly into a fixed sparsity pattern of J_z^T (no per-call structure building, which
+// made ceres::Problem::Evaluate cost seconds on three crossings).
+class SeparableProblem {
+ public:
+  using SparseMatrix = Eigen::SparseMatrix<double>;
+
+  SeparableProblem(ceres::Problem* problem, double* theta);
+
+  int num_inner() const { return num_inner_; }
+  int num_theta() const { return num_theta_; }
+  // No robust loss: the residuals are linear in z.
+  bool linear_in_z() const { return linear_in_z_; }
+
+  // The index in z of a scalar inside an inner block; -1 when it is not in one.
+  int ZIndexOf(const double* value) const;
+
+  Eigen::VectorXd GetZ() const;
+  void SetZ(const Eigen::VectorXd& z);
+  Eigen::VectorXd GetTheta() const;
+  void SetTheta(const Eigen::VectorXd& theta);
+  // theta moved by a step in the tangent space.
+  Eigen::VectorXd ThetaPlus(const Eigen::VectorXd& theta, const Eigen::VectorXd& step) const;
+
+  // The residuals, J_z transposed (column i: row i of J_z) and J_theta (dense, tangent) at the
+  // blocks' current values; returns the cost. A robust loss is applied as iteratively
+  // reweighted least squares: residual and Jacobian rows scaled by sqrt(rho'(|r|^2)).
+  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta) const;
+
+ private:
+  struct Block {  // one residual block
+    const ceres::CostFunction* cost;
+    const ceres::LossFunction* loss;
+    std::vector<double*> parameters;
+    std::vector<int> z_offset;  // per parameter block: offset in z, -1 theta, -2 constant
+    int row;                    // first residual row
+    // Per residual row: the positions in J_z^T's value array of the block's z entries, in the
+    // order of the concatenated local Jacobian columns.
+    std::vector<int> slots;
+  };
+
+  ceres::Problem* problem_;
+  double* theta_;
+  std::vector<double*> inner_;
+  std::map<const double*, int> inner_offset_;  // block start -> offset in z
+  std::vector<Block> blocks_;
+  int num_inner_ = 0, num_theta_ = 0, num_rows_ = 0;
+  bool linear_in_z_ = true;
+  SparseMatrix pattern_;                 // J_z^T's structure (values zero)
+  Eigen::MatrixXd theta_plus_jacobian_;  // ambient x tangent at construction's theta
+};
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_CALIBRATE_SEPARABLE_PROBLEM_H_

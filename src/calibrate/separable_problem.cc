@@ -1,0 +1,207 @@
+#include "railvbi/calibrate/separable_problem.h"
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <thread>
+
+namespace railvbi {
+namespace {
+
+constexpr int kTheta = -1, kConstant = -2;
+// Residual blocks are evaluated by this many threads (the machines here have two cores).
+constexpr int kThreads = 2;
+
+}  // namespace
+
+SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
+    : problem_(problem), theta_(theta) {
+  std::vector<double*> all;
+  problem->GetParameterBlocks(&all);
+  std::map<const double*, int>& offset = inner_offset_;
+  for (double* block : all) {
+    if (block == theta || problem->IsParameterBlockConstant(block)) continue;
+    CHECK(!problem->HasManifold(block)) << "variable projection: the inner blocks are linear";
+    inner_.push_back(block);
+    offset[block] = num_inner_;
+    num_inner_ += problem->ParameterBlockSize(block);
+  }
+  num_theta_ =
+      problem->IsParameterBlockConstant(theta) ? 0 : problem->ParameterBlockTangentSize(theta);
+
+  std::vector<ceres::ResidualBlockId> ids;
+  problem->GetResidualBlocks(&ids);
+  std::vector<Eigen::Triplet<double>> structure;
+  std::vector<std::vector<int>> block_columns(ids.size());  // sorted global z columns
+  for (size_t i = 0; i < ids.size(); ++i) {
+    Block b;
+    b.cost = problem->GetCostFunctionForResidualBlock(ids[i]);
+    b.loss = problem->GetLossFunctionForResidualBlock(ids[i]);
+    if (b.loss != nullptr) linear_in_z_ = false;
+    problem->GetParameterBlocksForResidualBlock(ids[i], &b.parameters);
+    b.row = num_rows_;
+    const int m = b.cost->num_residuals();
+    num_rows_ += m;
+    std::vector<int>& columns = block_columns[i];
+    for (size_t p = 0; p < b.parameters.size(); ++p) {
+      const auto found = offset.find(b.parameters[p]);
+      if (found != offset.end()) {
+        b.z_offset.push_back(found->second);
+        for (int j = 0; j < b.cost->parameter_block_sizes()[p]; ++j)
+          columns.push_back(found->second + j);
+      } else {
+        b.z_offset.push_back(b.parameters[p] == theta && num_theta_ > 0 ? kTheta : kConstant);
+      }
+    }
+    std::sort(columns.begin(), columns.end());
+    for (int row = 0; row < m; ++row) {
+      for (int column : columns) structure.emplace_back(column, b.row + row, 0.0);
+    }
+    blocks_.push_back(std::move(b));
+  }
+  pattern_.resize(num_inner_, num_rows_);
+  pattern_.setFromTriplets(structure.begin(), structure.end());
+  pattern_.makeCompressed();
+
+  // Where each local Jacobian entry of a row lands in the pattern's value array.
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    Block& b = blocks_[i];
+    const std::vector<int>& sorted = block_columns[i];
+    std::vector<int> rank;  // local column (parameter order) -> rank among the sorted columns
+    for (size_t p = 0; p < b.parameters.size(); ++p) {
+      if (b.z_offset[p] < 0) continue;
+      for (int j = 0; j < b.cost->parameter_block_sizes()[p]; ++j) {
+        rank.push_back(static_cast<int>(
+            std::lower_bound(sorted.begin(), sorted.end(), b.z_offset[p] + j) - sorted.begin()));
+      }
+    }
+    for (int row = 0; row < b.cost->num_residuals(); ++row) {
+      const int start = pattern_.outerIndexPtr()[b.row + row];
+      for (int r : rank) b.slots.push_back(start + r);
+    }
+  }
+}
+
+int SeparableProblem::ZIndexOf(const double* value) const {
+  auto after = inner_offset_.upper_bound(value);
+  if (after == inner_offset_.begin()) return -1;
+  const auto& [start, offset] = *std::prev(after);
+  const int index = static_cast<int>(value - start);
+  return index < problem_->ParameterBlockSize(const_cast<double*>(start)) ? offset + index : -1;
+}
+
+Eigen::VectorXd SeparableProblem::GetZ() const {
+  Eigen::VectorXd z(num_inner_);
+  int at = 0;
+  for (double* block : inner_) {
+    const int size = problem_->ParameterBlockSize(block);
+    z.segment(at, size) = Eigen::Map<const Eigen::VectorXd>(block, size);
+    at += size;
+  }
+  return z;
+}
+
+void SeparableProblem::SetZ(const Eigen::VectorXd& z) {
+  int at = 0;
+  for (double* block : inner_) {
+    const int size = problem_->ParameterBlockSize(block);
+    Eigen::Map<Eigen::VectorXd>(block, size) = z.segment(at, size);
+    at += size;
+  }
+}
+
+Eigen::VectorXd SeparableProblem::GetTheta() const {
+  return Eigen::Map<const Eigen::VectorXd>(theta_, problem_->ParameterBlockSize(theta_));
+}
+
+void SeparableProblem::SetTheta(const Eigen::VectorXd& theta) {
+  Eigen::Map<Eigen::VectorXd>(theta_, theta.size()) = theta;
+}
+
+Eigen::VectorXd SeparableProblem::ThetaPlus(const Eigen::VectorXd& theta,
+                                            const Eigen::VectorXd& step) const {
+  const ceres::Manifold* manifold = problem_->GetManifold(theta_);
+  if (manifold == nullptr) return theta + step;
+  Eigen::VectorXd moved(theta.size());
+  manifold->Plus(theta.data(), step.data(), moved.data());
+  return moved;
+}
+
+double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
+                                   Eigen::MatrixXd* J_theta) const {
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const int ambient = problem_->ParameterBlockSize(theta_);
+  RowMajor plus_jacobian = RowMajor::Identity(ambient, std::max(num_theta_, 1));
+  if (const ceres::Manifold* manifold = problem_->GetManifold(theta_); manifold && num_theta_) {
+    plus_jacobian.resize(ambient, num_theta_);
+    manifold->PlusJacobian(theta_, plus_jacobian.data());
+  }
+  *J_z_t = pattern_;
+  r->resize(num_rows_);
+  J_theta->setZero(num_rows_, num_theta_);
+  double* values = J_z_t->valuePtr();
+
+  const auto evaluate = [&](size_t first, size_t last, double* cost) {
+    std::vector<double> residuals;
+    std::vector<std::vector<double>> jacobians;
+    std::vector<double*> jacobian_ptrs;
+    for (size_t i = first; i < last; ++i) {
+      const Block& b = blocks_[i];
+      const int m = b.cost->num_residuals();
+      const auto& sizes = b.cost->parameter_block_sizes();
+      residuals.resize(m);
+      jacobians.resize(b.parameters.size());
+      jacobian_ptrs.resize(b.parameters.size());
+      for (size_t p = 0; p < b.parameters.size(); ++p) {
+        jacobians[p].resize(static_cast<size_t>(m) * sizes[p]);
+        jacobian_ptrs[p] = b.z_offset[p] == kConstant ? nullptr : jacobians[p].data();
+      }
+      CHECK(b.cost->Evaluate(b.parameters.data(), residuals.data(), jacobian_ptrs.data()))
+          << "variable projection: a residual could not be evaluated";
+      const Eigen::Map<const Eigen::VectorXd> e(residuals.data(), m);
+      double weight = 1.0;
+      if (b.loss != nullptr) {
+        double rho[3];
+        b.loss->Evaluate(e.squaredNorm(), rho);
+        *cost += 0.5 * rho[0];
+        weight = std::sqrt(rho[1]);
+      } else {
+        *cost += 0.5 * e.squaredNorm();
+      }
+      r->segment(b.row, m) = weight * e;
+      const int z_columns = static_cast<int>(b.slots.size()) / m;
+      for (int row = 0; row < m; ++row) {
+        int local = 0;
+        for (size_t p = 0; p < b.parameters.size(); ++p) {
+          const double* jp = jacobians[p].data() + static_cast<size_t>(row) * sizes[p];
+          if (b.z_offset[p] >= 0) {
+            for (int j = 0; j < sizes[p]; ++j)
+              values[b.slots[row * z_columns + local++]] = weight * jp[j];
+          } else if (b.z_offset[p] == kTheta) {
+            for (int t = 0; t < num_theta_; ++t) {
+              double sum = 0.0;
+              for (int a = 0; a < ambient; ++a) sum += jp[a] * plus_jacobian(a, t);
+              (*J_theta)(b.row + row, t) += weight * sum;
+            }
+          }
+        }
+      }
+    }
+  };
+  double costs[kThreads] = {0.0};
+  std::vector<std::thread> threads;
+  const size_t chunk = (blocks_.size() + kThreads - 1) / kThreads;
+  for (int t = 0; t < kThreads; ++t) {
+    const size_t first = std::min(blocks_.size(), t * chunk);
+    const size_t last = std::min(blocks_.size(), first + chunk);
+    threads.emplace_back(evaluate, first, last, &costs[t]);
+  }
+  for (std::thread& t : threads) t.join();
+  double cost = 0.0;
+  for (double c : costs) cost += c;
+  return cost;
+}
+
+}  // namespace railvbi
