@@ -53,6 +53,7 @@ class InnerSolver {
     const SparseMatrix& J_z_t = *J_z_t_;
     Eigen::MatrixXd residual = B;
     X->setZero(J_z_t.rows(), B.cols());
+    if (B.cols() == 0) return residual;
     double previous = std::numeric_limits<double>::infinity();
     for (int pass = 0; pass < 4; ++pass) {
       const Eigen::MatrixXd correction = Solve(J_z_t * residual);

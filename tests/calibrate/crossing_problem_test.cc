@@ -77,5 +77,87 @@ TEST(CrossingProblem, SmootherHalvesTheFiltersErrorOnTheDefaultJob) {
   EXPECT_LE(smoother->detrended.rms_error_mm, 0.05);
 }
 
+// Ceres' own covariance of the profile's values at some knots (sparse QR of the whole
+// Jacobian): the reference for the factorization-based standard deviations.
+Eigen::VectorXd CeresKnotStd(CrossingProblem* problem, const std::vector<int>& knots) {
+  const Eigen::VectorXd& c = problem->coefficients();
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (int i : knots) {
+    for (int a = i - 1; a <= i + 1; ++a) {
+      for (int b = a; b <= i + 1; ++b) pairs.emplace_back(&c(a), &c(b));
+    }
+  }
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::SPARSE_QR;
+  ceres::Covariance covariance(options);
+  EXPECT_TRUE(covariance.Compute(pairs, &problem->problem()));
+  Eigen::VectorXd std_m(knots.size());
+  for (size_t j = 0; j < knots.size(); ++j) {
+    const int i = knots[j];
+    const Eigen::Vector3d w(1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0);
+    Eigen::Matrix3d cov;
+    for (int a = 0; a < 3; ++a) {
+      for (int b = a; b < 3; ++b) {
+        covariance.GetCovarianceBlock(&c(i - 1 + a), &c(i - 1 + b), &cov(a, b));
+        cov(b, a) = cov(a, b);
+      }
+    }
+    std_m(j) = std::sqrt(w.dot(cov * w));
+  }
+  return std_m;
+}
+
+// The standard deviations railvbi reports come from its own factorization of the normal
+// equations; they must be Ceres' (ceres::Covariance, sparse QR) for the smoother and, marginal
+// over the parameters, for the calibrator; the parameters' covariance likewise.
+TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
+  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
+  c.filter.methods = {"vbi"};
+  c.calibration.run_smoother = false;
+  const PipelineResult filtered = RunPipeline(c);
+  const VbiModel model = MakeEstimatorModel(c, true);
+  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
+  const SmootherStart start =
+      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m());
+
+  CrossingProblem smoother(model, filtered.crossing.measured, P, SmootherOptions(), start);
+  ASSERT_EQ(smoother.Solve().termination_type, ceres::CONVERGENCE);
+  const int n = smoother.grid().num_knots();
+  const std::vector<int> knots = {5, n / 4, n / 2, 3 * n / 4, n - 6};
+  const Eigen::VectorXd ours = *smoother.ProfileStdAtKnots();
+  const Eigen::VectorXd ceres_std = CeresKnotStd(&smoother, knots);
+  for (size_t j = 0; j < knots.size(); ++j) {
+    std::printf("smoother, knot %d: std %.5f mm, ceres %.5f mm\n", knots[j], 1e3 * ours(knots[j]),
+                1e3 * ceres_std(j));
+    EXPECT_NEAR(ours(knots[j]), ceres_std(j), 1e-3 * ceres_std(j));
+  }
+
+  SmootherOptions options;
+  options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
+  CrossingProblem calibrator(model, filtered.crossing.measured, P, options, start);
+  ASSERT_TRUE(calibrator.Calibrate().converged);
+  const Eigen::VectorXd marginal = *calibrator.ProfileStdAtKnots();
+  const Eigen::VectorXd ceres_marginal = CeresKnotStd(&calibrator, knots);
+  for (size_t j = 0; j < knots.size(); ++j) {
+    std::printf("calibrator, knot %d: std %.5f mm, ceres %.5f mm\n", knots[j],
+                1e3 * marginal(knots[j]), 1e3 * ceres_marginal(j));
+    EXPECT_NEAR(marginal(knots[j]), ceres_marginal(j), 1e-3 * ceres_marginal(j));
+  }
+  const auto theta_cov = *calibrator.ParameterCovariance();
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::SPARSE_QR;
+  ceres::Covariance covariance(co);
+  const double* theta = calibrator.theta().data();
+  const std::vector<std::pair<const double*, const double*>> theta_pair = {{theta, theta}};
+  ASSERT_TRUE(covariance.Compute(theta_pair, &calibrator.problem()));
+  Eigen::Matrix<double, kNumModelParameters, kNumModelParameters, Eigen::RowMajor> reference;
+  covariance.GetCovarianceBlock(theta, theta, reference.data());
+  for (ModelParameter p : options.calibrated) {
+    std::printf("%s: std %.4f%%, ceres %.4f%%\n", ModelParameterName(p),
+                100.0 * std::sqrt(theta_cov(p, p)), 100.0 * std::sqrt(reference(p, p)));
+    EXPECT_NEAR(theta_cov(p, p), reference(p, p), 1e-3 * reference(p, p));
+  }
+}
+
 }  // namespace
 }  // namespace railvbi
