@@ -2,10 +2,12 @@
 // Figures are in docs/performance.md.
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
@@ -60,6 +62,46 @@ void BM_SmootherExample2(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SmootherExample2)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Issue 4's acceptance 11: the calibrator on example-2 crossings at 1 kHz with 8 estimator
+// modes per span (the default job with k 0.8, mc 1.2, E 0.85 in the estimator), from the
+// filter's start to the parameters with their covariance and the profile with its standard
+// deviations: coarse stage, fine stage and covariances. Argument: the number of crossings
+// (speeds spread over 150-250 km/h, each with its own noise). The peak resident memory is the
+// process's: run one argument per process (--benchmark_filter=.../3$) for its own figure.
+void BM_CalibrateExample2(benchmark::State& state) {
+  Config config = Load("default.yaml");
+  config.estimator.parameter_factors.k = 0.8;
+  config.estimator.parameter_factors.mc = 1.2;
+  config.estimator.parameter_factors.E = 0.85;
+  config.filter.methods = {"vbi"};
+  const int crossings = static_cast<int>(state.range(0));
+  std::vector<SmoothingCrossing> inputs;
+  int samples = 0;
+  for (int i = 0; i < crossings; ++i) {
+    Config at = config;
+    if (crossings > 1) at.run.speed_kmh = 150.0 + 100.0 * i / (crossings - 1);
+    at.measurement.seed = 1 + i;
+    const SimulatedCrossing sim = SimulateFromConfig(at);
+    std::vector<std::string> notes;
+    const Eigen::Matrix2d P = Covariance(sim);
+    inputs.push_back(
+        {"", sim.measured, P, RunFilterMethods(at, sim.measured, P, &notes).front(), true});
+    samples += sim.measured.num_samples();
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["samples"] = samples;
+  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+}
+BENCHMARK(BM_CalibrateExample2)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(10)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace railvbi

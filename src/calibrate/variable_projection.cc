@@ -18,9 +18,9 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, formed by
-// CHOLMOD from J_z^T (what Ceres' SPARSE_NORMAL_CHOLESKY does), Jacobi-scaled. The ordering and
-// symbolic factorization are computed once: J_z's structure does not depend on theta.
+// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of the normal matrix
+// J_z^T J_z (SeparableProblem::NormalMatrix), Jacobi-scaled. The ordering and symbolic
+// factorization are computed once: J_z's structure does not depend on theta.
 class InnerSolver {
  public:
   InnerSolver() { cholmod_start(&common_); }
@@ -31,14 +31,17 @@ class InnerSolver {
   InnerSolver(const InnerSolver&) = delete;
   InnerSolver& operator=(const InnerSolver&) = delete;
 
-  // J_z_t: J_z transposed (column j holds row j of J_z).
-  void Factorize(const SparseMatrix& J_z_t) {
+  // J_z_t: J_z transposed (column j holds row j of J_z); `normal`: the lower triangle of
+  // J_z^T J_z, scaled here in place.
+  void Factorize(const SparseMatrix& J_z_t, SparseMatrix* normal) {
     J_z_t_ = &J_z_t;
-    const Eigen::VectorXd norms = J_z_t.cwiseAbs2() * Eigen::VectorXd::Ones(J_z_t.cols());
-    scale_ = (norms.array().sqrt() + 1e-300).inverse().matrix();
-    scaled_ = scale_.asDiagonal() * J_z_t;
-    scaled_.makeCompressed();
-    cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
+    scale_ = (normal->diagonal().array().sqrt() + 1e-300).inverse().matrix();
+    for (int j = 0; j < normal->outerSize(); ++j) {
+      for (SparseMatrix::InnerIterator it(*normal, j); it; ++it)
+        it.valueRef() *= scale_(it.row()) * scale_(j);
+    }
+    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
+    A.stype = -1;  // symmetric, lower triangle stored
     if (factor_ == nullptr) factor_ = cholmod_analyze(&A, &common_);
     cholmod_factorize(&A, factor_, &common_);
     CHECK_EQ(common_.status, CHOLMOD_OK) << "variable projection: J_z^T J_z is not positive "
@@ -55,7 +58,7 @@ class InnerSolver {
     X->setZero(J_z_t.rows(), B.cols());
     if (B.cols() == 0) return residual;
     double previous = std::numeric_limits<double>::infinity();
-    for (int pass = 0; pass < 4; ++pass) {
+    for (int pass = 0; pass < 2; ++pass) {
       const Eigen::MatrixXd correction = Solve(J_z_t * residual);
       *X += correction;
       residual.noalias() -= J_z_t.transpose() * correction;
@@ -77,11 +80,28 @@ class InnerSolver {
     return out;
   }
 
+  // e^T (J_z^T J_z)^-1 e for the columns e of E: with the factor L L^T = P H P^T that is
+  // |L^-1 P e|^2, a forward solve only.
+  Eigen::VectorXd QuadraticForms(const Eigen::MatrixXd& E) {
+    if (!factor_->is_ll) return (E.array() * Solve(E).array()).colwise().sum().transpose();
+    Eigen::MatrixXd scaled = scale_.asDiagonal() * E;
+    cholmod_dense b = Eigen::viewAsCholmod(scaled);
+    cholmod_dense* permuted = cholmod_solve(CHOLMOD_P, factor_, &b, &common_);
+    cholmod_dense* y = cholmod_solve(CHOLMOD_L, factor_, permuted, &common_);
+    const Eigen::VectorXd forms =
+        Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(y->x), y->nrow, y->ncol)
+            .colwise()
+            .squaredNorm()
+            .transpose();
+    cholmod_free_dense(&permuted, &common_);
+    cholmod_free_dense(&y, &common_);
+    return forms;
+  }
+
  private:
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   const SparseMatrix* J_z_t_ = nullptr;
-  SparseMatrix scaled_;
   Eigen::VectorXd scale_;
 };
 
@@ -98,7 +118,7 @@ Eigen::VectorXd Variances(const SeparableProblem& separable,
                                                ? Eigen::MatrixXd(theta_information.ldlt().solve(
                                                      Eigen::MatrixXd::Identity(X.cols(), X.cols())))
                                                : Eigen::MatrixXd();
-  constexpr int kBatch = 64;
+  constexpr int kBatch = 128;
   for (int first = 0; first < m; first += kBatch) {
     const int count = std::min(kBatch, m - first);
     Eigen::MatrixXd E = Eigen::MatrixXd::Zero(separable.num_inner(), count);
@@ -109,9 +129,9 @@ Eigen::VectorXd Variances(const SeparableProblem& separable,
         E(z, j) += weight;
       }
     }
-    const Eigen::MatrixXd W = inner->Solve(E);
+    const Eigen::VectorXd forms = inner->QuadraticForms(E);
     for (int j = 0; j < count; ++j) {
-      double v = E.col(j).dot(W.col(j));
+      double v = forms(j);
       if (X.cols() > 0) {
         const Eigen::VectorXd eX = X.transpose() * E.col(j);
         v += eX.dot(theta_covariance * eX);
@@ -136,7 +156,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   SeparableProblem separable(problem, nonlinear_block);
   InnerSolver inner;
   Eigen::VectorXd r;
-  SparseMatrix J_z_t;
+  SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
@@ -144,7 +164,8 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   const auto project = [&]() {
     double cost = separable.Linearize(&r, &J_z_t, &J_theta);
     for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
-      inner.Factorize(J_z_t);
+      separable.NormalMatrix(J_z_t, &normal);
+      inner.Factorize(J_z_t, &normal);
       Eigen::MatrixXd step;
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
@@ -152,7 +173,10 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       cost = separable.Linearize(&r, &J_z_t, &J_theta);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
-    if (!separable.linear_in_z()) inner.Factorize(J_z_t);  // at the final weights
+    if (!separable.linear_in_z()) {  // at the final weights
+      separable.NormalMatrix(J_z_t, &normal);
+      inner.Factorize(J_z_t, &normal);
+    }
     return cost;
   };
 
