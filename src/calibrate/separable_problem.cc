@@ -65,30 +65,6 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
   pattern_.setFromTriplets(structure.begin(), structure.end());
   pattern_.makeCompressed();
 
-  // The normal matrix's lower triangle: every pair of columns a block couples.
-  std::vector<Eigen::Triplet<double>> pairs;
-  for (const std::vector<int>& columns : block_columns) {
-    for (size_t a = 0; a < columns.size(); ++a) {
-      for (size_t b = 0; b <= a; ++b) pairs.emplace_back(columns[a], columns[b], 0.0);
-    }
-  }
-  normal_pattern_.resize(num_inner_, num_inner_);
-  normal_pattern_.setFromTriplets(pairs.begin(), pairs.end());
-  normal_pattern_.makeCompressed();
-  pairs = {};
-  const auto position = [this](int row, int column) {
-    const int* begin = normal_pattern_.innerIndexPtr() + normal_pattern_.outerIndexPtr()[column];
-    const int* end = normal_pattern_.innerIndexPtr() + normal_pattern_.outerIndexPtr()[column + 1];
-    return static_cast<int>(std::lower_bound(begin, end, row) - normal_pattern_.innerIndexPtr());
-  };
-  for (size_t i = 0; i < blocks_.size(); ++i) {
-    const std::vector<int>& columns = block_columns[i];
-    for (size_t a = 0; a < columns.size(); ++a) {
-      for (size_t b = 0; b <= a; ++b)
-        blocks_[i].pair_slots.push_back(position(columns[a], columns[b]));
-    }
-  }
-
   // Where each local Jacobian entry of a row lands in the pattern's value array.
   for (size_t i = 0; i < blocks_.size(); ++i) {
     Block& b = blocks_[i];
@@ -226,46 +202,6 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
   double cost = 0.0;
   for (double c : costs) cost += c;
   return cost;
-}
-
-void SeparableProblem::NormalMatrix(const SparseMatrix& J_z_t, SparseMatrix* normal) const {
-  const int* outer = J_z_t.outerIndexPtr();
-  const double* values = J_z_t.valuePtr();
-  const auto accumulate = [&](size_t first, size_t last, double* sums) {
-    for (size_t i = first; i < last; ++i) {
-      const Block& b = blocks_[i];
-      const int m = b.cost->num_residuals();
-      const int columns = outer[b.row + 1] - outer[b.row];
-      int pair = 0;
-      for (int a = 0; a < columns; ++a) {
-        for (int c = 0; c <= a; ++c) {
-          double sum = 0.0;
-          for (int row = 0; row < m; ++row) {
-            const double* v = values + outer[b.row + row];
-            sum += v[a] * v[c];
-          }
-          sums[b.pair_slots[pair++]] += sum;
-        }
-      }
-    }
-  };
-  const Eigen::Index nnz = normal_pattern_.nonZeros();
-  std::vector<std::vector<double>> sums(kThreads, std::vector<double>(nnz, 0.0));
-  std::vector<std::thread> threads;
-  const size_t chunk = (blocks_.size() + kThreads - 1) / kThreads;
-  for (int t = 0; t < kThreads; ++t) {
-    const size_t first = std::min(blocks_.size(), t * chunk);
-    const size_t last = std::min(blocks_.size(), first + chunk);
-    threads.emplace_back(accumulate, first, last, sums[t].data());
-  }
-  for (std::thread& t : threads) t.join();
-  *normal = normal_pattern_;
-  double* out = normal->valuePtr();
-  for (Eigen::Index j = 0; j < nnz; ++j) {
-    double total = 0.0;
-    for (int t = 0; t < kThreads; ++t) total += sums[t][j];
-    out[j] = total;
-  }
 }
 
 }  // namespace railvbi

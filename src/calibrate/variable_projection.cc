@@ -18,9 +18,10 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of the normal matrix
-// J_z^T J_z (SeparableProblem::NormalMatrix), Jacobi-scaled. The ordering and symbolic
-// factorization are computed once: J_z's structure does not depend on theta.
+// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, formed by
+// CHOLMOD from J_z^T (what Ceres' SPARSE_NORMAL_CHOLESKY does), Jacobi-scaled. The ordering and
+// symbolic factorization are computed once: J_z's structure does not depend on theta.
+// (Forming J_z^T J_z here block by block, dense within each residual block, was not faster.)
 class InnerSolver {
  public:
   InnerSolver() { cholmod_start(&common_); }
@@ -31,17 +32,14 @@ class InnerSolver {
   InnerSolver(const InnerSolver&) = delete;
   InnerSolver& operator=(const InnerSolver&) = delete;
 
-  // J_z_t: J_z transposed (column j holds row j of J_z); `normal`: the lower triangle of
-  // J_z^T J_z, scaled here in place.
-  void Factorize(const SparseMatrix& J_z_t, SparseMatrix* normal) {
+  // J_z_t: J_z transposed (column j holds row j of J_z).
+  void Factorize(const SparseMatrix& J_z_t) {
     J_z_t_ = &J_z_t;
-    scale_ = (normal->diagonal().array().sqrt() + 1e-300).inverse().matrix();
-    for (int j = 0; j < normal->outerSize(); ++j) {
-      for (SparseMatrix::InnerIterator it(*normal, j); it; ++it)
-        it.valueRef() *= scale_(it.row()) * scale_(j);
-    }
-    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
-    A.stype = -1;  // symmetric, lower triangle stored
+    const Eigen::VectorXd norms = J_z_t.cwiseAbs2() * Eigen::VectorXd::Ones(J_z_t.cols());
+    scale_ = (norms.array().sqrt() + 1e-300).inverse().matrix();
+    scaled_ = scale_.asDiagonal() * J_z_t;
+    scaled_.makeCompressed();
+    cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
     if (factor_ == nullptr) factor_ = cholmod_analyze(&A, &common_);
     cholmod_factorize(&A, factor_, &common_);
     CHECK_EQ(common_.status, CHOLMOD_OK) << "variable projection: J_z^T J_z is not positive "
@@ -102,6 +100,7 @@ class InnerSolver {
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   const SparseMatrix* J_z_t_ = nullptr;
+  SparseMatrix scaled_;
   Eigen::VectorXd scale_;
 };
 
@@ -156,7 +155,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   SeparableProblem separable(problem, nonlinear_block);
   InnerSolver inner;
   Eigen::VectorXd r;
-  SparseMatrix J_z_t, normal;
+  SparseMatrix J_z_t;
   Eigen::MatrixXd J_theta;
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
@@ -164,8 +163,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   const auto project = [&]() {
     double cost = separable.Linearize(&r, &J_z_t, &J_theta);
     for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
-      separable.NormalMatrix(J_z_t, &normal);
-      inner.Factorize(J_z_t, &normal);
+      inner.Factorize(J_z_t);
       Eigen::MatrixXd step;
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
@@ -173,10 +171,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       cost = separable.Linearize(&r, &J_z_t, &J_theta);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
-    if (!separable.linear_in_z()) {  // at the final weights
-      separable.NormalMatrix(J_z_t, &normal);
-      inner.Factorize(J_z_t, &normal);
-    }
+    if (!separable.linear_in_z()) inner.Factorize(J_z_t);  // at the final weights
     return cost;
   };
 

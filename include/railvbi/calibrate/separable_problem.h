@@ -41,11 +41,6 @@ class SeparableProblem {
   // reweighted least squares: residual and Jacobian rows scaled by sqrt(rho'(|r|^2)).
   double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta) const;
 
-  // J_z^T J_z (lower triangle, column-major) for a J_z_t from Linearize(), formed block by block
-  // on a fixed pattern in two threads: each residual block adds the products of its own rows,
-  // dense, where a generic sparse product scatters every one.
-  void NormalMatrix(const SparseMatrix& J_z_t, SparseMatrix* normal) const;
-
  private:
   struct Block {  // one residual block
     const ceres::CostFunction* cost;
@@ -56,9 +51,6 @@ class SeparableProblem {
     // Per residual row: the positions in J_z^T's value array of the block's z entries, in the
     // order of the concatenated local Jacobian columns.
     std::vector<int> slots;
-    // For each pair a >= b of the block's sorted z columns (row-major over a), the position
-    // in the normal matrix's value array.
-    std::vector<int> pair_slots;
   };
 
   ceres::Problem* problem_;
@@ -69,7 +61,6 @@ class SeparableProblem {
   int num_inner_ = 0, num_theta_ = 0, num_rows_ = 0;
   bool linear_in_z_ = true;
   SparseMatrix pattern_;                 // J_z^T's structure (values zero)
-  SparseMatrix normal_pattern_;          // J_z^T J_z's lower triangle
   Eigen::MatrixXd theta_plus_jacobian_;  // ambient x tangent at construction's theta
 };
 
