@@ -3,6 +3,7 @@
 
 #include "command.h"
 #include "flags.h"
+#include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/io/parameters_files.h"
 #include "railvbi/io/smoother_files.h"
@@ -11,6 +12,22 @@
 
 namespace railvbi::app {
 namespace {
+
+// The report's calibrated parameters as the figure takes them (SI units).
+CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterReport& r,
+                                const std::optional<ParameterVector>& truth) {
+  CalibratedParameters data;
+  if (truth) data.truth.emplace();
+  for (size_t i = 0; i < r.calibrated.size(); ++i) {
+    const ModelParameter p = r.calibrated[i];
+    data.names.push_back(ModelParameterName(p));
+    data.estimate.push_back(o.estimate(p));
+    data.estimate_std.push_back(o.estimate(p) * r.theta_std(static_cast<Eigen::Index>(i)));
+    data.nominal.push_back(o.nominal(p));
+    if (truth) data.truth->push_back((*truth)(p));
+  }
+  return data;
+}
 
 int RunCalibrateCommand(const RepeatedFlags& repeated) {
   namespace fs = std::filesystem;
@@ -31,6 +48,11 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
   WriteSmootherOutputs(outcome.smoother, ConfigToYaml(config), &folder);
   folder.Write("parameters.json",
                [&](std::ostream& out) { out << ParametersJson(outcome, truth); });
+  if (outcome.report) {  // without the covariance there are no error bars to draw
+    folder.WriteFile("plots/parameters.svg", [&](const std::string& path) {
+      WriteFigureSvg(ParameterFigure(FigureData(outcome, *outcome.report, truth)), path);
+    });
+  }
   folder.Commit();
   progress.Done();
   if (outcome.report) {
@@ -50,7 +72,7 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
   }
   return FinishSolve(
       "calibrate", outcome.smoother.report,
-      FLAGS_out + "/calibrate/{profile.csv, parameters.json, solver.json, run.yaml}");
+      FLAGS_out + "/calibrate/{profile.csv, parameters.json, solver.json, run.yaml, plots/}");
 }
 
 }  // namespace
@@ -64,7 +86,8 @@ const Command& CalibrateCommand() {
       "  As smooth, with calibration.parameters (default [k, mc, E]) free under the prior\n"
       "  calibration.prior_sigma, shared by every crossing. Writes DIR/calibrate/{profile.csv, "
       "parameters.json,\n"
-      "  solver.json, run.yaml}. Exit 1 when the solver does not converge.",
+      "  solver.json, run.yaml, plots/parameters.svg} (the figure: each estimate over its truth,\n"
+      "  or over its nominal, with 2-sigma bars). Exit 1 when the solver does not converge.",
       {"config", "out", "force", "init"},
       true,
       true,

@@ -210,11 +210,11 @@ VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
   CHECK(calibrating());
   VariableProjectionOptions options;
   options.max_iterations = options_.max_iterations;
-  options.variance_of = KnotValues();
+  if (options_.profile_std) options.variance_of = KnotValues();
   VariableProjectionSummary summary =
       SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
   reduced_information_ = summary.reduced_information;
-  profile_variance_ = summary.variance;
+  if (options_.profile_std) profile_variance_ = summary.variance;
   return summary;
 }
 

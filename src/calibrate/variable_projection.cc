@@ -258,8 +258,10 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
                                    : "the cost's decrease fell below the tolerance";
     }
   }
+  const auto variance_start = std::chrono::steady_clock::now();
   summary.variance =
       Variances(separable, options.variance_of, X, summary.reduced_information, &inner);
+  summary.variance_time_s = Seconds(variance_start);
   summary.final_cost = cost;
   summary.time_s = Seconds(start);
   return summary;

@@ -125,6 +125,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("max_iterations", &p.max_iterations);
   v.Value("huber_scale", &p.huber_scale);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
+  v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);
   v.Section("prior_sigma", [&p](V& s) {
     for (auto& [name, sigma] : p.prior_sigma) s.Value(name.c_str(), &sigma);

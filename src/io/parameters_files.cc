@@ -7,7 +7,7 @@
 namespace railvbi {
 
 std::vector<std::string> CalibrationFileNames() {
-  return {"profile.csv", "parameters.json", "solver.json", "run.yaml"};
+  return {"profile.csv", "parameters.json", "solver.json", "run.yaml", "plots/parameters.svg"};
 }
 
 std::string ParametersJson(const CalibrationOutcome& o,

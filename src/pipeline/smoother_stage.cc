@@ -16,6 +16,7 @@ SmootherOptions SmootherOptionsFrom(const Config& config) {
   options.roughness_sigma_m = config.calibration.roughness_sigma_m;
   options.max_iterations = config.calibration.max_iterations;
   options.huber_scale = config.calibration.huber_scale;
+  options.profile_std = config.calibration.profile_std;
   return options;
 }
 
@@ -30,7 +31,8 @@ SolverReport SolveProblem(CrossingProblem* problem) {
     r.iterations = summary.iterations;
     r.initial_cost = summary.initial_cost;
     r.final_cost = summary.final_cost;
-    r.solve_time_s = summary.time_s;
+    r.solve_time_s = summary.time_s - summary.variance_time_s;
+    r.covariance_time_s = summary.variance_time_s;
     r.linear_solver = "VARIABLE_PROJECTION (CHOLMOD normal Cholesky)";
     r.message = summary.message;
     return r;
@@ -56,9 +58,14 @@ SmootherOutcome SolveAndReport(CrossingProblem* problem) {
   out.x_m.resize(knots);
   for (int i = 0; i < knots; ++i) out.x_m(i) = problem->grid().knot_x(i);
   out.R_m = problem->ProfileAtKnots();
+  if (!problem->options().profile_std) {
+    out.R_std_m = Eigen::VectorXd::Constant(knots, std::numeric_limits<double>::quiet_NaN());
+    r.message += "; R_std_m not computed (calibration.profile_std: false)";
+    return out;
+  }
   const auto start = std::chrono::steady_clock::now();
   const std::optional<Eigen::VectorXd> std_m = problem->ProfileStdAtKnots();
-  r.covariance_time_s =
+  r.covariance_time_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (std_m) {
     out.R_std_m = *std_m;

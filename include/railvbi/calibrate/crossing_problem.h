@@ -36,6 +36,7 @@ struct SmootherOptions {
   ParameterVector prior_sigma = ParameterVector::Constant(0.25);
   double huber_scale = 0.0;  // > 0: Huber loss on the whitened measurement residuals
   int max_iterations = 50;
+  bool profile_std = true;  // the calibrator computes the profile's variances
 
   bool IsValid(std::string* why) const;
 };
@@ -75,6 +76,7 @@ class CrossingProblem {
   int num_crossings() const { return static_cast<int>(dynamics_.size()); }
   const CrossingDynamics& dynamics(int crossing = 0) const { return *dynamics_[crossing]; }
   bool calibrating() const { return !options_.calibrated.empty(); }
+  const SmootherOptions& options() const { return options_; }
 
   // The smoother (parameters fixed): Ceres with sparse normal Cholesky (SuiteSparse); the
   // summary says whether it converged. With parameters free this is the joint Gauss-Newton

@@ -32,7 +32,8 @@ struct VariableProjectionSummary {
   bool converged = false;
   int iterations = 0;  // outer (parameter) steps taken, accepted or not
   double initial_cost = 0.0, final_cost = 0.0;
-  double time_s = 0.0;
+  double time_s = 0.0;           // all of it
+  double variance_time_s = 0.0;  // of which the variances of options.variance_of
   std::string message;
   // The Gauss-Newton information of the free parameters at the solution, with the inner
   // unknowns eliminated (the Schur complement D^T D, D = P_perp J_theta): its inverse is the

@@ -84,6 +84,9 @@ struct CalibrationConfig {
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).
   int coarse_modes_per_span = 2;
+  // The profile's standard deviations (R_std_m; about half the smoother's time on long
+  // crossings). false: R_std_m is NaN.
+  bool profile_std = true;
   // `calibrate`: which parameters are free (any of k, mc, E, c, zeta, mb, Jc) and the prior's
   // standard deviation of each one's log-multiplier (0.25: about 25%).
   std::vector<std::string> parameters = {"k", "mc", "E"};

@@ -1,0 +1,123 @@
+// Issue 4's acceptance 8: the smoother's Huber loss (calibration.huber_scale) on measurements
+// with spikes.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "railvbi/evaluate/profile_metrics.h"
+#include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/compare_stage.h"
+#include "railvbi/pipeline/filter_stage.h"
+#include "railvbi/pipeline/simulation.h"
+#include "railvbi/pipeline/smoother_stage.h"
+
+namespace railvbi {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The crossing as `smooth` reads it: the paper's filter run on these measurements starts it.
+SmoothingCrossing WithFilter(const Config& config, const Crossing& crossing,
+                             const Eigen::Matrix2d& P) {
+  Config filter_config = config;
+  filter_config.filter.methods = {"vbi"};
+  std::vector<std::string> notes;
+  return {"", crossing, P, RunFilterMethods(filter_config, crossing, P, &notes).front(), true};
+}
+
+double Rms(const Eigen::VectorXd& v) { return std::sqrt(v.squaredNorm() / v.size()); }
+
+// `fraction` of the samples, drawn without replacement by a seeded Mersenne twister (its raw
+// outputs, which the standard fixes, so the draw is the same everywhere), each replaced in both
+// car-body channels by +-`factor` times that channel's RMS (signs drawn independently).
+Crossing WithSpikes(const Crossing& clean, double fraction, double factor, std::uint32_t seed,
+                    int* num_spikes) {
+  Crossing spiked = clean;
+  const int N = clean.num_samples();
+  const double rms[2] = {Rms(clean.yc_dd_mps2), Rms(clean.theta_dd_radps2)};
+  Eigen::VectorXd* channel[2] = {&spiked.yc_dd_mps2, &spiked.theta_dd_radps2};
+  std::vector<int> samples(N);
+  for (int k = 0; k < N; ++k) samples[k] = k;
+  std::mt19937 rng(seed);
+  *num_spikes = static_cast<int>(std::lround(fraction * N));
+  for (int i = 0; i < *num_spikes; ++i) {
+    std::swap(samples[i], samples[i + static_cast<int>(rng() % (N - i))]);  // partial shuffle
+    for (int d = 0; d < 2; ++d)
+      (*channel[d])(samples[i]) = (rng() & 1u ? 1.0 : -1.0) * factor * rms[d];
+  }
+  return spiked;
+}
+
+// Acceptance 8 on the default job (example 2 at 250 km/h, full fidelity, 5% noise): 1% of the
+// samples replaced by spikes of 10x the channel's RMS (about 200 sigma of the noise) in both
+// car-body channels. Without a robust loss the spikes pull the least-squares profile far off;
+// with a Huber loss at 3 sigma the detrended RMS profile error stays within 1.5x the clean
+// case's. Each spiked run starts from the filter run on the spiked data (what a user would
+// have); the smoother must converge every time. Why 3 (calibration.huber_scale, in whitened
+// units; Ceres applies it to each sample's pair of residuals): quadratic over nearly all clean
+// samples (P(chi^2_2 > 9) = 1.1%), so they keep their full weight, while a spike pulls no more
+// than a 3-sigma residual. Measured on this crossing: 1.345 and 2 give the same error as 3 but
+// take 8-10 iterations instead of 4; 5 and 10 let the spikes through (1.2x, 1.8x the clean
+// error); Huber at 3 on the clean data changes nothing (0.0115 mm); spike seeds 1-3 give
+// 1.00-1.16x.
+TEST(RobustLoss, HuberKeepsTheProfileErrorWithSpikesWithin1Point5xTheCleanCase) {
+  const Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
+  ASSERT_EQ(c.calibration.huber_scale, 0.0);
+  auto start = std::chrono::steady_clock::now();
+  const SimulatedCrossing sim = SimulateFromConfig(c);
+  const auto& noise = sim.noise;
+  const Eigen::Matrix2d P =
+      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
+          .asDiagonal();
+  int num_spikes = 0;
+  const Crossing spiked = WithSpikes(sim.measured, 0.01, 10.0, /*seed=*/4, &num_spikes);
+  const SmoothingCrossing clean_input = WithFilter(c, sim.measured, P);
+  const SmoothingCrossing spiked_input = WithFilter(c, spiked, P);
+  std::printf("%d of %d samples spiked; simulated and filtered in %.2f s\n", num_spikes,
+              sim.measured.num_samples(), Seconds(start));
+
+  const auto [x0, x1] = EvaluatedRange(c);
+  const auto error_mm = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& R) {
+    return EvaluateProfile({x, R}, {sim.profile_x_m, sim.profile_R_m}, x0, x1)
+        .detrended.rms_error_mm;
+  };
+  // The smoother as `run` and `smooth` call it, without the profile's standard deviations
+  // (not used here, and they cost about as much as the solve).
+  const auto smooth = [&](const char* name, const SmoothingCrossing& input, double huber_scale) {
+    Config config = c;
+    config.calibration.huber_scale = huber_scale;
+    config.calibration.profile_std = false;
+    const auto t = std::chrono::steady_clock::now();
+    const SmootherOutcome outcome = RunSmoother(config, {input});
+    const SolverReport& report = outcome.report;
+    const double error = error_mm(outcome.x_m, outcome.R_m);
+    std::printf(
+        "%-20s filter (front axle) %.4f mm, smoother %.4f mm detrended RMS; %s in %d "
+        "iterations, %.2f s\n",
+        name, error_mm(input.filter.x_front_m, input.filter.R_f_m), error,
+        report.termination.c_str(), report.iterations, Seconds(t));
+    EXPECT_TRUE(report.converged) << name << ": " << report.message;
+    return error;
+  };
+  const double clean = smooth("clean:", clean_input, 0.0);
+  const double no_huber = smooth("spiked, no Huber:", spiked_input, 0.0);
+  const double huber = smooth("spiked, Huber at 3:", spiked_input, 3.0);
+  std::printf("ratios to the clean case: no Huber %.2f, Huber %.2f (bound 1.5)\n", no_huber / clean,
+              huber / clean);
+  EXPECT_LE(huber, 1.5 * clean);
+  EXPECT_GE(no_huber, 3.0 * clean);  // the spikes do damage: the test can fail
+}
+
+}  // namespace
+}  // namespace railvbi
