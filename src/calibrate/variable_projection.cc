@@ -32,6 +32,15 @@ class InnerSolver {
   InnerSolver(const InnerSolver&) = delete;
   InnerSolver& operator=(const InnerSolver&) = delete;
 
+  // The unknowns whose combinations QuadraticForms() will be asked about (the profile's
+  // coefficients): ordered last in the elimination (CAMD), so that their block of the factor
+  // alone answers (the Schur complement of everything else). Before the first Factorize().
+  void OrderLast(std::vector<int> trailing) {
+    std::sort(trailing.begin(), trailing.end());
+    trailing.erase(std::unique(trailing.begin(), trailing.end()), trailing.end());
+    trailing_ = std::move(trailing);
+  }
+
   // J_z_t: J_z transposed (column j holds row j of J_z).
   void Factorize(const SparseMatrix& J_z_t) {
     J_z_t_ = &J_z_t;
@@ -40,8 +49,9 @@ class InnerSolver {
     scaled_ = scale_.asDiagonal() * J_z_t;
     scaled_.makeCompressed();
     cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
-    if (factor_ == nullptr) factor_ = cholmod_analyze(&A, &common_);
+    if (factor_ == nullptr) Analyze(&A);
     cholmod_factorize(&A, factor_, &common_);
+    trailing_block_.resize(0, 0);
     CHECK_EQ(common_.status, CHOLMOD_OK) << "variable projection: J_z^T J_z is not positive "
                                             "definite (the inner unknowns are not determined)";
   }
@@ -79,10 +89,35 @@ class InnerSolver {
   }
 
   // e^T (J_z^T J_z)^-1 e for the columns e of E: with the factor L L^T = P H P^T that is
-  // |L^-1 P e|^2, a forward solve only.
-  Eigen::VectorXd QuadraticForms(const Eigen::MatrixXd& E) {
-    if (!factor_->is_ll) return (E.array() * Solve(E).array()).colwise().sum().transpose();
-    Eigen::MatrixXd scaled = scale_.asDiagonal() * E;
+  // |L^-1 P e|^2, a forward solve only; with e on the unknowns ordered last, a forward solve
+  // with the factor's trailing block alone.
+  Eigen::VectorXd QuadraticForms(const SparseMatrix& E) {
+    const int n = static_cast<int>(E.rows()), m = static_cast<int>(trailing_.size());
+    if (factor_->is_ll && trailing_last_) {
+      const int* perm = static_cast<const int*>(factor_->Perm);
+      std::vector<int> position(n, -1);
+      for (int k = n - m; k < n; ++k) position[perm[k]] = k - (n - m);
+      Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(m, E.cols());
+      bool inside = true;
+      for (int j = 0; j < E.outerSize(); ++j) {
+        for (SparseMatrix::InnerIterator it(E, j); it; ++it) {
+          inside &= position[it.row()] >= 0;
+          if (position[it.row()] >= 0)
+            permuted(position[it.row()], j) = scale_(it.row()) * it.value();
+        }
+      }
+      if (inside) {
+        return TrailingBlock()
+            .triangularView<Eigen::Lower>()
+            .solve(permuted)
+            .colwise()
+            .squaredNorm()
+            .transpose();
+      }
+    }
+    const Eigen::MatrixXd dense = E;
+    if (!factor_->is_ll) return (dense.array() * Solve(dense).array()).colwise().sum().transpose();
+    Eigen::MatrixXd scaled = scale_.asDiagonal() * dense;
     cholmod_dense b = Eigen::viewAsCholmod(scaled);
     cholmod_dense* permuted = cholmod_solve(CHOLMOD_P, factor_, &b, &common_);
     cholmod_dense* y = cholmod_solve(CHOLMOD_L, factor_, permuted, &common_);
@@ -97,15 +132,60 @@ class InnerSolver {
   }
 
  private:
+  void Analyze(cholmod_sparse* A) {
+    trailing_last_ = false;
+    if (trailing_.empty()) {
+      factor_ = cholmod_analyze(A, &common_);
+      return;
+    }
+    const int n = static_cast<int>(A->nrow), m = static_cast<int>(trailing_.size());
+    std::vector<int> member(n, 0), perm(n);
+    for (int t : trailing_) member[t] = 1;
+    cholmod_camd(A, nullptr, 0, member.data(), perm.data(), &common_);
+    const int nmethods = common_.nmethods, ordering = common_.method[0].ordering;
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_GIVEN;
+    factor_ = cholmod_analyze_p(A, perm.data(), nullptr, 0, &common_);
+    common_.nmethods = nmethods;
+    common_.method[0].ordering = ordering;
+    // The postordering keeps a dense trailing block last; checked all the same.
+    const int* final_perm = static_cast<const int*>(factor_->Perm);
+    trailing_last_ = true;
+    for (int k = n - m; k < n; ++k) trailing_last_ &= member[final_perm[k]] == 1;
+  }
+
+  // The factor's trailing m x m block (the Cholesky factor of the trailing unknowns' Schur
+  // complement), dense, at the last factorization.
+  const Eigen::MatrixXd& TrailingBlock() {
+    if (trailing_block_.size() > 0) return trailing_block_;
+    const int m = static_cast<int>(trailing_.size());
+    cholmod_factor* copy = cholmod_copy_factor(factor_, &common_);
+    cholmod_sparse* L = cholmod_factor_to_sparse(copy, &common_);
+    const int n = static_cast<int>(L->ncol);
+    const int* p = static_cast<const int*>(L->p);
+    const int* i = static_cast<const int*>(L->i);
+    const double* x = static_cast<const double*>(L->x);
+    trailing_block_ = Eigen::MatrixXd::Zero(m, m);
+    for (int col = n - m; col < n; ++col) {
+      for (int k = p[col]; k < p[col + 1]; ++k)
+        trailing_block_(i[k] - (n - m), col - (n - m)) = x[k];
+    }
+    cholmod_free_sparse(&L, &common_);
+    cholmod_free_factor(&copy, &common_);
+    return trailing_block_;
+  }
+
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   const SparseMatrix* J_z_t_ = nullptr;
   SparseMatrix scaled_;
   Eigen::VectorXd scale_;
+  std::vector<int> trailing_;   // z indices ordered last
+  bool trailing_last_ = false;  // ... and the analysis kept them there
+  Eigen::MatrixXd trailing_block_;
 };
 
-// The variances of `combinations` of z, marginal over theta (VariableProjectionSummary), in
-// batches of right-hand sides.
+// The variances of `combinations` of z, marginal over theta (VariableProjectionSummary).
 Eigen::VectorXd Variances(const SeparableProblem& separable,
                           const std::vector<LinearCombination>& combinations,
                           const Eigen::MatrixXd& X, const Eigen::MatrixXd& theta_information,
@@ -117,26 +197,20 @@ Eigen::VectorXd Variances(const SeparableProblem& separable,
                                                ? Eigen::MatrixXd(theta_information.ldlt().solve(
                                                      Eigen::MatrixXd::Identity(X.cols(), X.cols())))
                                                : Eigen::MatrixXd();
-  constexpr int kBatch = 128;
-  for (int first = 0; first < m; first += kBatch) {
-    const int count = std::min(kBatch, m - first);
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(separable.num_inner(), count);
-    for (int j = 0; j < count; ++j) {
-      for (const auto& [value, weight] : combinations[first + j]) {
-        const int z = separable.ZIndexOf(value);
-        CHECK_GE(z, 0) << "variable projection: a reported combination reads a fixed value";
-        E(z, j) += weight;
-      }
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int j = 0; j < m; ++j) {
+    for (const auto& [value, weight] : combinations[j]) {
+      const int z = separable.ZIndexOf(value);
+      CHECK_GE(z, 0) << "variable projection: a reported combination reads a fixed value";
+      entries.emplace_back(z, j, weight);
     }
-    const Eigen::VectorXd forms = inner->QuadraticForms(E);
-    for (int j = 0; j < count; ++j) {
-      double v = forms(j);
-      if (X.cols() > 0) {
-        const Eigen::VectorXd eX = X.transpose() * E.col(j);
-        v += eX.dot(theta_covariance * eX);
-      }
-      variance(first + j) = v;
-    }
+  }
+  SparseMatrix E(separable.num_inner(), m);
+  E.setFromTriplets(entries.begin(), entries.end());
+  variance = inner->QuadraticForms(E);
+  if (X.cols() > 0) {
+    const Eigen::MatrixXd EX = SparseMatrix(E.transpose()) * X;  // m x p
+    variance += (EX * theta_covariance).cwiseProduct(EX).rowwise().sum();
   }
   return variance;
 }
@@ -174,6 +248,12 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     if (!separable.linear_in_z()) inner.Factorize(J_z_t);  // at the final weights
     return cost;
   };
+
+  std::vector<int> reported;
+  for (const LinearCombination& combination : options.variance_of) {
+    for (const auto& term : combination) reported.push_back(separable.ZIndexOf(term.first));
+  }
+  inner.OrderLast(reported);
 
   VariableProjectionSummary summary;
   Eigen::VectorXd theta = separable.GetTheta();

@@ -67,7 +67,9 @@ CalibrationOutcome RunCalibration(const Config& config,
     for (CrossingInput& in : coarse_inputs) {
       in.start = ProjectStart(in.start, *model.bridge_basis(), *coarse.bridge_basis());
     }
-    CrossingProblem coarse_problem(coarse, coarse_inputs, options);
+    SmootherOptions coarse_options = options;
+    coarse_options.profile_std = false;  // only its theta is used
+    CrossingProblem coarse_problem(coarse, coarse_inputs, coarse_options);
     const VariableProjectionSummary s = coarse_problem.Calibrate(/*verbose=*/true);
     theta = coarse_problem.theta();
     coarse_time_s = s.time_s;
