@@ -298,6 +298,18 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   EXPECT_THAT(solver, AllOf(HasSubstr("\"termination\": \"CONVERGENCE\""),
                             HasSubstr("\"linear_solver\": \"SPARSE_NORMAL_CHOLESKY\"")));
 
+  // Two crossings at their own speeds in one problem, the filter run inside smooth.
+  const std::string dir2 = (dir_ / "s2").string();
+  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("paper/example1.yaml") +
+                       " --set run.speed_kmh=200 --set measurement.seed=2 --out " + dir2)
+                .exit_code,
+            0);
+  const Result both = RunRailvbi("smooth --config " + config + " --measurements " + dir +
+                                 " --measurements " + dir2 + " --out " + dir2);
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_THAT(both.output, HasSubstr("2 crossings"));
+  EXPECT_THAT(ReadFile(dir_ / "s2" / "smoother" / "solver.json"), HasSubstr("\"converged\": true"));
+
   const Result stopped =
       RunRailvbi("smooth --config " + config + " --measurements " + dir + " --init " + dir +
                  " --out " + dir + " --force --set calibration.max_iterations=1");
