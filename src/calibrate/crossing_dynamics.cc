@@ -13,7 +13,11 @@ namespace railvbi {
 CrossingDynamics::CrossingDynamics(const VbiModel& model, const Crossing& c)
     : axle_spacing_m_(model.vehicle().axle_spacing_m()), num_dofs_(model.num_dofs()) {
   const int N = c.num_samples();
-  if (N < 3) throw InputError("smoother: the crossing has fewer than 3 samples");
+  // Fewer leave the states undetermined (3 samples: 3n unknowns, n + 2 equations).
+  if (N < 10) {
+    throw InputError("measurements: the smoother needs at least 10 samples, found " +
+                     std::to_string(N));
+  }
   dt_s_ = (c.t_s(N - 1) - c.t_s(0)) / (N - 1);
   for (int k = 1; k < N; ++k) {
     if (std::abs(c.t_s(k) - c.t_s(k - 1) - dt_s_) > 1e-6 * dt_s_) {

@@ -36,6 +36,14 @@ bool SmootherOptions::IsValid(std::string* why) const {
   }
   if (!(huber_scale >= 0.0))
     problems << "calibration.huber_scale must be >= 0, found " << huber_scale << "\n";
+  for (size_t i = 0; i < calibrated.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (calibrated[i] == calibrated[j]) {
+        problems << "calibration.parameters: '" << ModelParameterName(calibrated[i])
+                 << "' is listed twice\n";
+      }
+    }
+  }
   if (max_iterations < 1)
     problems << "calibration.max_iterations must be >= 1, found " << max_iterations << "\n";
   const std::string text = problems.str();
@@ -46,9 +54,13 @@ bool SmootherOptions::IsValid(std::string* why) const {
 namespace {
 
 // The grid covers every axle's path of every crossing.
+// Validates the options first: the grid needs a positive spacing.
 ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
-                    double spacing_m) {
-  CHECK(!crossings.empty());
+                    const SmootherOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  if (crossings.empty()) throw InputError("smoother: no crossing to smooth");
+  const double spacing_m = options.grid_spacing_m;
   double x_min = std::numeric_limits<double>::infinity();
   double x_max = -x_min;
   for (const CrossingInput& c : crossings) {
@@ -63,9 +75,7 @@ ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& c
 CrossingProblem::CrossingProblem(const VbiModel& nominal,
                                  const std::vector<CrossingInput>& crossings,
                                  const SmootherOptions& options)
-    : options_(options), grid_(GridFor(nominal, crossings, options.grid_spacing_m)) {
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
+    : options_(options), grid_(GridFor(nominal, crossings, options)) {
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(problem_options);

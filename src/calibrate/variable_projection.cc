@@ -41,19 +41,20 @@ class InnerSolver {
     trailing_ = std::move(trailing);
   }
 
-  // J_z_t: J_z transposed (column j holds row j of J_z).
-  void Factorize(const SparseMatrix& J_z_t) {
+  // J_z_t: J_z transposed (column j holds row j of J_z). False when CHOLMOD fails (J_z^T J_z
+  // not positive definite: the inner unknowns are not determined at this theta; or out of
+  // memory): the caller treats the point as unusable.
+  bool Factorize(const SparseMatrix& J_z_t) {
     J_z_t_ = &J_z_t;
     const Eigen::VectorXd norms = J_z_t.cwiseAbs2() * Eigen::VectorXd::Ones(J_z_t.cols());
     scale_ = (norms.array().sqrt() + 1e-300).inverse().matrix();
     scaled_ = scale_.asDiagonal() * J_z_t;
     scaled_.makeCompressed();
     cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
-    if (factor_ == nullptr) Analyze(&A);
+    if (factor_ == nullptr && !Analyze(&A)) return false;
     cholmod_factorize(&A, factor_, &common_);
     trailing_block_.resize(0, 0);
-    CHECK_EQ(common_.status, CHOLMOD_OK) << "variable projection: J_z^T J_z is not positive "
-                                            "definite (the inner unknowns are not determined)";
+    return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
   }
 
   // The residuals B - J_z X of the least-squares fit X of B's columns by J_z's (factorized
@@ -66,7 +67,7 @@ class InnerSolver {
     X->setZero(J_z_t.rows(), B.cols());
     if (B.cols() == 0) return residual;
     double previous = std::numeric_limits<double>::infinity();
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < 3; ++pass) {
       const Eigen::MatrixXd correction = Solve(J_z_t * residual);
       *X += correction;
       residual.noalias() -= J_z_t.transpose() * correction;
@@ -82,6 +83,7 @@ class InnerSolver {
     Eigen::MatrixXd scaled = scale_.asDiagonal() * Jt_b;
     cholmod_dense b = Eigen::viewAsCholmod(scaled);
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
+    CHECK(x != nullptr) << "variable projection: CHOLMOD's solve failed (out of memory?)";
     Eigen::MatrixXd out = scale_.asDiagonal() *
                           Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), x->nrow, x->ncol);
     cholmod_free_dense(&x, &common_);
@@ -115,43 +117,46 @@ class InnerSolver {
             .transpose();
       }
     }
-    const Eigen::MatrixXd dense = E;
-    if (!factor_->is_ll) return (dense.array() * Solve(dense).array()).colwise().sum().transpose();
-    Eigen::MatrixXd scaled = scale_.asDiagonal() * dense;
-    cholmod_dense b = Eigen::viewAsCholmod(scaled);
-    cholmod_dense* permuted = cholmod_solve(CHOLMOD_P, factor_, &b, &common_);
-    cholmod_dense* y = cholmod_solve(CHOLMOD_L, factor_, permuted, &common_);
-    const Eigen::VectorXd forms =
-        Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(y->x), y->nrow, y->ncol)
-            .colwise()
-            .squaredNorm()
-            .transpose();
-    cholmod_free_dense(&permuted, &common_);
-    cholmod_free_dense(&y, &common_);
+    // Otherwise full solves, a batch of columns at a time.
+    constexpr int kBatch = 64;
+    Eigen::VectorXd forms(E.cols());
+    for (Eigen::Index first = 0; first < E.cols(); first += kBatch) {
+      const Eigen::Index count = std::min<Eigen::Index>(kBatch, E.cols() - first);
+      const Eigen::MatrixXd dense = E.middleCols(first, count);
+      forms.segment(first, count) =
+          (dense.array() * Solve(dense).array()).colwise().sum().transpose();
+    }
     return forms;
   }
 
  private:
-  void Analyze(cholmod_sparse* A) {
+  bool Analyze(cholmod_sparse* A) {
     trailing_last_ = false;
     if (trailing_.empty()) {
       factor_ = cholmod_analyze(A, &common_);
-      return;
+      return factor_ != nullptr;
     }
     const int n = static_cast<int>(A->nrow), m = static_cast<int>(trailing_.size());
     std::vector<int> member(n, 0), perm(n);
     for (int t : trailing_) member[t] = 1;
-    cholmod_camd(A, nullptr, 0, member.data(), perm.data(), &common_);
+    // cholmod_camd keeps pointers into the workspace that its A A^T product may reallocate
+    // (CHOLMOD 3.0.14): size the workspace for both first.
+    if (!cholmod_allocate_work(A->nrow, std::max<size_t>(4 * A->nrow, A->ncol), 0, &common_) ||
+        !cholmod_camd(A, nullptr, 0, member.data(), perm.data(), &common_)) {
+      return false;
+    }
     const int nmethods = common_.nmethods, ordering = common_.method[0].ordering;
     common_.nmethods = 1;
     common_.method[0].ordering = CHOLMOD_GIVEN;
     factor_ = cholmod_analyze_p(A, perm.data(), nullptr, 0, &common_);
     common_.nmethods = nmethods;
     common_.method[0].ordering = ordering;
+    if (factor_ == nullptr) return false;
     // The postordering keeps a dense trailing block last; checked all the same.
     const int* final_perm = static_cast<const int*>(factor_->Perm);
     trailing_last_ = true;
     for (int k = n - m; k < n; ++k) trailing_last_ &= member[final_perm[k]] == 1;
+    return true;
   }
 
   // The factor's trailing m x m block (the Cholesky factor of the trailing unknowns' Schur
@@ -160,7 +165,9 @@ class InnerSolver {
     if (trailing_block_.size() > 0) return trailing_block_;
     const int m = static_cast<int>(trailing_.size());
     cholmod_factor* copy = cholmod_copy_factor(factor_, &common_);
-    cholmod_sparse* L = cholmod_factor_to_sparse(copy, &common_);
+    cholmod_sparse* L = copy ? cholmod_factor_to_sparse(copy, &common_) : nullptr;
+    CHECK(L != nullptr)
+        << "variable projection: CHOLMOD could not copy its factor (out of memory?)";
     const int n = static_cast<int>(L->ncol);
     const int* p = static_cast<const int*>(L->p);
     const int* i = static_cast<const int*>(L->i);
@@ -234,10 +241,12 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
   // With a robust loss: reweighted least squares until the cost stops falling.
+  // Infinite when the inner problem cannot be solved there.
   const auto project = [&]() {
     double cost = separable.Linearize(&r, &J_z_t, &J_theta);
-    for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
-      inner.Factorize(J_z_t);
+    for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
+      if (!std::isfinite(cost) || !inner.Factorize(J_z_t))
+        return std::numeric_limits<double>::infinity();
       Eigen::MatrixXd step;
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
@@ -245,13 +254,18 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       cost = separable.Linearize(&r, &J_z_t, &J_theta);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
-    if (!separable.linear_in_z()) inner.Factorize(J_z_t);  // at the final weights
+    if (!separable.linear_in_z() && !inner.Factorize(J_z_t))  // at the final weights
+      return std::numeric_limits<double>::infinity();
     return cost;
   };
 
   std::vector<int> reported;
   for (const LinearCombination& combination : options.variance_of) {
-    for (const auto& term : combination) reported.push_back(separable.ZIndexOf(term.first));
+    for (const auto& term : combination) {
+      reported.push_back(separable.ZIndexOf(term.first));
+      CHECK_GE(reported.back(), 0) << "variable projection: a reported combination reads a "
+                                      "value that is not an inner unknown";
+    }
   }
   inner.OrderLast(reported);
 
@@ -259,6 +273,17 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   Eigen::VectorXd theta = separable.GetTheta();
   double cost = project();
   summary.initial_cost = cost;
+  if (!std::isfinite(cost)) {
+    summary.message =
+        "the states and profile are not determined at the starting parameters (J_z^T J_z is "
+        "not positive definite)";
+    summary.final_cost = cost;
+    summary.variance =
+        Eigen::VectorXd::Constant(static_cast<Eigen::Index>(options.variance_of.size()),
+                                  std::numeric_limits<double>::quiet_NaN());
+    summary.time_s = Seconds(start);
+    return summary;
+  }
   double mu = 1e-10;  // Levenberg-Marquardt damping, relative to diag(D^T D)
   // The reduced cost's Hessian is D^T D plus terms weighted by the residuals, which are not
   // small here (measurement noise): Kaufman's D^T D alone over-estimated the curvature along
@@ -271,7 +296,10 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     // factorization project() left at this theta (J_z does not depend on z).
     const Eigen::MatrixXd D = inner.FitResiduals(J_theta, &X);
     summary.reduced_information = D.transpose() * D;
-    if (separable.num_theta() == 0) summary.converged = true;  // nothing but the inner solve
+    if (separable.num_theta() == 0) {  // nothing but the inner solve
+      summary.converged = true;
+      summary.message = "no free parameters: the inner solve only";
+    }
     const Eigen::VectorXd gradient = D.transpose() * r;
     if (S.size() == 0) S.setZero(gradient.size(), gradient.size());
     if (previous_step.size() > 0) {

@@ -524,6 +524,11 @@ void Validate(const Config& c, ReadContext* context) {
       more << "calibration.parameters expected names among k, mc, E, c, zeta, mb, Jc, found '"
            << name << "' (did you mean '" << NearestName(name, parameter_names) << "'?)\n";
     }
+    if (std::count(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) > 1 &&
+        &name ==
+            &*std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name)) {
+      more << "calibration.parameters lists '" << name << "' more than once\n";
+    }
   }
   for (const auto& [name, prior] : c.calibration.prior_sigma) {
     if (!(prior > 0.0)) {

@@ -1,5 +1,6 @@
 #include "railvbi/pipeline/smoothing_inputs.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "railvbi/core/input_error.h"
@@ -23,6 +24,14 @@ MethodEstimate ReadFilterStart(const Config& config, const std::string& init_dir
                      std::to_string(in.crossing.num_samples()) + " samples of " +
                      in.measurements_csv + ", found " + std::to_string(filter.states.cols()) +
                      " columns and " + std::to_string(filter.t_s.size()) + " rows");
+  }
+  for (Eigen::Index k = 0; k < filter.t_s.size(); ++k) {
+    if (std::abs(filter.t_s(k) - in.crossing.t_s(k)) >
+        1e-9 * (1.0 + std::abs(in.crossing.t_s(k)))) {
+      throw InputError(estimate + ": expected the samples of " + in.measurements_csv + "; row " +
+                       std::to_string(k + 1) + " has t_s " + std::to_string(filter.t_s(k)) +
+                       ", the measurements " + std::to_string(in.crossing.t_s(k)));
+    }
   }
   return filter;
 }

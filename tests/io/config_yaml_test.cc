@@ -114,6 +114,15 @@ TEST(ConfigYaml, NonPositiveMassesLengthsAndStiffnessesAreRejected) {
   EXPECT_THAT(ErrorOf("bridge: {youngs_modulus_Pa: 0}\n"), HasSubstr("bridge.youngs_modulus_Pa"));
 }
 
+TEST(ConfigYaml, CalibrationSettingsAreChecked) {
+  EXPECT_THAT(ErrorOf("calibration: {parameters: [k, mc, k]}\n"),
+              HasSubstr("calibration.parameters: lists 'k' more than once"));
+  EXPECT_THAT(ErrorOf("calibration: {huber_scale: -1}\n"),
+              AllOf(HasSubstr("calibration.huber_scale: must be >= 0"), HasSubstr("found -1")));
+  EXPECT_THAT(ErrorOf("calibration: {coarse_modes_per_span: -2}\n"),
+              HasSubstr("calibration.coarse_modes_per_span: must be >= 0"));
+}
+
 TEST(ConfigYaml, EveryProblemIsReportedAtOnce) {
   const std::string error = ErrorOf("vehicle: {body_mass_kg: x, wheel_mas_front_kg: 1}\n");
   EXPECT_THAT(error, AllOf(HasSubstr("body_mass_kg"), HasSubstr("wheel_mas_front_kg")));

@@ -70,6 +70,9 @@ class CrossingProblem {
                   const Eigen::Matrix2d& measurement_covariance, const SmootherOptions& options,
                   const SmootherStart& start)
       : CrossingProblem(nominal, {{&crossing, measurement_covariance, start}}, options) {}
+  // Ceres holds pointers into the blocks, theta_ among them: not copyable nor movable.
+  CrossingProblem(const CrossingProblem&) = delete;
+  CrossingProblem& operator=(const CrossingProblem&) = delete;
 
   ceres::Problem& problem() { return *problem_; }
   const ProfileGrid& grid() const { return grid_; }

@@ -60,8 +60,7 @@ class SeparableProblem {
   std::vector<Block> blocks_;
   int num_inner_ = 0, num_theta_ = 0, num_rows_ = 0;
   bool linear_in_z_ = true;
-  SparseMatrix pattern_;                 // J_z^T's structure (values zero)
-  Eigen::MatrixXd theta_plus_jacobian_;  // ambient x tangent at construction's theta
+  SparseMatrix pattern_;  // J_z^T's structure (values zero)
 };
 
 }  // namespace railvbi

@@ -31,6 +31,8 @@ struct VariableProjectionOptions {
 struct VariableProjectionSummary {
   bool converged = false;
   int iterations = 0;  // outer (parameter) steps taken, accepted or not
+  // initial_cost: at the starting theta with the states and profile already solved for (not
+  // at the start's states, as Ceres reports it).
   double initial_cost = 0.0, final_cost = 0.0;
   double time_s = 0.0;           // all of it
   double variance_time_s = 0.0;  // of which the variances of options.variance_of
@@ -52,7 +54,7 @@ struct VariableProjectionSummary {
 // Levenberg-Marquardt steps on the reduced cost, whose Jacobian is J_theta projected off the
 // range of J_z. The joint iteration zig-zags along the valleys that the products of states and
 // parameters make (mc and E move together); the projected one does not. Leaves the solution
-// in the problem's blocks; `verbose` logs one line per step (glog INFO).
+// in the problem's blocks; `verbose` logs one line per step at VLOG(1) (`--v=1`).
 VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
                                                     double* nonlinear_block,
                                                     const VariableProjectionOptions& options,
