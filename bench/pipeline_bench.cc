@@ -89,7 +89,14 @@ void BM_CalibrateExample2(benchmark::State& state) {
         {"", sim.measured, P, RunFilterMethods(at, sim.measured, P, &notes).front(), true});
     samples += sim.measured.num_samples();
   }
-  for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
+  CalibrationOutcome outcome;
+  for (auto _ : state) {
+    outcome = RunCalibration(config, inputs);
+    benchmark::DoNotOptimize(outcome);
+  }
+  // The solver's own clocks: both variable-projection stages, and the covariances.
+  state.counters["solve_s"] = outcome.smoother.report.solve_time_s;
+  state.counters["covariance_s"] = outcome.smoother.report.covariance_time_s;
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   state.counters["samples"] = samples;

@@ -314,6 +314,27 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       summary.message = "the iteration limit was reached";
       break;
     }
+    // Small against the parameters' standard deviations (from D^T D): such a step would
+    // change no estimate by more than a fraction of its uncertainty.
+    const Eigen::VectorXd sigma = summary.reduced_information.ldlt()
+                                      .solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()))
+                                      .diagonal()
+                                      .cwiseMax(0.0)
+                                      .cwiseSqrt();
+    const auto is_small = [&](const Eigen::VectorXd& step) {
+      return (step.cwiseAbs().array() <= options.step_tolerance * sigma.array() ||
+              step.cwiseAbs().array() <= 1e-12)
+          .all();
+    };
+    // The undamped model's step is already that small: converged without evaluating it.
+    Eigen::LLT<Eigen::MatrixXd> model(summary.reduced_information + S);
+    if (model.info() != Eigen::Success) model.compute(summary.reduced_information);
+    if (model.info() == Eigen::Success && is_small(model.solve(gradient))) {
+      summary.converged = true;
+      summary.message = "the next step would move no parameter by more than " +
+                        std::to_string(options.step_tolerance) + " of its standard deviation";
+      break;  // the information and X are this theta's
+    }
     ++summary.iterations;
     Eigen::MatrixXd damped = summary.reduced_information + S;
     damped.diagonal() += mu * summary.reduced_information.diagonal();
@@ -328,16 +349,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     const Eigen::VectorXd z = separable.GetZ();
     separable.SetTheta(separable.ThetaPlus(theta, step));
     const double trial = project();
-    // Small against the parameters' standard deviations (from D^T D): any further step would
-    // change no estimate by more than a fraction of its uncertainty.
-    const Eigen::VectorXd sigma = summary.reduced_information.ldlt()
-                                      .solve(Eigen::MatrixXd::Identity(step.size(), step.size()))
-                                      .diagonal()
-                                      .cwiseMax(0.0)
-                                      .cwiseSqrt();
-    const bool small_step = (step.cwiseAbs().array() <= options.step_tolerance * sigma.array() ||
-                             step.cwiseAbs().array() <= 1e-12)
-                                .all();
+    const bool small_step = is_small(step);
     if (verbose) {
       VLOG(1) << "variable projection step " << summary.iterations << ": cost " << trial << " (was "
               << cost << "), |step| " << step.lpNorm<Eigen::Infinity>() << ", damping " << mu
