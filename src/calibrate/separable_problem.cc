@@ -33,7 +33,6 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
 
   std::vector<ceres::ResidualBlockId> ids;
   problem->GetResidualBlocks(&ids);
-  std::vector<Eigen::Triplet<double>> structure;
   std::vector<std::vector<int>> block_columns(ids.size());  // sorted global z columns
   for (size_t i = 0; i < ids.size(); ++i) {
     Block b;
@@ -56,14 +55,21 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
       }
     }
     std::sort(columns.begin(), columns.end());
-    for (int row = 0; row < m; ++row) {
-      for (int column : columns) structure.emplace_back(column, b.row + row, 0.0);
-    }
     blocks_.push_back(std::move(b));
   }
+  // J_z^T column by column (residual rows in order, z indices sorted within each).
+  Eigen::Index nnz = 0;
+  for (size_t i = 0; i < blocks_.size(); ++i)
+    nnz += static_cast<Eigen::Index>(block_columns[i].size()) * blocks_[i].cost->num_residuals();
   pattern_.resize(num_inner_, num_rows_);
-  pattern_.setFromTriplets(structure.begin(), structure.end());
-  pattern_.makeCompressed();
+  pattern_.reserve(nnz);
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    for (int row = 0; row < blocks_[i].cost->num_residuals(); ++row) {
+      pattern_.startVec(blocks_[i].row + row);
+      for (int column : block_columns[i]) pattern_.insertBack(column, blocks_[i].row + row) = 0.0;
+    }
+  }
+  pattern_.finalize();
 
   // Where each local Jacobian entry of a row lands in the pattern's value array.
   for (size_t i = 0; i < blocks_.size(); ++i) {
