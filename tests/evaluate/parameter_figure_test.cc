@@ -11,6 +11,7 @@
 #include <string>
 
 #include "railvbi/core/input_error.h"
+#include "svg_text.h"
 
 namespace railvbi {
 namespace {
@@ -31,30 +32,7 @@ CalibratedParameters KMcE() {
   return p;
 }
 
-// The text of the SVG's <text> elements: PLplot writes each character as a numeric reference
-// (&#x61;) inside nested <tspan>s. Only the ASCII ones are kept, which is all the names need.
-std::string VisibleAsciiText(const std::string& svg) {
-  std::string text;
-  for (size_t pos = svg.find("<text"); pos != std::string::npos; pos = svg.find("<text", pos)) {
-    const size_t end = svg.find("</text>", pos);
-    if (end == std::string::npos) break;
-    for (size_t i = svg.find('>', pos) + 1; i < end;) {
-      if (svg[i] == '<') {
-        i = svg.find('>', i) + 1;
-      } else if (svg.compare(i, 3, "&#x") == 0) {
-        const size_t semicolon = svg.find(';', i);
-        const unsigned long c = std::stoul(svg.substr(i + 3, semicolon - i - 3), nullptr, 16);
-        if (c < 0x80) text += static_cast<char>(c);
-        i = semicolon + 1;
-      } else {
-        text += svg[i++];
-      }
-    }
-    text += '\n';
-    pos = end;
-  }
-  return text;
-}
+using svg_text::VisibleText;
 
 class ParameterFigureFile : public ::testing::Test {
  protected:
@@ -85,7 +63,7 @@ TEST_F(ParameterFigureFile, WithATruthItIsAnSvgThatNamesEveryParameter) {
   EXPECT_THAT(svg, StartsWith("<?xml"));
   EXPECT_THAT(svg, HasSubstr("<svg"));
   EXPECT_THAT(svg, HasSubstr("</svg>"));
-  const std::string text = VisibleAsciiText(svg);
+  const std::string text = VisibleText(svg);
   EXPECT_THAT(text, HasSubstr("column: 1 k, 2 mc, 3 E"));
   EXPECT_THAT(text, HasSubstr("mc = 0.9978"));
   EXPECT_THAT(text, HasSubstr("nominal (prior)"));
@@ -100,7 +78,7 @@ TEST_F(ParameterFigureFile, WithoutATruthTheNominalIsTheReference) {
   EXPECT_EQ(figure.panels[0].y_label, "estimate / nominal");
   EXPECT_THAT(figure.title, HasSubstr("truth unknown"));
   EXPECT_THAT(figure.title, HasSubstr("k, ±1.1% of its estimate"));  // 2 x 6.3e3 / 1.183e6
-  const std::string text = VisibleAsciiText(Write(figure));
+  const std::string text = VisibleText(Write(figure));
   EXPECT_THAT(text, HasSubstr("mc = 1.3305"));  // 4.171e4 / (0.75 x 4.18e4)
   EXPECT_THAT(text, Not(HasSubstr("truth\n")));
 }

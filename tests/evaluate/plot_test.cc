@@ -10,6 +10,7 @@
 #include <string>
 
 #include "railvbi/core/input_error.h"
+#include "svg_text.h"
 
 namespace railvbi {
 namespace {
@@ -23,51 +24,7 @@ std::string ReadFile(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-void AppendUtf8(char32_t c, std::string* out) {
-  if (c < 0x80) {
-    *out += static_cast<char>(c);
-  } else if (c < 0x800) {
-    *out += static_cast<char>(0xC0 | (c >> 6));
-    *out += static_cast<char>(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    *out += static_cast<char>(0xE0 | (c >> 12));
-    *out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    *out += static_cast<char>(0x80 | (c & 0x3F));
-  } else {
-    *out += static_cast<char>(0xF0 | (c >> 18));
-    *out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    *out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    *out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-}
-
-// The text of the SVG's <text> elements, one per line: PLplot writes each character as a
-// numeric reference (&#x61;) inside nested <tspan>s.
-std::string VisibleText(const std::string& svg) {
-  std::string text;
-  size_t pos = 0;
-  while ((pos = svg.find("<text", pos)) != std::string::npos) {
-    const size_t end = svg.find("</text>", pos);
-    if (end == std::string::npos) break;
-    size_t i = svg.find('>', pos) + 1;
-    while (i < end) {
-      if (svg[i] == '<') {
-        i = svg.find('>', i) + 1;
-      } else if (svg.compare(i, 3, "&#x") == 0) {
-        const size_t semicolon = svg.find(';', i);
-        AppendUtf8(
-            static_cast<char32_t>(std::stoul(svg.substr(i + 3, semicolon - i - 3), nullptr, 16)),
-            &text);
-        i = semicolon + 1;
-      } else {
-        text += svg[i++];
-      }
-    }
-    text += '\n';
-    pos = end;
-  }
-  return text;
-}
+using svg_text::VisibleText;
 
 Figure SineAndCosine() {
   const int n = 200;
