@@ -246,31 +246,19 @@ std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
 
 std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
 CrossingProblem::ParameterCovariance() {
-  if (reduced_information_) {
-    const Eigen::MatrixXd& info = *reduced_information_;
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
-    const Eigen::MatrixXd free = ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols()));
-    Eigen::Matrix<double, kNumModelParameters, kNumModelParameters> full;
-    full.setZero();
-    std::vector<int> order(options_.calibrated.begin(), options_.calibrated.end());
-    std::sort(order.begin(), order.end());  // the SubsetManifold's tangent order
-    for (size_t i = 0; i < order.size(); ++i) {
-      for (size_t j = 0; j < order.size(); ++j) full(order[i], order[j]) = free(i, j);
-    }
-    return full;
+  if (!reduced_information_) return std::nullopt;
+  const Eigen::MatrixXd& info = *reduced_information_;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
+  const Eigen::MatrixXd free = ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols()));
+  Eigen::Matrix<double, kNumModelParameters, kNumModelParameters> full;
+  full.setZero();
+  std::vector<int> order(options_.calibrated.begin(), options_.calibrated.end());
+  std::sort(order.begin(), order.end());  // the SubsetManifold's tangent order
+  for (size_t i = 0; i < order.size(); ++i) {
+    for (size_t j = 0; j < order.size(); ++j) full(order[i], order[j]) = free(i, j);
   }
-  using Matrix = Eigen::Matrix<double, kNumModelParameters, kNumModelParameters, Eigen::RowMajor>;
-  ceres::Covariance::Options options;
-  options.algorithm_type = ceres::SPARSE_QR;
-  options.num_threads = 2;
-  ceres::Covariance covariance(options);
-  const std::vector<std::pair<const double*, const double*>> pair = {
-      {theta_.data(), theta_.data()}};
-  if (!covariance.Compute(pair, problem_.get())) return std::nullopt;
-  Matrix c;
-  covariance.GetCovarianceBlock(theta_.data(), theta_.data(), c.data());
-  return Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>(c);
+  return full;
 }
 
 }  // namespace railvbi

@@ -99,10 +99,10 @@ class CrossingProblem {
   // ceres::Covariance gives the same, tested); nothing when it cannot be computed. Given the
   // gauge: the unobservable mean and slope are not in it.
   std::optional<Eigen::VectorXd> ProfileStdAtKnots();
-  // The covariance of theta at the solution (zero rows and columns for the parameters held
-  // fixed): after Calibrate() the inverse of its reduced information (the Schur complement of
-  // the states and profile in J^T J, exactly what ceres::Covariance computes, tested), else
-  // ceres::Covariance; nothing when it cannot be computed.
+  // The covariance of theta at the solution of Calibrate() (zero rows and columns for the
+  // parameters held fixed): the inverse of its reduced information, the Schur complement of the
+  // states and profile in J^T J, exactly what ceres::Covariance computes (tested); nothing
+  // before Calibrate() or when it is singular.
   std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
   ParameterCovariance();
   const Eigen::MatrixXd& states(int crossing = 0) const { return q_[crossing]; }  // n x samples
