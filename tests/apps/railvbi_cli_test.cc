@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "../scratch_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -44,13 +46,7 @@ std::string ReadFile(const fs::path& path) {
 
 class RailvbiCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("railvbi_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = railvbi::testing_support::FreshScratchDir("railvbi_cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Writes a config and returns its path.

@@ -2,7 +2,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <iterator>
 #include <string>
 
+#include "../scratch_dir.h"
 #include "railvbi/core/input_error.h"
 #include "svg_text.h"
 
@@ -36,10 +36,7 @@ using svg_text::VisibleText;
 
 class ParameterFigureFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("parameter_figure_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing_support::FreshScratchDir("railvbi_parameter_figure"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string Write(const Figure& figure) {

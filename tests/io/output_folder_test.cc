@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../scratch_dir.h"
 #include "railvbi/core/input_error.h"
 
 namespace railvbi {
@@ -24,7 +25,8 @@ std::string Read(const fs::path& p) {
 class OutputFolderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "railvbi_output_folder_test";
+    // The folder itself must not exist at the start: OutputFolder creates it.
+    dir_ = testing_support::FreshScratchDir("railvbi_output_folder");
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
