@@ -6,6 +6,7 @@
 #include <iterator>
 #include <map>
 #include <thread>
+#include <utility>
 
 namespace railvbi {
 namespace {
@@ -88,6 +89,90 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
       for (int r : rank) b.slots.push_back(start + r);
     }
   }
+  // J_z^T J_z's lower triangle, column by column. Inner block u's column l holds u's own rows
+  // from l on, then, in z order, the rows of every later block a residual block couples u with.
+  const int num_blocks = static_cast<int>(inner_.size());
+  std::vector<int> block_at(num_inner_, -1), block_size(num_blocks);
+  for (int u = 0; u < num_blocks; ++u) {
+    block_at[offset[inner_[u]]] = u;
+    block_size[u] = problem->ParameterBlockSize(inner_[u]);
+  }
+  std::vector<std::vector<int>> after(num_blocks);  // coupled blocks later in z, sorted
+  for (Block& b : blocks_) {
+    for (size_t p = 0; p < b.parameters.size(); ++p) {
+      for (size_t q = 0; q < b.parameters.size(); ++q) {
+        if (b.z_offset[p] >= 0 && b.z_offset[q] > b.z_offset[p])
+          after[block_at[b.z_offset[p]]].push_back(block_at[b.z_offset[q]]);
+      }
+    }
+  }
+  std::vector<std::vector<int>> prefix(num_blocks);  // rows of after[u][k] start below u's own
+  for (int u = 0; u < num_blocks; ++u) {
+    std::sort(after[u].begin(), after[u].end());
+    after[u].erase(std::unique(after[u].begin(), after[u].end()), after[u].end());
+    int rows = 0;
+    for (int v : after[u]) prefix[u].push_back(std::exchange(rows, rows + block_size[v]));
+  }
+  normal_pattern_.resize(num_inner_, num_inner_);
+  Eigen::Index normal_nnz = 0;
+  for (int u = 0; u < num_blocks; ++u) {
+    const int later = after[u].empty() ? 0 : prefix[u].back() + block_size[after[u].back()];
+    normal_nnz += static_cast<Eigen::Index>(block_size[u]) * (block_size[u] + 1) / 2 +
+                  static_cast<Eigen::Index>(block_size[u]) * later;
+  }
+  normal_pattern_.reserve(normal_nnz);
+  for (int u = 0; u < num_blocks; ++u) {
+    const int start = offset[inner_[u]];
+    for (int l = 0; l < block_size[u]; ++l) {
+      normal_pattern_.startVec(start + l);
+      for (int i = l; i < block_size[u]; ++i)
+        normal_pattern_.insertBack(start + i, start + l) = 0.0;
+      for (int v : after[u]) {
+        const int v_start = offset[inner_[v]];
+        for (int i = 0; i < block_size[v]; ++i)
+          normal_pattern_.insertBack(v_start + i, start + l) = 0.0;
+      }
+    }
+  }
+  normal_pattern_.finalize();
+  for (Block& b : blocks_) {
+    int column = 0;
+    for (size_t p = 0; p < b.parameters.size(); ++p) {
+      b.local_column.push_back(b.z_offset[p] >= 0 ? column : -1);
+      if (b.z_offset[p] >= 0) column += b.cost->parameter_block_sizes()[p];
+    }
+    for (size_t p = 0; p < b.parameters.size(); ++p) {
+      for (size_t q = 0; q < b.parameters.size(); ++q) {
+        if (b.z_offset[p] < 0 || b.z_offset[q] < b.z_offset[p]) continue;
+        int row_prefix = 0;
+        if (q != p) {
+          const int u = block_at[b.z_offset[p]];
+          const auto k =
+              std::lower_bound(after[u].begin(), after[u].end(), block_at[b.z_offset[q]]);
+          row_prefix = prefix[u][k - after[u].begin()];
+        }
+        b.normal_pairs.push_back({static_cast<int>(p), static_cast<int>(q), row_prefix});
+      }
+    }
+  }
+}
+
+void SeparableProblem::AddGram(const Block& b, const Eigen::MatrixXd& G, double* values) const {
+  const int* outer = normal_pattern_.outerIndexPtr();
+  const auto& sizes = b.cost->parameter_block_sizes();
+  for (const Block::NormalPair& pair : b.normal_pairs) {
+    const int a = pair.column_block, c = pair.row_block;
+    const int a_size = sizes[a], a_local = b.local_column[a], c_local = b.local_column[c];
+    for (int l = 0; l < a_size; ++l) {
+      const int start = outer[b.z_offset[a] + l];
+      if (a == c) {
+        for (int i = l; i < a_size; ++i) values[start + i - l] += G(a_local + i, a_local + l);
+      } else {
+        double* column = values + start + (a_size - l) + pair.prefix;
+        for (int i = 0; i < sizes[c]; ++i) column[i] += G(c_local + i, a_local + l);
+      }
+    }
+  }
 }
 
 int SeparableProblem::ZIndexOf(const double* value) const {
@@ -136,7 +221,7 @@ Eigen::VectorXd SeparableProblem::ThetaPlus(const Eigen::VectorXd& theta,
 }
 
 double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
-                                   Eigen::MatrixXd* J_theta) const {
+                                   Eigen::MatrixXd* J_theta, SparseMatrix* normal) const {
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const int ambient = problem_->ParameterBlockSize(theta_);
   RowMajor plus_jacobian = RowMajor::Identity(ambient, std::max(num_theta_, 1));
@@ -144,12 +229,22 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
     plus_jacobian.resize(ambient, num_theta_);
     manifold->PlusJacobian(theta_, plus_jacobian.data());
   }
-  *J_z_t = pattern_;
+  // Every entry of J_z^T is written below; the normal matrix is summed into.
+  if (J_z_t->nonZeros() != pattern_.nonZeros() || J_z_t->cols() != pattern_.cols())
+    *J_z_t = pattern_;
   r->resize(num_rows_);
   J_theta->setZero(num_rows_, num_theta_);
   double* values = J_z_t->valuePtr();
+  if (normal != nullptr) {
+    if (normal->nonZeros() != normal_pattern_.nonZeros() || normal->cols() != num_inner_)
+      *normal = normal_pattern_;
+    std::fill_n(normal->valuePtr(), normal->nonZeros(), 0.0);
+    normal_share_.assign(normal->nonZeros(), 0.0);
+  }
 
-  const auto evaluate = [&](size_t first, size_t last, double* cost) {
+  const auto evaluate = [&](size_t first, size_t last, double* cost, double* normal_values) {
+    RowMajor local;  // the block's weighted z Jacobian
+    Eigen::MatrixXd gram;
     std::vector<double> residuals;
     std::vector<std::vector<double>> jacobians;
     std::vector<double*> jacobian_ptrs;
@@ -178,13 +273,16 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
       }
       r->segment(b.row, m) = weight * e;
       const int z_columns = static_cast<int>(b.slots.size()) / m;
+      if (normal_values != nullptr) local.resize(m, z_columns);
       for (int row = 0; row < m; ++row) {
-        int local = 0;
+        int column = 0;
         for (size_t p = 0; p < b.parameters.size(); ++p) {
           const double* jp = jacobians[p].data() + static_cast<size_t>(row) * sizes[p];
           if (b.z_offset[p] >= 0) {
-            for (int j = 0; j < sizes[p]; ++j)
-              values[b.slots[row * z_columns + local++]] = weight * jp[j];
+            for (int j = 0; j < sizes[p]; ++j, ++column) {
+              values[b.slots[row * z_columns + column]] = weight * jp[j];
+              if (normal_values != nullptr) local(row, column) = weight * jp[j];
+            }
           } else if (b.z_offset[p] == kTheta) {
             for (int t = 0; t < num_theta_; ++t) {
               double sum = 0.0;
@@ -194,6 +292,10 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
           }
         }
       }
+      if (normal_values != nullptr && z_columns > 0) {
+        gram.noalias() = local.transpose() * local;
+        AddGram(b, gram, normal_values);
+      }
     }
   };
   double costs[kThreads] = {0.0};
@@ -202,9 +304,17 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
   for (int t = 0; t < kThreads; ++t) {
     const size_t first = std::min(blocks_.size(), t * chunk);
     const size_t last = std::min(blocks_.size(), first + chunk);
-    threads.emplace_back(evaluate, first, last, &costs[t]);
+    double* normal_values = normal == nullptr ? nullptr
+                            : t == 0          ? normal->valuePtr()
+                                              : normal_share_.data();
+    threads.emplace_back(evaluate, first, last, &costs[t], normal_values);
   }
   for (std::thread& t : threads) t.join();
+  if (normal != nullptr) {
+    static_assert(kThreads == 2, "the normal matrix is summed from two shares");
+    Eigen::Map<Eigen::VectorXd>(normal->valuePtr(), normal->nonZeros()) +=
+        Eigen::Map<const Eigen::VectorXd>(normal_share_.data(), normal->nonZeros());
+  }
   double cost = 0.0;
   for (double c : costs) cost += c;
   return cost;

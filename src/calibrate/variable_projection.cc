@@ -18,10 +18,9 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, formed by
-// CHOLMOD from J_z^T (what Ceres' SPARSE_NORMAL_CHOLESKY does), Jacobi-scaled. The ordering and
-// symbolic factorization are computed once: J_z's structure does not depend on theta.
-// (Forming J_z^T J_z here block by block, dense within each residual block, was not faster.)
+// Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, Jacobi-scaled.
+// The ordering and symbolic factorization are computed once: J_z's structure does not depend
+// on theta.
 class InnerSolver {
  public:
   InnerSolver() { cholmod_start(&common_); }
@@ -41,16 +40,26 @@ class InnerSolver {
     trailing_ = std::move(trailing);
   }
 
-  // J_z_t: J_z transposed (column j holds row j of J_z). False when CHOLMOD fails (J_z^T J_z
-  // not positive definite: the inner unknowns are not determined at this theta; or out of
-  // memory): the caller treats the point as unusable.
-  bool Factorize(const SparseMatrix& J_z_t) {
+  // J_z_t: J_z transposed (column j holds row j of J_z); normal: the lower triangle of
+  // J_z^T J_z (SeparableProblem::Linearize), scaled here in place. False when CHOLMOD fails
+  // (J_z^T J_z not positive definite: the inner unknowns are not determined at this theta; or
+  // out of memory): the caller treats the point as unusable.
+  bool Factorize(const SparseMatrix& J_z_t, SparseMatrix* normal) {
     J_z_t_ = &J_z_t;
-    const Eigen::VectorXd norms = J_z_t.cwiseAbs2() * Eigen::VectorXd::Ones(J_z_t.cols());
-    scale_ = (norms.array().sqrt() + 1e-300).inverse().matrix();
-    scaled_ = scale_.asDiagonal() * J_z_t;
-    scaled_.makeCompressed();
-    cholmod_sparse A = Eigen::viewAsCholmod(scaled_);
+    const int n = static_cast<int>(normal->cols());
+    const int* outer = normal->outerIndexPtr();
+    const int* row = normal->innerIndexPtr();
+    double* value = normal->valuePtr();
+    scale_.resize(n);
+    for (int j = 0; j < n; ++j) {  // each column's first entry is its diagonal
+      DCHECK_EQ(row[outer[j]], j);
+      scale_(j) = 1.0 / (std::sqrt(value[outer[j]]) + 1e-300);
+    }
+    for (int j = 0; j < n; ++j) {
+      for (int k = outer[j]; k < outer[j + 1]; ++k) value[k] *= scale_(row[k]) * scale_(j);
+    }
+    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
+    A.stype = -1;  // the lower triangle of a symmetric matrix
     if (factor_ == nullptr && !Analyze(&A)) return false;
     cholmod_factorize(&A, factor_, &common_);
     trailing_block_.resize(0, 0);
@@ -185,7 +194,6 @@ class InnerSolver {
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   const SparseMatrix* J_z_t_ = nullptr;
-  SparseMatrix scaled_;
   Eigen::VectorXd scale_;
   std::vector<int> trailing_;   // z indices ordered last
   bool trailing_last_ = false;  // ... and the analysis kept them there
@@ -236,25 +244,27 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
   SeparableProblem separable(problem, nonlinear_block);
   InnerSolver inner;
   Eigen::VectorXd r;
-  SparseMatrix J_z_t;
+  SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
   // With a robust loss: reweighted least squares until the cost stops falling.
   // Infinite when the inner problem cannot be solved there.
   const auto project = [&]() {
-    double cost = separable.Linearize(&r, &J_z_t, &J_theta);
+    // Linear in z: J_z, and so the factorization, stays that of the first linearization.
+    SparseMatrix* const reweighted = separable.linear_in_z() ? nullptr : &normal;
+    double cost = separable.Linearize(&r, &J_z_t, &J_theta, &normal);
     for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
-      if (!std::isfinite(cost) || !inner.Factorize(J_z_t))
+      if (!std::isfinite(cost) || !inner.Factorize(J_z_t, &normal))
         return std::numeric_limits<double>::infinity();
       Eigen::MatrixXd step;
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
       const double previous = cost;
-      cost = separable.Linearize(&r, &J_z_t, &J_theta);
+      cost = separable.Linearize(&r, &J_z_t, &J_theta, reweighted);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
-    if (!separable.linear_in_z() && !inner.Factorize(J_z_t))  // at the final weights
+    if (!separable.linear_in_z() && !inner.Factorize(J_z_t, &normal))  // at the final weights
       return std::numeric_limits<double>::infinity();
     return cost;
   };

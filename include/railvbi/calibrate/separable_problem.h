@@ -13,8 +13,8 @@ namespace railvbi {
 // A ceres::Problem seen as r(z, theta) for variable projection: z is every non-constant
 // parameter block but theta (stacked in the problem's block order), theta one block in its
 // tangent space (the free parameters of a SubsetManifold). Linearize() evaluates the residual
-// blocks directly into a fixed sparsity pattern of J_z^T (no per-call structure building, which
-// made ceres::Problem::Evaluate cost seconds on three crossings).
+// blocks directly into fixed sparsity patterns of J_z^T and of J_z^T J_z (no per-call structure
+// building, which made ceres::Problem::Evaluate cost seconds on three crossings).
 class SeparableProblem {
  public:
   using SparseMatrix = Eigen::SparseMatrix<double>;
@@ -39,7 +39,11 @@ class SeparableProblem {
   // The residuals, J_z transposed (column i: row i of J_z) and J_theta (dense, tangent) at the
   // blocks' current values; returns the cost. A robust loss is applied as iteratively
   // reweighted least squares: residual and Jacobian rows scaled by sqrt(rho'(|r|^2)).
-  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta) const;
+  // With `normal`, also the lower triangle of J_z^T J_z, summed residual block by residual
+  // block (each block's small dense Gram matrix): CHOLMOD factorizes it twice as fast as it
+  // forms and factorizes J_z J_z^T from J_z^T itself. Reuses the outputs' storage.
+  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta,
+                   SparseMatrix* normal = nullptr) const;
 
  private:
   struct Block {  // one residual block
@@ -51,7 +55,17 @@ class SeparableProblem {
     // Per residual row: the positions in J_z^T's value array of the block's z entries, in the
     // order of the concatenated local Jacobian columns.
     std::vector<int> slots;
+    // The block's z parameter blocks' first columns in its local Jacobian (-1 for the others).
+    std::vector<int> local_column;
+    // The pairs of its z parameter blocks that meet in the normal matrix's lower triangle.
+    struct NormalPair {
+      int column_block, row_block;  // indices into `parameters`, column_block's z offset lower
+      int prefix;                   // where row_block's rows start below column_block's own
+    };
+    std::vector<NormalPair> normal_pairs;
   };
+  // Adds the block's Gram matrix G (its local z columns) into the normal matrix's `values`.
+  void AddGram(const Block& b, const Eigen::MatrixXd& G, double* values) const;
 
   ceres::Problem* problem_;
   double* theta_;
@@ -60,7 +74,11 @@ class SeparableProblem {
   std::vector<Block> blocks_;
   int num_inner_ = 0, num_theta_ = 0, num_rows_ = 0;
   bool linear_in_z_ = true;
-  SparseMatrix pattern_;  // J_z^T's structure (values zero)
+  SparseMatrix pattern_;         // J_z^T's structure (values zero)
+  SparseMatrix normal_pattern_;  // J_z^T J_z's lower triangle (values zero)
+  // The second thread's share of the normal matrix, summed into it after (kept between calls:
+  // fresh memory costs page faults that cost as much as the sums).
+  mutable std::vector<double> normal_share_;
 };
 
 }  // namespace railvbi

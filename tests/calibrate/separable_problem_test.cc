@@ -1,0 +1,99 @@
+#include "railvbi/calibrate/separable_problem.h"
+
+#include <ceres/ceres.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace railvbi {
+namespace {
+
+// r = A1 x1 + A2 x2 + theta-weighted x3 (bilinear in theta and x3), with a fixed pseudo-random
+// A per block: every Jacobian entry distinct.
+struct MixingResidual {
+  explicit MixingResidual(int seed) : seed_(seed) {}
+  template <typename T>
+  bool operator()(const T* x1, const T* x2, const T* x3, const T* theta, T* r) const {
+    for (int i = 0; i < 3; ++i) {
+      const double a = 0.3 + 0.1 * ((seed_ * 7 + i * 3) % 11);
+      r[i] = a * x1[0] + (a + 0.2) * x2[0] - (a - 0.5) * x2[1] +
+             theta[0] * (x3[0] * (1.0 + 0.1 * i) + x3[2] * a) + theta[1] * x3[1];
+    }
+    return true;
+  }
+  int seed_;
+};
+
+class SeparableProblemTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    a_ << 0.5;
+    b_ << 1.0, -2.0;
+    c_ << 0.1, 0.2, 0.3;
+    d_ << 2.0, 3.0;
+    e_ << 7.0;
+    theta_ << 1.5, -0.5;
+    // Blocks in different orders and combinations, one of them constant (e_).
+    problem_.AddResidualBlock(Mixing(1), nullptr, a_.data(), b_.data(), c_.data(), theta_.data());
+    problem_.AddResidualBlock(Mixing(2), new ceres::HuberLoss(0.5), e_.data(), d_.data(), c_.data(),
+                              theta_.data());
+    problem_.AddResidualBlock(Mixing(3), nullptr, a_.data(), d_.data(), c_.data(), theta_.data());
+    problem_.SetParameterBlockConstant(e_.data());
+  }
+
+  static ceres::CostFunction* Mixing(int seed) {
+    return new ceres::AutoDiffCostFunction<MixingResidual, 3, 1, 2, 3, 2>(new MixingResidual(seed));
+  }
+
+  Eigen::Matrix<double, 1, 1> a_, e_;
+  Eigen::Vector2d b_, d_, theta_;
+  Eigen::Vector3d c_;
+  ceres::Problem problem_;
+};
+
+TEST_F(SeparableProblemTest, NormalMatrixIsTheLowerTriangleOfJzTransposeJz) {
+  SeparableProblem separable(&problem_, theta_.data());
+  ASSERT_EQ(separable.num_inner(), 1 + 2 + 3 + 2);
+  ASSERT_EQ(separable.num_theta(), 2);
+  EXPECT_FALSE(separable.linear_in_z());
+
+  Eigen::VectorXd r;
+  SeparableProblem::SparseMatrix J_z_t, normal;
+  Eigen::MatrixXd J_theta;
+  for (int call = 0; call < 2; ++call) {  // the second reuses the outputs' storage
+    separable.Linearize(&r, &J_z_t, &J_theta, &normal);
+    const Eigen::MatrixXd dense_J_z_t(J_z_t);
+    const Eigen::MatrixXd expected = dense_J_z_t * dense_J_z_t.transpose();
+    const Eigen::MatrixXd lower(normal);
+    ASSERT_EQ(lower.rows(), expected.rows());
+    EXPECT_TRUE(lower.isApprox(Eigen::MatrixXd(expected.triangularView<Eigen::Lower>()), 1e-14))
+        << "call " << call << "\n"
+        << lower << "\nexpected\n"
+        << expected;
+    EXPECT_GT(expected.triangularView<Eigen::StrictlyLower>().toDenseMatrix().cwiseAbs().sum(),
+              0.0);
+    // Each column's first stored entry is its diagonal (what the Jacobi scaling reads).
+    for (int j = 0; j < normal.outerSize(); ++j)
+      EXPECT_EQ(normal.innerIndexPtr()[normal.outerIndexPtr()[j]], j);
+  }
+}
+
+TEST_F(SeparableProblemTest, NormalMatrixFollowsTheParameters) {
+  SeparableProblem separable(&problem_, theta_.data());
+  Eigen::VectorXd r;
+  SeparableProblem::SparseMatrix J_z_t, normal;
+  Eigen::MatrixXd J_theta;
+  separable.Linearize(&r, &J_z_t, &J_theta, &normal);
+  const Eigen::MatrixXd before(normal);
+  separable.SetTheta(Eigen::Vector2d(0.5, 2.0));
+  separable.Linearize(&r, &J_z_t, &J_theta, &normal);
+  const Eigen::MatrixXd dense_J_z_t(J_z_t);
+  const Eigen::MatrixXd expected = dense_J_z_t * dense_J_z_t.transpose();
+  EXPECT_TRUE(Eigen::MatrixXd(normal).isApprox(
+      Eigen::MatrixXd(expected.triangularView<Eigen::Lower>()), 1e-14));
+  EXPECT_FALSE(Eigen::MatrixXd(normal).isApprox(before, 1e-3));  // the negative control
+}
+
+}  // namespace
+}  // namespace railvbi
