@@ -216,13 +216,17 @@ std::vector<LinearCombination> CrossingProblem::KnotValues() const {
   return values;
 }
 
-VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
+void CrossingProblem::PrepareCalibration() {
   CHECK(calibrating());
   VariableProjectionOptions options;
   options.max_iterations = options_.max_iterations;
   if (options_.profile_std) options.variance_of = KnotValues();
-  VariableProjectionSummary summary =
-      SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
+  calibrator_ = std::make_unique<VariableProjection>(problem_.get(), theta_.data(), options);
+}
+
+VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
+  if (calibrator_ == nullptr) PrepareCalibration();
+  VariableProjectionSummary summary = calibrator_->Solve(verbose);
   reduced_information_ = summary.reduced_information;
   if (options_.profile_std) profile_variance_ = summary.variance;
   return summary;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "railvbi/calibrate/separable_problem.h"
 
@@ -58,12 +59,18 @@ class InnerSolver {
     for (int j = 0; j < n; ++j) {
       for (int k = outer[j]; k < outer[j + 1]; ++k) value[k] *= scale_(row[k]) * scale_(j);
     }
-    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
-    A.stype = -1;  // the lower triangle of a symmetric matrix
+    cholmod_sparse A = SymmetricView(normal);
     if (factor_ == nullptr && !Analyze(&A)) return false;
     cholmod_factorize(&A, factor_, &common_);
     trailing_block_.resize(0, 0);
     return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
+  }
+
+  // The ordering and symbolic factorization from the normal matrix's pattern alone (else the
+  // first Factorize() does it). False when CHOLMOD fails.
+  bool Analyze(SparseMatrix* normal) {
+    cholmod_sparse A = SymmetricView(normal);
+    return factor_ != nullptr || Analyze(&A);
   }
 
   // The residuals B - J_z X of the least-squares fit X of B's columns by J_z's (factorized
@@ -139,6 +146,12 @@ class InnerSolver {
   }
 
  private:
+  static cholmod_sparse SymmetricView(SparseMatrix* normal) {
+    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
+    A.stype = -1;  // the lower triangle of a symmetric matrix
+    return A;
+  }
+
   bool Analyze(cholmod_sparse* A) {
     trailing_last_ = false;
     if (trailing_.empty()) {
@@ -236,16 +249,57 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
-                                                    double* nonlinear_block,
-                                                    const VariableProjectionOptions& options,
-                                                    bool verbose) {
-  const auto start = std::chrono::steady_clock::now();
-  SeparableProblem separable(problem, nonlinear_block);
+struct VariableProjection::Workspace {
+  Workspace(ceres::Problem* problem, double* nonlinear_block, VariableProjectionOptions o)
+      : options(std::move(o)), separable(problem, nonlinear_block) {}
+  VariableProjectionOptions options;
+  SeparableProblem separable;
   InnerSolver inner;
   Eigen::VectorXd r;
   SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
+  double setup_time_s = 0.0;
+};
+
+VariableProjection::VariableProjection(ceres::Problem* problem, double* nonlinear_block,
+                                       VariableProjectionOptions options) {
+  const auto start = std::chrono::steady_clock::now();
+  w_ = std::make_unique<Workspace>(problem, nonlinear_block, std::move(options));
+  std::vector<int> reported;
+  for (const LinearCombination& combination : w_->options.variance_of) {
+    for (const auto& term : combination) {
+      reported.push_back(w_->separable.ZIndexOf(term.first));
+      CHECK_GE(reported.back(), 0) << "variable projection: a reported combination reads a "
+                                      "value that is not an inner unknown";
+    }
+  }
+  w_->inner.OrderLast(reported);
+  // The outputs' storage, touched here (fresh memory's page faults are a good part of the first
+  // evaluation's cost), and the analysis; a failure of the latter shows in Solve().
+  w_->J_z_t = w_->separable.jacobian_pattern();
+  w_->normal = w_->separable.normal_pattern();
+  w_->inner.Analyze(&w_->normal);
+  w_->setup_time_s = Seconds(start);
+}
+
+VariableProjection::~VariableProjection() = default;
+
+VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
+                                                    double* nonlinear_block,
+                                                    const VariableProjectionOptions& options,
+                                                    bool verbose) {
+  return VariableProjection(problem, nonlinear_block, options).Solve(verbose);
+}
+
+VariableProjectionSummary VariableProjection::Solve(bool verbose) {
+  const auto start = std::chrono::steady_clock::now();
+  const VariableProjectionOptions& options = w_->options;
+  SeparableProblem& separable = w_->separable;
+  InnerSolver& inner = w_->inner;
+  Eigen::VectorXd& r = w_->r;
+  SparseMatrix &J_z_t = w_->J_z_t, &normal = w_->normal;
+  Eigen::MatrixXd& J_theta = w_->J_theta;
+  const auto elapsed = [&]() { return w_->setup_time_s + Seconds(start); };
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
   // With a robust loss: reweighted least squares until the cost stops falling.
@@ -269,16 +323,6 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     return cost;
   };
 
-  std::vector<int> reported;
-  for (const LinearCombination& combination : options.variance_of) {
-    for (const auto& term : combination) {
-      reported.push_back(separable.ZIndexOf(term.first));
-      CHECK_GE(reported.back(), 0) << "variable projection: a reported combination reads a "
-                                      "value that is not an inner unknown";
-    }
-  }
-  inner.OrderLast(reported);
-
   VariableProjectionSummary summary;
   Eigen::VectorXd theta = separable.GetTheta();
   double cost = project();
@@ -291,7 +335,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     summary.variance =
         Eigen::VectorXd::Constant(static_cast<Eigen::Index>(options.variance_of.size()),
                                   std::numeric_limits<double>::quiet_NaN());
-    summary.time_s = Seconds(start);
+    summary.time_s = elapsed();
     return summary;
   }
   double mu = 1e-10;  // Levenberg-Marquardt damping, relative to diag(D^T D)
@@ -363,7 +407,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
     if (verbose) {
       VLOG(1) << "variable projection step " << summary.iterations << ": cost " << trial << " (was "
               << cost << "), |step| " << step.lpNorm<Eigen::Infinity>() << ", damping " << mu
-              << ", " << Seconds(start) << " s";
+              << ", " << elapsed() << " s";
     }
     if (trial <= cost) {
       const bool small_decrease = cost - trial <= options.cost_tolerance * cost;
@@ -393,7 +437,7 @@ VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
       Variances(separable, options.variance_of, X, summary.reduced_information, &inner);
   summary.variance_time_s = Seconds(variance_start);
   summary.final_cost = cost;
-  summary.time_s = Seconds(start);
+  summary.time_s = elapsed();
   return summary;
 }
 

@@ -1,6 +1,8 @@
 #include "railvbi/pipeline/calibrate_stage.h"
 
 #include <cmath>
+#include <future>
+#include <memory>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/core/input_error.h"
@@ -54,6 +56,13 @@ CalibrationOutcome RunCalibration(const Config& config,
   const VbiModel model = MakeEstimatorModel(config, true);
   const std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
   CalibrationOutcome out;
+  // The full problem and its calibrator's set-up do not depend on theta: built in a second
+  // thread while the coarse stage runs (the two cores' other one is mostly idle then).
+  auto building = std::async(std::launch::async, [&model, &inputs, &options] {
+    auto built = std::make_unique<CrossingProblem>(model, inputs, options);
+    if (built->calibrating()) built->PrepareCalibration();
+    return built;
+  });
   ParameterVector theta = ParameterVector::Zero();
   std::string coarse_note;
   double coarse_time_s = 0.0;
@@ -76,7 +85,8 @@ CalibrationOutcome RunCalibration(const Config& config,
     coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
                   " modes per span): " + std::to_string(s.iterations) + " steps, " + s.message;
   }
-  CrossingProblem problem(model, inputs, options);
+  const std::unique_ptr<CrossingProblem> fine = building.get();
+  CrossingProblem& problem = *fine;
   problem.set_theta(theta);
   out.smoother = SolveAndReport(&problem);
   out.smoother.report.message += coarse_note;

@@ -88,6 +88,10 @@ class CrossingProblem {
   // The calibrator: variable projection over theta (calibrate/variable_projection.h), from the
   // current theta (set_theta). Requires calibrating().
   VariableProjectionSummary Calibrate(bool verbose = false);
+  // The calibrator's set-up, which reads no parameter value (theta may be set after): the first
+  // Calibrate() does it when it has not been done; done beforehand, it may run in a thread of
+  // its own while another problem is solved. Requires calibrating().
+  void PrepareCalibration();
 
   const ParameterVector& theta() const { return theta_; }
   // Starts the calibrator elsewhere than at the nominal values (prior stays at theta = 0).
@@ -121,6 +125,7 @@ class CrossingProblem {
   std::optional<Eigen::MatrixXd> reduced_information_;  // after Calibrate(), free parameters
   std::optional<Eigen::VectorXd> profile_variance_;     // at the knots
   std::unique_ptr<ceres::Problem> problem_;
+  std::unique_ptr<VariableProjection> calibrator_;  // after PrepareCalibration()
 };
 
 }  // namespace railvbi

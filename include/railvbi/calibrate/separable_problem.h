@@ -26,6 +26,10 @@ class SeparableProblem {
   // No robust loss: the residuals are linear in z.
   bool linear_in_z() const { return linear_in_z_; }
 
+  // The structures Linearize() fills (values zero).
+  const SparseMatrix& jacobian_pattern() const { return pattern_; }
+  const SparseMatrix& normal_pattern() const { return normal_pattern_; }
+
   // The index in z of a scalar inside an inner block; -1 when it is not in one.
   int ZIndexOf(const double* value) const;
 

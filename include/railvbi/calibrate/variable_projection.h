@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,7 +35,7 @@ struct VariableProjectionSummary {
   // initial_cost: at the starting theta with the states and profile already solved for (not
   // at the start's states, as Ceres reports it).
   double initial_cost = 0.0, final_cost = 0.0;
-  double time_s = 0.0;           // all of it
+  double time_s = 0.0;           // all of it, the set-up (VariableProjection's constructor) too
   double variance_time_s = 0.0;  // of which the variances of options.variance_of
   std::string message;
   // The Gauss-Newton information of the free parameters at the solution, with the inner
@@ -53,8 +54,29 @@ struct VariableProjectionSummary {
 // the exact linear least-squares solution (one sparse Cholesky of J_z^T J_z), and theta takes
 // Levenberg-Marquardt steps on the reduced cost, whose Jacobian is J_theta projected off the
 // range of J_z. The joint iteration zig-zags along the valleys that the products of states and
-// parameters make (mc and E move together); the projected one does not. Leaves the solution
-// in the problem's blocks; `verbose` logs one line per step at VLOG(1) (`--v=1`).
+// parameters make (mc and E move together); the projected one does not.
+//
+// In two parts: the constructor sets up what depends on the problem's structure only (the
+// evaluation patterns, the elimination ordering, the symbolic factorization); it reads no
+// parameter value, so it may run in a thread of its own while another problem is solved.
+// Solve() minimizes from the blocks' current values and leaves the solution in them; `verbose`
+// logs one line per step at VLOG(1) (`--v=1`). The problem's structure must not change between.
+class VariableProjection {
+ public:
+  VariableProjection(ceres::Problem* problem, double* nonlinear_block,
+                     VariableProjectionOptions options);
+  ~VariableProjection();
+  VariableProjection(const VariableProjection&) = delete;
+  VariableProjection& operator=(const VariableProjection&) = delete;
+
+  VariableProjectionSummary Solve(bool verbose = false);
+
+ private:
+  struct Workspace;
+  std::unique_ptr<Workspace> w_;
+};
+
+// Both parts at once.
 VariableProjectionSummary SolveByVariableProjection(ceres::Problem* problem,
                                                     double* nonlinear_block,
                                                     const VariableProjectionOptions& options,
