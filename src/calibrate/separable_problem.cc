@@ -229,12 +229,15 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
     plus_jacobian.resize(ambient, num_theta_);
     manifold->PlusJacobian(theta_, plus_jacobian.data());
   }
+  CHECK(J_z_t != nullptr || normal == nullptr) << "the normal matrix needs J_z";
   // Every entry of J_z^T is written below; the normal matrix is summed into.
-  if (J_z_t->nonZeros() != pattern_.nonZeros() || J_z_t->cols() != pattern_.cols())
+  if (J_z_t != nullptr &&
+      (J_z_t->nonZeros() != pattern_.nonZeros() || J_z_t->cols() != pattern_.cols())) {
     *J_z_t = pattern_;
+  }
   r->resize(num_rows_);
   J_theta->setZero(num_rows_, num_theta_);
-  double* values = J_z_t->valuePtr();
+  double* values = J_z_t != nullptr ? J_z_t->valuePtr() : nullptr;
   if (normal != nullptr) {
     if (normal->nonZeros() != normal_pattern_.nonZeros() || normal->cols() != num_inner_)
       *normal = normal_pattern_;
@@ -257,7 +260,8 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
       jacobian_ptrs.resize(b.parameters.size());
       for (size_t p = 0; p < b.parameters.size(); ++p) {
         jacobians[p].resize(static_cast<size_t>(m) * sizes[p]);
-        jacobian_ptrs[p] = b.z_offset[p] == kConstant ? nullptr : jacobians[p].data();
+        const bool wanted = b.z_offset[p] == kTheta || (b.z_offset[p] >= 0 && values != nullptr);
+        jacobian_ptrs[p] = wanted ? jacobians[p].data() : nullptr;
       }
       CHECK(b.cost->Evaluate(b.parameters.data(), residuals.data(), jacobian_ptrs.data()))
           << "variable projection: a residual could not be evaluated";
@@ -278,7 +282,7 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
         int column = 0;
         for (size_t p = 0; p < b.parameters.size(); ++p) {
           const double* jp = jacobians[p].data() + static_cast<size_t>(row) * sizes[p];
-          if (b.z_offset[p] >= 0) {
+          if (b.z_offset[p] >= 0 && values != nullptr) {
             for (int j = 0; j < sizes[p]; ++j, ++column) {
               values[b.slots[row * z_columns + column]] = weight * jp[j];
               if (normal_values != nullptr) local(row, column) = weight * jp[j];

@@ -24,7 +24,10 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // on theta.
 class InnerSolver {
  public:
-  InnerSolver() { cholmod_start(&common_); }
+  InnerSolver() {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;  // also for small problems: TrailingBlock() reads it
+  }
   ~InnerSolver() {
     if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
     cholmod_finish(&common_);
@@ -182,25 +185,27 @@ class InnerSolver {
   }
 
   // The factor's trailing m x m block (the Cholesky factor of the trailing unknowns' Schur
-  // complement), dense, at the last factorization.
+  // complement), dense, at the last factorization: read from the supernodes that hold its
+  // columns (each a dense column-major block below its row indices).
   const Eigen::MatrixXd& TrailingBlock() {
     if (trailing_block_.size() > 0) return trailing_block_;
-    const int m = static_cast<int>(trailing_.size());
-    cholmod_factor* copy = cholmod_copy_factor(factor_, &common_);
-    cholmod_sparse* L = copy ? cholmod_factor_to_sparse(copy, &common_) : nullptr;
-    CHECK(L != nullptr)
-        << "variable projection: CHOLMOD could not copy its factor (out of memory?)";
-    const int n = static_cast<int>(L->ncol);
-    const int* p = static_cast<const int*>(L->p);
-    const int* i = static_cast<const int*>(L->i);
-    const double* x = static_cast<const double*>(L->x);
+    CHECK(factor_->is_super && factor_->is_ll);
+    const int m = static_cast<int>(trailing_.size()), n = static_cast<int>(factor_->n);
+    const int first = n - m;
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    const int* px = static_cast<const int*>(factor_->px);
+    const int* rows = static_cast<const int*>(factor_->s);
+    const double* x = static_cast<const double*>(factor_->x);
     trailing_block_ = Eigen::MatrixXd::Zero(m, m);
-    for (int col = n - m; col < n; ++col) {
-      for (int k = p[col]; k < p[col + 1]; ++k)
-        trailing_block_(i[k] - (n - m), col - (n - m)) = x[k];
+    for (int k = static_cast<int>(factor_->nsuper) - 1; k >= 0 && super[k + 1] > first; --k) {
+      const int height = pi[k + 1] - pi[k];
+      for (int col = std::max(super[k], first); col < super[k + 1]; ++col) {
+        const double* values = x + px[k] + static_cast<size_t>(col - super[k]) * height;
+        for (int i = col - super[k]; i < height; ++i)  // on and below the diagonal
+          trailing_block_(rows[pi[k] + i] - first, col - first) = values[i];
+      }
     }
-    cholmod_free_sparse(&L, &common_);
-    cholmod_free_factor(&copy, &common_);
     return trailing_block_;
   }
 
@@ -305,8 +310,10 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   // With a robust loss: reweighted least squares until the cost stops falling.
   // Infinite when the inner problem cannot be solved there.
   const auto project = [&]() {
-    // Linear in z: J_z, and so the factorization, stays that of the first linearization.
+    // Linear in z: J_z, and so the factorization, stays that of the first linearization, and
+    // only the residuals and J_theta are evaluated again at the new z.
     SparseMatrix* const reweighted = separable.linear_in_z() ? nullptr : &normal;
+    SparseMatrix* const reweighted_J_z_t = separable.linear_in_z() ? nullptr : &J_z_t;
     double cost = separable.Linearize(&r, &J_z_t, &J_theta, &normal);
     for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
       if (!std::isfinite(cost) || !inner.Factorize(J_z_t, &normal))
@@ -315,7 +322,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
       const double previous = cost;
-      cost = separable.Linearize(&r, &J_z_t, &J_theta, reweighted);
+      cost = separable.Linearize(&r, reweighted_J_z_t, &J_theta, reweighted);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
     if (!separable.linear_in_z() && !inner.Factorize(J_z_t, &normal))  // at the final weights
@@ -343,12 +350,15 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   // small here (measurement noise): Kaufman's D^T D alone over-estimated the curvature along
   // the mc-E valley 2.4-fold and the steps converged linearly (ratio 0.6). As NL2SOL does, the
   // residual part S is learnt by a symmetric rank-one secant update from the exact gradients.
-  Eigen::MatrixXd S, previous_step, X;
+  Eigen::MatrixXd S, previous_step, X, D;
   Eigen::VectorXd previous_gradient;
+  // False after a rejected trial: the factorization is the trial's, while D, r and J_theta are
+  // this theta's, kept from before it.
+  bool factorization_at_theta = true;
   for (;;) {
     // Kaufman's reduced Jacobian at (z*(theta), theta): J_theta off the range of J_z, with the
     // factorization project() left at this theta (J_z does not depend on z).
-    const Eigen::MatrixXd D = inner.FitResiduals(J_theta, &X);
+    if (factorization_at_theta) D = inner.FitResiduals(J_theta, &X);
     summary.reduced_information = D.transpose() * D;
     if (separable.num_theta() == 0) {  // nothing but the inner solve
       summary.converged = true;
@@ -400,9 +410,11 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       llt.compute(damped);
     }
     const Eigen::VectorXd step = -llt.solve(gradient);
-    const Eigen::VectorXd z = separable.GetZ();
+    const Eigen::VectorXd z = separable.GetZ(), r_at_theta = r;
+    const Eigen::MatrixXd J_theta_at_theta = J_theta;
     separable.SetTheta(separable.ThetaPlus(theta, step));
     const double trial = project();
+    factorization_at_theta = true;
     const bool small_step = is_small(step);
     if (verbose) {
       VLOG(1) << "variable projection step " << summary.iterations << ": cost " << trial << " (was "
@@ -420,7 +432,9 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     } else {  // back to the best theta; a vanishing step that does not descend is the minimum
       separable.SetTheta(theta);
       separable.SetZ(z);
-      project();
+      r = r_at_theta;
+      J_theta = J_theta_at_theta;
+      factorization_at_theta = false;
       // The secant part misled the step or the model is poor this far out: plain Gauss-Newton,
       // damped at least enough to matter.
       S.setZero();
@@ -432,6 +446,8 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
                                    : "the cost's decrease fell below the tolerance";
     }
   }
+  // The variances need the factorization at the solution.
+  if (!factorization_at_theta && !options.variance_of.empty()) project();
   const auto variance_start = std::chrono::steady_clock::now();
   summary.variance =
       Variances(separable, options.variance_of, X, summary.reduced_information, &inner);

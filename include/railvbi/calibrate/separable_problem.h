@@ -45,7 +45,9 @@ class SeparableProblem {
   // reweighted least squares: residual and Jacobian rows scaled by sqrt(rho'(|r|^2)).
   // With `normal`, also the lower triangle of J_z^T J_z, summed residual block by residual
   // block (each block's small dense Gram matrix): CHOLMOD factorizes it twice as fast as it
-  // forms and factorizes J_z J_z^T from J_z^T itself. Reuses the outputs' storage.
+  // forms and factorizes J_z J_z^T from J_z^T itself. Without J_z_t (nor `normal`), the
+  // residuals and J_theta only: the z derivatives are not evaluated. Reuses the outputs'
+  // storage.
   double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta,
                    SparseMatrix* normal = nullptr) const;
 
