@@ -21,7 +21,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // Least squares in z for fixed theta: CHOLMOD's supernodal Cholesky of J_z^T J_z, Jacobi-scaled.
 // The ordering and symbolic factorization are computed once: J_z's structure does not depend
-// on theta.
+// on theta. The matrix is handed to CHOLMOD already permuted to its elimination order, so that
+// each factorization starts at once (CHOLMOD otherwise transposes a permuted lower triangle
+// twice per call: half the time of the numeric factorization itself).
 class InnerSolver {
  public:
   InnerSolver() {
@@ -44,36 +46,50 @@ class InnerSolver {
     trailing_ = std::move(trailing);
   }
 
+  // The ordering and symbolic factorization from the pattern of `normal`, the lower triangle of
+  // J_z^T J_z (SeparableProblem::normal_pattern()). Once; false when CHOLMOD fails.
+  bool Analyze(const SparseMatrix& normal) {
+    if (factor_ != nullptr) return true;
+    if (!ChooseOrdering(normal)) return false;
+    BuildPermutedPattern(normal);
+    cholmod_sparse A = SymmetricView(permuted_);
+    const int nmethods = common_.nmethods, ordering = common_.method[0].ordering;
+    const int postorder = common_.postorder;
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_NATURAL;
+    common_.postorder = false;  // perm_ is postordered already
+    factor_ = cholmod_analyze(&A, &common_);
+    common_.nmethods = nmethods;
+    common_.method[0].ordering = ordering;
+    common_.postorder = postorder;
+    return factor_ != nullptr;
+  }
+
   // J_z_t: J_z transposed (column j holds row j of J_z); normal: the lower triangle of
-  // J_z^T J_z (SeparableProblem::Linearize), scaled here in place. False when CHOLMOD fails
-  // (J_z^T J_z not positive definite: the inner unknowns are not determined at this theta; or
-  // out of memory): the caller treats the point as unusable.
-  bool Factorize(const SparseMatrix& J_z_t, SparseMatrix* normal) {
+  // J_z^T J_z (SeparableProblem::Linearize). False when CHOLMOD fails (J_z^T J_z not positive
+  // definite: the inner unknowns are not determined at this theta; or out of memory): the
+  // caller treats the point as unusable.
+  bool Factorize(const SparseMatrix& J_z_t, const SparseMatrix& normal) {
     J_z_t_ = &J_z_t;
-    const int n = static_cast<int>(normal->cols());
-    const int* outer = normal->outerIndexPtr();
-    const int* row = normal->innerIndexPtr();
-    double* value = normal->valuePtr();
+    if (!Analyze(normal)) return false;
+    const int n = static_cast<int>(normal.cols());
+    const int* outer = normal.outerIndexPtr();
+    const int* row = normal.innerIndexPtr();
+    const double* value = normal.valuePtr();
     scale_.resize(n);
     for (int j = 0; j < n; ++j) {  // each column's first entry is its diagonal
       DCHECK_EQ(row[outer[j]], j);
       scale_(j) = 1.0 / (std::sqrt(value[outer[j]]) + 1e-300);
     }
+    double* permuted = permuted_.valuePtr();
     for (int j = 0; j < n; ++j) {
-      for (int k = outer[j]; k < outer[j + 1]; ++k) value[k] *= scale_(row[k]) * scale_(j);
+      for (int k = outer[j]; k < outer[j + 1]; ++k)
+        permuted[slot_[k]] = value[k] * scale_(row[k]) * scale_(j);
     }
-    cholmod_sparse A = SymmetricView(normal);
-    if (factor_ == nullptr && !Analyze(&A)) return false;
+    cholmod_sparse A = SymmetricView(permuted_);
     cholmod_factorize(&A, factor_, &common_);
     trailing_block_.resize(0, 0);
     return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
-  }
-
-  // The ordering and symbolic factorization from the normal matrix's pattern alone (else the
-  // first Factorize() does it). False when CHOLMOD fails.
-  bool Analyze(SparseMatrix* normal) {
-    cholmod_sparse A = SymmetricView(normal);
-    return factor_ != nullptr || Analyze(&A);
   }
 
   // The residuals B - J_z X of the least-squares fit X of B's columns by J_z's (factorized
@@ -99,12 +115,15 @@ class InnerSolver {
 
   // (J_z^T J_z)^-1 b for the columns b of Jt_b.
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& Jt_b) {
-    Eigen::MatrixXd scaled = scale_.asDiagonal() * Jt_b;
-    cholmod_dense b = Eigen::viewAsCholmod(scaled);
+    const int n = static_cast<int>(Jt_b.rows());
+    Eigen::MatrixXd permuted(n, Jt_b.cols());
+    for (int k = 0; k < n; ++k) permuted.row(k) = scale_(perm_[k]) * Jt_b.row(perm_[k]);
+    cholmod_dense b = Eigen::viewAsCholmod(permuted);
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
     CHECK(x != nullptr) << "variable projection: CHOLMOD's solve failed (out of memory?)";
-    Eigen::MatrixXd out = scale_.asDiagonal() *
-                          Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), x->nrow, x->ncol);
+    const Eigen::Map<const Eigen::MatrixXd> solution(static_cast<double*>(x->x), x->nrow, x->ncol);
+    Eigen::MatrixXd out(n, Jt_b.cols());
+    for (int k = 0; k < n; ++k) out.row(perm_[k]) = scale_(perm_[k]) * solution.row(k);
     cholmod_free_dense(&x, &common_);
     return out;
   }
@@ -115,9 +134,8 @@ class InnerSolver {
   Eigen::VectorXd QuadraticForms(const SparseMatrix& E) {
     const int n = static_cast<int>(E.rows()), m = static_cast<int>(trailing_.size());
     if (factor_->is_ll && trailing_last_) {
-      const int* perm = static_cast<const int*>(factor_->Perm);
       std::vector<int> position(n, -1);
-      for (int k = n - m; k < n; ++k) position[perm[k]] = k - (n - m);
+      for (int k = n - m; k < n; ++k) position[perm_[k]] = k - (n - m);
       Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(m, E.cols());
       bool inside = true;
       for (int j = 0; j < E.outerSize(); ++j) {
@@ -149,39 +167,82 @@ class InnerSolver {
   }
 
  private:
-  static cholmod_sparse SymmetricView(SparseMatrix* normal) {
-    cholmod_sparse A = Eigen::viewAsCholmod(*normal);
-    A.stype = -1;  // the lower triangle of a symmetric matrix
+  // CHOLMOD's view of a symmetric matrix's lower triangle (it only reads it; its views of
+  // Eigen's matrices are not const).
+  static cholmod_sparse SymmetricView(const SparseMatrix& lower) {
+    cholmod_sparse A = Eigen::viewAsCholmod(const_cast<SparseMatrix&>(lower));
+    A.stype = -1;
     return A;
   }
 
-  bool Analyze(cholmod_sparse* A) {
-    trailing_last_ = false;
+  // perm_: AMD's elimination order, or CAMD's with the trailing unknowns last, postordered by
+  // CHOLMOD's analysis of the unpermuted matrix.
+  bool ChooseOrdering(const SparseMatrix& normal) {
+    cholmod_sparse A = SymmetricView(normal);
+    const int n = static_cast<int>(A.nrow), m = static_cast<int>(trailing_.size());
+    cholmod_factor* analysis = nullptr;
+    std::vector<int> member(n, 0);
     if (trailing_.empty()) {
-      factor_ = cholmod_analyze(A, &common_);
-      return factor_ != nullptr;
+      analysis = cholmod_analyze(&A, &common_);
+    } else {
+      std::vector<int> perm(n);
+      for (int t : trailing_) member[t] = 1;
+      // cholmod_camd keeps pointers into the workspace that its A A^T product may reallocate
+      // (CHOLMOD 3.0.14): size the workspace for both first.
+      if (!cholmod_allocate_work(A.nrow, std::max<size_t>(4 * A.nrow, A.ncol), 0, &common_) ||
+          !cholmod_camd(&A, nullptr, 0, member.data(), perm.data(), &common_)) {
+        return false;
+      }
+      const int nmethods = common_.nmethods, ordering = common_.method[0].ordering;
+      common_.nmethods = 1;
+      common_.method[0].ordering = CHOLMOD_GIVEN;
+      analysis = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &common_);
+      common_.nmethods = nmethods;
+      common_.method[0].ordering = ordering;
     }
-    const int n = static_cast<int>(A->nrow), m = static_cast<int>(trailing_.size());
-    std::vector<int> member(n, 0), perm(n);
-    for (int t : trailing_) member[t] = 1;
-    // cholmod_camd keeps pointers into the workspace that its A A^T product may reallocate
-    // (CHOLMOD 3.0.14): size the workspace for both first.
-    if (!cholmod_allocate_work(A->nrow, std::max<size_t>(4 * A->nrow, A->ncol), 0, &common_) ||
-        !cholmod_camd(A, nullptr, 0, member.data(), perm.data(), &common_)) {
-      return false;
-    }
-    const int nmethods = common_.nmethods, ordering = common_.method[0].ordering;
-    common_.nmethods = 1;
-    common_.method[0].ordering = CHOLMOD_GIVEN;
-    factor_ = cholmod_analyze_p(A, perm.data(), nullptr, 0, &common_);
-    common_.nmethods = nmethods;
-    common_.method[0].ordering = ordering;
-    if (factor_ == nullptr) return false;
+    if (analysis == nullptr) return false;
+    const int* final_perm = static_cast<const int*>(analysis->Perm);
+    perm_.assign(final_perm, final_perm + n);
+    cholmod_free_factor(&analysis, &common_);
     // The postordering keeps a dense trailing block last; checked all the same.
-    const int* final_perm = static_cast<const int*>(factor_->Perm);
-    trailing_last_ = true;
-    for (int k = n - m; k < n; ++k) trailing_last_ &= member[final_perm[k]] == 1;
+    trailing_last_ = m > 0;
+    for (int k = n - m; k < n; ++k) trailing_last_ = trailing_last_ && member[perm_[k]] == 1;
     return true;
+  }
+
+  // permuted_: the lower triangle of P H P^T's pattern (rows sorted in each column); slot_: where
+  // each entry of H's lower triangle lands in it.
+  void BuildPermutedPattern(const SparseMatrix& normal) {
+    const int n = static_cast<int>(normal.cols());
+    const Eigen::Index nnz = normal.nonZeros();
+    std::vector<int> position(n);  // the inverse permutation
+    for (int k = 0; k < n; ++k) position[perm_[k]] = k;
+    std::vector<int> new_row(nnz), new_column(nnz);
+    std::vector<int> row_start(n + 1, 0), column_start(n + 1, 0);
+    for (int j = 0; j < n; ++j) {
+      for (int k = normal.outerIndexPtr()[j]; k < normal.outerIndexPtr()[j + 1]; ++k) {
+        const int a = position[normal.innerIndexPtr()[k]], b = position[j];
+        new_row[k] = std::max(a, b);
+        new_column[k] = std::min(a, b);
+        ++row_start[new_row[k] + 1];
+        ++column_start[new_column[k] + 1];
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      row_start[i + 1] += row_start[i];
+      column_start[i + 1] += column_start[i];
+    }
+    std::vector<int> by_row(nnz);  // the entries sorted by their new row
+    for (Eigen::Index k = 0; k < nnz; ++k) by_row[row_start[new_row[k]]++] = static_cast<int>(k);
+    permuted_.resize(n, n);
+    permuted_.resizeNonZeros(nnz);
+    std::copy(column_start.begin(), column_start.end(), permuted_.outerIndexPtr());
+    slot_.resize(nnz);
+    for (int k : by_row) {  // appended row by row: each column's rows come out sorted
+      slot_[k] = column_start[new_column[k]]++;
+      permuted_.innerIndexPtr()[slot_[k]] = new_row[k];
+    }
+    std::fill_n(permuted_.valuePtr(), nnz, 0.0);
   }
 
   // The factor's trailing m x m block (the Cholesky factor of the trailing unknowns' Schur
@@ -210,7 +271,10 @@ class InnerSolver {
   }
 
   cholmod_common common_;
-  cholmod_factor* factor_ = nullptr;
+  cholmod_factor* factor_ = nullptr;  // of permuted_, in its natural order
+  std::vector<int> perm_;             // perm_[k]: the unknown eliminated k-th
+  SparseMatrix permuted_;             // the scaled, permuted lower triangle factorized last
+  std::vector<int> slot_;             // H's lower-triangle entry k -> permuted_'s
   const SparseMatrix* J_z_t_ = nullptr;
   Eigen::VectorXd scale_;
   std::vector<int> trailing_;   // z indices ordered last
@@ -283,7 +347,7 @@ VariableProjection::VariableProjection(ceres::Problem* problem, double* nonlinea
   // evaluation's cost), and the analysis; a failure of the latter shows in Solve().
   w_->J_z_t = w_->separable.jacobian_pattern();
   w_->normal = w_->separable.normal_pattern();
-  w_->inner.Analyze(&w_->normal);
+  w_->inner.Analyze(w_->normal);
   w_->setup_time_s = Seconds(start);
 }
 
@@ -316,7 +380,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     SparseMatrix* const reweighted_J_z_t = separable.linear_in_z() ? nullptr : &J_z_t;
     double cost = separable.Linearize(&r, &J_z_t, &J_theta, &normal);
     for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
-      if (!std::isfinite(cost) || !inner.Factorize(J_z_t, &normal))
+      if (!std::isfinite(cost) || !inner.Factorize(J_z_t, normal))
         return std::numeric_limits<double>::infinity();
       Eigen::MatrixXd step;
       inner.FitResiduals(-r, &step);
@@ -325,7 +389,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       cost = separable.Linearize(&r, reweighted_J_z_t, &J_theta, reweighted);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
-    if (!separable.linear_in_z() && !inner.Factorize(J_z_t, &normal))  // at the final weights
+    if (!separable.linear_in_z() && !inner.Factorize(J_z_t, normal))  // at the final weights
       return std::numeric_limits<double>::infinity();
     return cost;
   };
