@@ -19,10 +19,11 @@ CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterRepo
   CalibratedParameters data;
   if (truth) data.truth.emplace();
   for (size_t i = 0; i < r.calibrated.size(); ++i) {
-    const ModelParameter p = r.calibrated[i];
-    data.names.push_back(ModelParameterName(p));
-    data.estimate.push_back(o.estimate(p));
-    data.estimate_std.push_back(o.estimate(p) * r.theta_std(static_cast<Eigen::Index>(i)));
+    const ModelParameter p = r.calibrated[i].parameter;
+    const double estimate = o.Estimate(r.calibrated[i]);
+    data.names.push_back(r.calibrated[i].Name());
+    data.estimate.push_back(estimate);
+    data.estimate_std.push_back(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
     data.nominal.push_back(o.nominal(p));
     if (truth) data.truth->push_back((*truth)(p));
   }
@@ -60,10 +61,10 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
     std::printf("%-6s %14s %14s %14s%s\n", "name", "nominal", "estimate", "std",
                 truth ? "           true" : "");
     for (size_t i = 0; i < r.calibrated.size(); ++i) {
-      const ModelParameter p = r.calibrated[i];
-      std::printf("%-6s %14.6g %14.6g %14.3g", ModelParameterName(p), outcome.nominal(p),
-                  outcome.estimate(p),
-                  outcome.estimate(p) * r.theta_std(static_cast<Eigen::Index>(i)));
+      const ModelParameter p = r.calibrated[i].parameter;
+      const double estimate = outcome.Estimate(r.calibrated[i]);
+      std::printf("%-6s %14.6g %14.6g %14.3g", r.calibrated[i].Name().c_str(), outcome.nominal(p),
+                  estimate, estimate * r.theta_std(static_cast<Eigen::Index>(i)));
       if (truth) std::printf(" %14.6g", (*truth)(p));
       std::printf("\n");
     }

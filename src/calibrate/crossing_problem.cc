@@ -44,6 +44,15 @@ bool SmootherOptions::IsValid(std::string* why) const {
       }
     }
   }
+  for (ModelParameter p : per_crossing) {
+    if (p != kSpringK && p != kBodyMassMc && p != kDamperC && p != kPitchInertiaJc) {
+      problems << "calibration.per_crossing: '" << ModelParameterName(p)
+               << "' is not a vehicle parameter (k, mc, c, Jc)\n";
+    } else if (std::find(calibrated.begin(), calibrated.end(), p) == calibrated.end()) {
+      problems << "calibration.per_crossing: '" << ModelParameterName(p)
+               << "' is not among the calibrated parameters\n";
+    }
+  }
   if (max_iterations < 1)
     problems << "calibration.max_iterations must be >= 1, found " << max_iterations << "\n";
   const std::string text = problems.str();
@@ -75,7 +84,10 @@ ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& c
 CrossingProblem::CrossingProblem(const VbiModel& nominal,
                                  const std::vector<CrossingInput>& crossings,
                                  const SmootherOptions& options)
-    : options_(options), grid_(GridFor(nominal, crossings, options)) {
+    : options_(options),
+      grid_(GridFor(nominal, crossings, options)),
+      layout_(static_cast<int>(crossings.size()), options.per_crossing),
+      theta_(Eigen::VectorXd::Zero(layout_.size())) {
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(problem_options);
@@ -124,23 +136,32 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
   problem_->AddResidualBlock(GaugeResidual::Create(knots, mean0, slope0, options.gauge_sigma_m),
                              nullptr, all_knots);
 
-  if (options.calibrated.empty()) {
+  const std::vector<CalibratedParameter> free = FreeParameters();
+  if (free.empty()) {
     problem_->SetParameterBlockConstant(theta_.data());
   } else {
+    Eigen::VectorXd sigma(layout_.size());
+    for (int i = 0; i < layout_.size(); ++i)
+      sigma(i) = options.prior_sigma(i % kNumModelParameters);
     problem_->AddResidualBlock(
-        ParameterPriorResidual::Create(ParameterVector::Zero(), options.prior_sigma), nullptr,
+        ParameterPriorResidual::Create(Eigen::VectorXd::Zero(layout_.size()), sigma), nullptr,
         theta_.data());
     std::vector<int> fixed;
-    for (int p = 0; p < kNumModelParameters; ++p) {
-      if (std::find(options.calibrated.begin(), options.calibrated.end(), p) ==
-          options.calibrated.end()) {
-        fixed.push_back(p);
-      }
+    for (int i = 0; i < layout_.size(); ++i) {
+      const auto is_free = [&](const CalibratedParameter& f) {
+        return layout_.Index(f.parameter, std::max(f.crossing, 0)) == i;
+      };
+      if (std::none_of(free.begin(), free.end(), is_free)) fixed.push_back(i);
     }
     if (!fixed.empty()) {
-      problem_->SetManifold(theta_.data(), new ceres::SubsetManifold(kNumModelParameters, fixed));
+      problem_->SetManifold(theta_.data(), new ceres::SubsetManifold(layout_.size(), fixed));
     }
   }
+}
+
+void CrossingProblem::set_theta(const Eigen::VectorXd& theta) {
+  CHECK_EQ(theta.size(), theta_.size()) << "set_theta: another layout";
+  theta_ = theta;  // in place: the same size
 }
 
 void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
@@ -158,7 +179,7 @@ void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
     VbiMatrices nominal_k;
     dynamics.terms(k).Combine(VbiTerms::Multipliers::Ones(), &nominal_k);
     const Eigen::VectorXd info = (options_.dynamics_sigma * nominal_k.M.diagonal()).cwiseInverse();
-    auto* residual = new DynamicsResidual(dynamics, k, grid_, info);
+    auto* residual = new DynamicsResidual(dynamics, k, grid_, info, layout_, c);
     std::vector<double*> blocks = {q.col(k - 1).data(), q.col(k).data(), q.col(k + 1).data(),
                                    theta_.data()};
     for (int knot : residual->knots()) blocks.push_back(&coefficients_(knot));
@@ -248,21 +269,12 @@ std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
   return profile_variance_->cwiseMax(0.0).cwiseSqrt();
 }
 
-std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
-CrossingProblem::ParameterCovariance() {
+std::optional<Eigen::MatrixXd> CrossingProblem::ParameterCovariance() const {
   if (!reduced_information_) return std::nullopt;
   const Eigen::MatrixXd& info = *reduced_information_;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
-  const Eigen::MatrixXd free = ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols()));
-  Eigen::Matrix<double, kNumModelParameters, kNumModelParameters> full;
-  full.setZero();
-  std::vector<int> order(options_.calibrated.begin(), options_.calibrated.end());
-  std::sort(order.begin(), order.end());  // the SubsetManifold's tangent order
-  for (size_t i = 0; i < order.size(); ++i) {
-    for (size_t j = 0; j < order.size(); ++j) full(order[i], order[j]) = free(i, j);
-  }
-  return full;
+  return Eigen::MatrixXd(ldlt.solve(Eigen::MatrixXd::Identity(info.rows(), info.cols())));
 }
 
 }  // namespace railvbi

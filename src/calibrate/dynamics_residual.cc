@@ -12,8 +12,14 @@ constexpr double kTimeWeight[3] = {0.25, 0.5, 0.25};  // (p_{k-1} + 2 p_k + p_{k
 }  // namespace
 
 DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, const ProfileGrid& grid,
-                                   const Eigen::VectorXd& sqrt_information)
-    : dynamics_(dynamics), k_(k), n_(dynamics.num_dofs()), sqrt_information_(sqrt_information) {
+                                   const Eigen::VectorXd& sqrt_information,
+                                   const ThetaLayout& layout, int crossing)
+    : dynamics_(dynamics),
+      k_(k),
+      n_(dynamics.num_dofs()),
+      layout_(layout),
+      crossing_(crossing),
+      sqrt_information_(sqrt_information) {
   CHECK(k >= 1 && k + 1 < dynamics.num_samples());
   CHECK_EQ(sqrt_information.size(), n_);
   for (int t = 0; t < 3; ++t) {
@@ -31,7 +37,7 @@ DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, cons
   }
   set_num_residuals(n_);
   std::vector<int32_t>* sizes = mutable_parameter_block_sizes();
-  sizes->assign({n_, n_, n_, kNumModelParameters});
+  sizes->assign({n_, n_, n_, layout_.size()});
   sizes->insert(sizes->end(), knots_.size(), 1);
 }
 
@@ -39,7 +45,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
                                 double** jacobians) const {
   using Vec = Eigen::Map<const Eigen::VectorXd>;
   const Vec q0(parameters[0], n_), q1(parameters[1], n_), q2(parameters[2], n_);
-  const ParameterVector theta = Eigen::Map<const ParameterVector>(parameters[3]);
+  const ParameterVector theta = layout_.Effective(parameters[3], crossing_);
   const VbiTerms::Multipliers s = GroupMultipliers(theta);
   const double dt = dynamics_.dt_s();
   const VbiTerms* terms[3] = {&dynamics_.terms(k_ - 1), &dynamics_.terms(k_),
@@ -97,9 +103,12 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
     Eigen::Map<RowMajor>(jacobians[b], n_, n_) = W * J;
   }
   if (jacobians[3] != nullptr) {
-    // d e / d theta_p = W sum_g s_g A_gp r_g.
-    Eigen::Map<RowMajor>(jacobians[3], n_, kNumModelParameters) =
-        W * (r_group * s.asDiagonal() * TermGroupExponents());
+    // d e / d theta_p = W sum_g s_g A_gp r_g, in the column of the block this crossing reads.
+    const Eigen::MatrixXd d_theta = W * (r_group * s.asDiagonal() * TermGroupExponents());
+    Eigen::Map<RowMajor> J(jacobians[3], n_, layout_.size());
+    J.setZero();
+    for (int p = 0; p < kNumModelParameters; ++p)
+      J.col(layout_.Index(static_cast<ModelParameter>(p), crossing_)) = d_theta.col(p);
   }
   for (size_t i = 0; i < knots_.size(); ++i) {
     if (jacobians[4 + i] != nullptr) Eigen::Map<Eigen::VectorXd>(jacobians[4 + i], n_).setZero();

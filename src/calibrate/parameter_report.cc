@@ -6,21 +6,14 @@
 
 namespace railvbi {
 
-ParameterReport MakeParameterReport(
-    const std::vector<ModelParameter>& calibrated, const ParameterVector& theta,
-    const Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>& covariance,
-    const ParameterVector& prior_sigma) {
+ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& calibrated,
+                                    const Eigen::VectorXd& theta, const Eigen::MatrixXd& covariance,
+                                    const Eigen::VectorXd& prior) {
   const int m = static_cast<int>(calibrated.size());
   ParameterReport r;
   r.calibrated = calibrated;
-  r.theta.resize(m);
-  Eigen::MatrixXd cov(m, m);
-  Eigen::VectorXd prior(m);
-  for (int i = 0; i < m; ++i) {
-    r.theta(i) = theta(calibrated[i]);
-    prior(i) = prior_sigma(calibrated[i]);
-    for (int j = 0; j < m; ++j) cov(i, j) = covariance(calibrated[i], calibrated[j]);
-  }
+  r.theta = theta;
+  const Eigen::MatrixXd& cov = covariance;
   r.theta_std = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
   r.correlation = cov;
   for (int i = 0; i < m; ++i) {
@@ -30,10 +23,9 @@ ParameterReport MakeParameterReport(
     for (int j = i + 1; j < m; ++j) {
       if (std::abs(r.correlation(i, j)) > 0.95) {
         char line[160];
-        std::snprintf(line, sizeof(line),
-                      "%s and %s are not separately determined (correlation %.3f)",
-                      ModelParameterName(calibrated[i]), ModelParameterName(calibrated[j]),
-                      r.correlation(i, j));
+        std::snprintf(
+            line, sizeof(line), "%s and %s are not separately determined (correlation %.3f)",
+            calibrated[i].Name().c_str(), calibrated[j].Name().c_str(), r.correlation(i, j));
         r.warnings.push_back(line);
       }
     }
@@ -53,8 +45,7 @@ ParameterReport MakeParameterReport(
                          std::to_string(d.std).substr(0, 5) + "):";
       for (int i = 0; i < m; ++i) {
         char term[64];
-        std::snprintf(term, sizeof(term), " %+.2f %s", d.weights(i),
-                      ModelParameterName(calibrated[i]));
+        std::snprintf(term, sizeof(term), " %+.2f %s", d.weights(i), calibrated[i].Name().c_str());
         line += term;
       }
       r.warnings.push_back(line);

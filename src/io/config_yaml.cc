@@ -127,6 +127,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);
+  v.Value("per_crossing", &p.per_crossing);
   v.Section("prior_sigma", [&p](V& s) {
     for (auto& [name, sigma] : p.prior_sigma) s.Value(name.c_str(), &sigma);
   });
@@ -528,6 +529,25 @@ void Validate(const Config& c, ReadContext* context) {
         &name ==
             &*std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name)) {
       more << "calibration.parameters lists '" << name << "' more than once\n";
+    }
+  }
+  const std::vector<std::string> vehicle_names = {"k", "mc", "c", "Jc"};
+  for (const std::string& name : c.calibration.per_crossing) {
+    if (std::find(vehicle_names.begin(), vehicle_names.end(), name) == vehicle_names.end()) {
+      more << "calibration.per_crossing expected vehicle parameters among k, mc, c, Jc (the "
+              "bridge is the same for every crossing), found '"
+           << name << "'\n";
+    } else if (std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) ==
+               c.calibration.parameters.end()) {
+      more << "calibration.per_crossing lists '" << name
+           << "', which calibration.parameters does not (only a calibrated parameter can "
+              "differ between crossings)\n";
+    }
+    if (std::count(c.calibration.per_crossing.begin(), c.calibration.per_crossing.end(), name) >
+            1 &&
+        &name == &*std::find(c.calibration.per_crossing.begin(), c.calibration.per_crossing.end(),
+                             name)) {
+      more << "calibration.per_crossing lists '" << name << "' more than once\n";
     }
   }
   for (const auto& [name, prior] : c.calibration.prior_sigma) {

@@ -17,12 +17,13 @@ std::string ParametersJson(const CalibrationOutcome& o,
   if (o.report) {
     const ParameterReport& r = *o.report;
     for (size_t i = 0; i < r.calibrated.size(); ++i) {
-      const ModelParameter p = r.calibrated[i];
-      out << (i ? "," : "") << "\n    {\"name\": " << JsonString(ModelParameterName(p))
+      const ModelParameter p = r.calibrated[i].parameter;
+      const double estimate = o.Estimate(r.calibrated[i]);
+      out << (i ? "," : "") << "\n    {\"name\": " << JsonString(r.calibrated[i].Name())
           << ", \"nominal\": " << JsonNumber(o.nominal(p))
           << ", \"initial\": " << JsonNumber(o.nominal(p))
-          << ", \"estimate\": " << JsonNumber(o.estimate(p))
-          << ", \"std\": " << JsonNumber(o.estimate(p) * r.theta_std(static_cast<Eigen::Index>(i)));
+          << ", \"estimate\": " << JsonNumber(estimate)
+          << ", \"std\": " << JsonNumber(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
       if (truth) out << ", \"true\": " << JsonNumber((*truth)(p));
       out << "}";
     }
@@ -40,7 +41,7 @@ std::string ParametersJson(const CalibrationOutcome& o,
       out << (k ? "," : "") << "\n      {\"std_over_prior\": " << JsonNumber(d.std)
           << ", \"determined\": " << (d.determined ? "true" : "false") << ", \"weights\": {";
       for (size_t i = 0; i < r.calibrated.size(); ++i) {
-        out << (i ? ", " : "") << JsonString(ModelParameterName(r.calibrated[i])) << ": "
+        out << (i ? ", " : "") << JsonString(r.calibrated[i].Name()) << ": "
             << JsonNumber(d.weights(static_cast<Eigen::Index>(i)));
       }
       out << "}}";

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <future>
 #include <memory>
+#include <optional>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/core/input_error.h"
@@ -49,6 +50,9 @@ CalibrationOutcome RunCalibration(const Config& config,
   for (const std::string& name : config.calibration.parameters) {
     options.calibrated.push_back(ParameterNamed(name));
   }
+  for (const std::string& name : config.calibration.per_crossing) {
+    options.per_crossing.push_back(ParameterNamed(name));
+  }
   for (int p = 0; p < kNumModelParameters; ++p) {
     options.prior_sigma(p) =
         config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
@@ -63,7 +67,7 @@ CalibrationOutcome RunCalibration(const Config& config,
     if (built->calibrating()) built->PrepareCalibration();
     return built;
   });
-  ParameterVector theta = ParameterVector::Zero();
+  std::optional<Eigen::VectorXd> theta;  // the coarse stage's
   std::string coarse_note;
   double coarse_time_s = 0.0;
   const int coarse_modes = config.calibration.coarse_modes_per_span;
@@ -87,16 +91,25 @@ CalibrationOutcome RunCalibration(const Config& config,
   }
   const std::unique_ptr<CrossingProblem> fine = building.get();
   CrossingProblem& problem = *fine;
-  problem.set_theta(theta);
+  if (theta) problem.set_theta(*theta);
   out.smoother = SolveAndReport(&problem);
   out.smoother.report.message += coarse_note;
   out.smoother.report.solve_time_s += coarse_time_s;
   out.nominal = EstimatorParameterValues(config);
-  out.estimate = out.nominal.array() * problem.theta().array().exp();
+  out.estimate = out.nominal.array() * problem.CrossingTheta(0).array().exp();
+  if (problem.layout().size() > kNumModelParameters) {
+    for (int c = 0; c < problem.num_crossings(); ++c)
+      out.crossing_estimate.push_back(out.nominal.array() * problem.CrossingTheta(c).array().exp());
+  }
   if (!options.calibrated.empty()) {
     if (const auto covariance = problem.ParameterCovariance()) {
-      out.report = MakeParameterReport(options.calibrated, problem.theta(), *covariance,
-                                       options.prior_sigma);
+      const std::vector<CalibratedParameter> free = problem.FreeParameters();
+      Eigen::VectorXd theta_free(free.size()), prior(free.size());
+      for (size_t i = 0; i < free.size(); ++i) {
+        theta_free(i) = problem.CrossingTheta(std::max(free[i].crossing, 0))(free[i].parameter);
+        prior(i) = options.prior_sigma(free[i].parameter);
+      }
+      out.report = MakeParameterReport(free, theta_free, *covariance, prior);
     } else {
       out.smoother.report.message += "; the parameters' covariance could not be computed";
     }

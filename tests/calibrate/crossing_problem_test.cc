@@ -152,10 +152,13 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
   ASSERT_TRUE(covariance.Compute(theta_pair, &calibrator.problem()));
   Eigen::Matrix<double, kNumModelParameters, kNumModelParameters, Eigen::RowMajor> reference;
   covariance.GetCovarianceBlock(theta, theta, reference.data());
-  for (ModelParameter p : options.calibrated) {
-    std::printf("%s: std %.4f%%, ceres %.4f%%\n", ModelParameterName(p),
-                100.0 * std::sqrt(theta_cov(p, p)), 100.0 * std::sqrt(reference(p, p)));
-    EXPECT_NEAR(theta_cov(p, p), reference(p, p), 1e-3 * reference(p, p));
+  const std::vector<CalibratedParameter> free = calibrator.FreeParameters();
+  ASSERT_EQ(free.size(), options.calibrated.size());
+  for (size_t i = 0; i < free.size(); ++i) {
+    const int p = free[i].parameter;
+    std::printf("%s: std %.4f%%, ceres %.4f%%\n", free[i].Name().c_str(),
+                100.0 * std::sqrt(theta_cov(i, i)), 100.0 * std::sqrt(reference(p, p)));
+    EXPECT_NEAR(theta_cov(i, i), reference(p, p), 1e-3 * reference(p, p));
   }
 }
 

@@ -93,7 +93,7 @@ TEST(Calibration, RecoversThreeParametersOffAtOnce) {
   const double max_abs = DetrendedMaxAbsErrorMm(c, s.sim, out);
   const double bound[] = {0.03, 0.015, 0.015};
   for (size_t i = 0; i < out.report->calibrated.size(); ++i) {
-    const ModelParameter p = out.report->calibrated[i];
+    const ModelParameter p = out.report->calibrated[i].parameter;
     const double ratio = Ratio(c, out, p);
     // theta's std is the relative std of the estimate.
     const double sigma = out.report->theta_std(static_cast<Eigen::Index>(i));
@@ -127,7 +127,7 @@ TEST(Calibration, ThreeCrossingsPinEveryParameterWithinAFewPerMille) {
   ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
   ASSERT_TRUE(out.report.has_value());
   for (size_t i = 0; i < out.report->calibrated.size(); ++i) {
-    const ModelParameter p = out.report->calibrated[i];
+    const ModelParameter p = out.report->calibrated[i].parameter;
     std::printf("%s: %.5f of the truth, reported std %.3f%%\n", ModelParameterName(p),
                 Ratio(c, out, p), 100.0 * out.report->theta_std(static_cast<Eigen::Index>(i)));
     EXPECT_NEAR(Ratio(c, out, p), 1.0, 0.003) << ModelParameterName(p);

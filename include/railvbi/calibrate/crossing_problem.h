@@ -12,6 +12,7 @@
 #include "railvbi/calibrate/crossing_dynamics.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/calibrate/variable_projection.h"
 
 namespace railvbi {
@@ -33,6 +34,8 @@ struct SmootherOptions {
   // Which parameters are free (empty: the smoother, all fixed at their nominal values) and the
   // prior's standard deviation of each log-multiplier.
   std::vector<ModelParameter> calibrated;
+  // Of those, the vehicle parameters each crossing has its own value of (ThetaLayout).
+  std::vector<ModelParameter> per_crossing;
   ParameterVector prior_sigma = ParameterVector::Constant(0.25);
   double huber_scale = 0.0;  // > 0: Huber loss on the whitened measurement residuals
   int max_iterations = 50;
@@ -59,7 +62,8 @@ struct CrossingInput {
 // The batch smoother's least-squares problem over one or several crossings of the same bridge
 // by the same vehicle (MODEL.md 9): the states q_k at every sample of every crossing, one
 // profile shared by both axles and by every crossing (aligned by x), and the log-multipliers
-// theta shared by all; residuals: measurements, dynamics, roughness, gauge, initial bridge
+// theta, shared by all but for the vehicle parameters asked for per crossing (one block laid
+// out by ThetaLayout); residuals: measurements, dynamics, roughness, gauge, initial bridge
 // states and the parameter prior. Owns its blocks; build, solve and read back are separate
 // steps.
 class CrossingProblem {
@@ -93,9 +97,19 @@ class CrossingProblem {
   // its own while another problem is solved. Requires calibrating().
   void PrepareCalibration();
 
-  const ParameterVector& theta() const { return theta_; }
-  // Starts the calibrator elsewhere than at the nominal values (prior stays at theta = 0).
-  void set_theta(const ParameterVector& theta) { theta_ = theta; }
+  // The whole theta block (layout()); the parameters crossing c uses: CrossingTheta(c).
+  const Eigen::VectorXd& theta() const { return theta_; }
+  const ThetaLayout& layout() const { return layout_; }
+  ParameterVector CrossingTheta(int crossing) const {
+    return layout_.Effective(theta_.data(), crossing);
+  }
+  // The calibrated scalars, in the order of ParameterCovariance().
+  std::vector<CalibratedParameter> FreeParameters() const {
+    return layout_.Free(options_.calibrated);
+  }
+  // Starts the calibrator elsewhere than at the nominal values (prior stays at theta = 0): a
+  // block of the same layout (another CrossingProblem's theta()).
+  void set_theta(const Eigen::VectorXd& theta);
   const Eigen::VectorXd& coefficients() const { return coefficients_; }
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients_); }
   // The standard deviation of the profile's value at every knot at the solution, from the
@@ -103,12 +117,10 @@ class CrossingProblem {
   // ceres::Covariance gives the same, tested); nothing when it cannot be computed. Given the
   // gauge: the unobservable mean and slope are not in it.
   std::optional<Eigen::VectorXd> ProfileStdAtKnots();
-  // The covariance of theta at the solution of Calibrate() (zero rows and columns for the
-  // parameters held fixed): the inverse of its reduced information, the Schur complement of the
-  // states and profile in J^T J, exactly what ceres::Covariance computes (tested); nothing
-  // before Calibrate() or when it is singular.
-  std::optional<Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>>
-  ParameterCovariance();
+  // The covariance of FreeParameters() at the solution of Calibrate(): the inverse of their
+  // reduced information, the Schur complement of the states and profile in J^T J, exactly what
+  // ceres::Covariance computes (tested); nothing before Calibrate() or when it is singular.
+  std::optional<Eigen::MatrixXd> ParameterCovariance() const;
   const Eigen::MatrixXd& states(int crossing = 0) const { return q_[crossing]; }  // n x samples
 
  private:
@@ -121,7 +133,8 @@ class CrossingProblem {
   ProfileGrid grid_;
   std::vector<Eigen::MatrixXd> q_;  // per crossing, column k: q_k
   Eigen::VectorXd coefficients_;
-  ParameterVector theta_ = ParameterVector::Zero();
+  ThetaLayout layout_;
+  Eigen::VectorXd theta_;  // layout_.size(); Ceres holds its address: never resized
   std::optional<Eigen::MatrixXd> reduced_information_;  // after Calibrate(), free parameters
   std::optional<Eigen::VectorXd> profile_variance_;     // at the knots
   std::unique_ptr<ceres::Problem> problem_;

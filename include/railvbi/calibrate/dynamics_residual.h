@@ -10,6 +10,7 @@
 #include "railvbi/calibrate/crossing_dynamics.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/theta_layout.h"
 
 namespace railvbi {
 
@@ -24,8 +25,10 @@ namespace railvbi {
 // block of size 1 per profile coefficient in knots().
 class DynamicsResidual final : public ceres::CostFunction {
  public:
+  // The theta block is laid out by `layout`; this residual belongs to crossing `crossing`.
   DynamicsResidual(const CrossingDynamics& dynamics, int k, const ProfileGrid& grid,
-                   const Eigen::VectorXd& sqrt_information);
+                   const Eigen::VectorXd& sqrt_information,
+                   const ThetaLayout& layout = ThetaLayout(), int crossing = 0);
 
   // The profile coefficients (global knot indices) the residual reads, in block order.
   const std::vector<int>& knots() const { return knots_; }
@@ -44,6 +47,8 @@ class DynamicsResidual final : public ceres::CostFunction {
   const CrossingDynamics& dynamics_;
   int k_;
   int n_;
+  ThetaLayout layout_;
+  int crossing_;
   Eigen::VectorXd sqrt_information_;
   std::vector<int> knots_;
   std::vector<AxleRead> reads_;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "railvbi/calibrate/model_parameters.h"
+#include "railvbi/calibrate/theta_layout.h"
 
 namespace railvbi {
 
@@ -19,7 +19,7 @@ struct IdentifiabilityDirection {
 // What a calibration determined: estimates, standard deviations, correlations, and which
 // directions of the parameter space the data do not determine (MODEL.md 9).
 struct ParameterReport {
-  std::vector<ModelParameter> calibrated;
+  std::vector<CalibratedParameter> calibrated;
   Eigen::VectorXd theta;                             // log-multipliers of the calibrated parameters
   Eigen::VectorXd theta_std;                         // their standard deviations
   Eigen::MatrixXd correlation;                       // between the calibrated parameters
@@ -28,13 +28,13 @@ struct ParameterReport {
   std::string verdict;                               // "all determined" or a summary
 };
 
-// From the full theta and its covariance (kNumModelParameters square, fixed ones zero). A
-// direction counts as not determined when its posterior std exceeds half the prior's (the data
-// added little to the prior); a pair is flagged when |correlation| > 0.95.
-ParameterReport MakeParameterReport(
-    const std::vector<ModelParameter>& calibrated, const ParameterVector& theta,
-    const Eigen::Matrix<double, kNumModelParameters, kNumModelParameters>& covariance,
-    const ParameterVector& prior_sigma);
+// From the calibrated scalars' log-multipliers, their covariance and their prior's sigmas (in
+// the order of `calibrated`). A direction counts as not determined when its posterior std
+// exceeds half the prior's (the data added little to the prior); a pair is flagged when
+// |correlation| > 0.95.
+ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& calibrated,
+                                    const Eigen::VectorXd& theta, const Eigen::MatrixXd& covariance,
+                                    const Eigen::VectorXd& prior_sigma);
 
 }  // namespace railvbi
 

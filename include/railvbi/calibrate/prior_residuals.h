@@ -53,25 +53,29 @@ struct InitialBridgeStateResidual {
   double inv_sigma;
 };
 
-// Prior on the log-multipliers: e_p = (theta_p - theta0_p) / sigma_p.
+// Prior on the log-multipliers: e_p = (theta_p - theta0_p) / sigma_p, over a theta block of
+// any size (ThetaLayout: the shared block, then each crossing's own).
 struct ParameterPriorResidual {
-  ParameterPriorResidual(const ParameterVector& theta_prior, const ParameterVector& sigma)
+  ParameterPriorResidual(const Eigen::VectorXd& theta_prior, const Eigen::VectorXd& sigma)
       : theta0(theta_prior), inv_sigma(sigma.cwiseInverse()) {}
 
   template <class T>
-  bool operator()(const T* theta, T* e) const {
-    for (int p = 0; p < kNumModelParameters; ++p) e[p] = (theta[p] - theta0(p)) * inv_sigma(p);
+  bool operator()(T const* const* theta, T* e) const {
+    for (Eigen::Index p = 0; p < theta0.size(); ++p)
+      e[p] = (theta[0][p] - theta0(p)) * inv_sigma(p);
     return true;
   }
 
-  static ceres::CostFunction* Create(const ParameterVector& theta0, const ParameterVector& sigma) {
-    return new ceres::AutoDiffCostFunction<ParameterPriorResidual, kNumModelParameters,
-                                           kNumModelParameters>(
+  static ceres::CostFunction* Create(const Eigen::VectorXd& theta0, const Eigen::VectorXd& sigma) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<ParameterPriorResidual, 8>(
         new ParameterPriorResidual(theta0, sigma));
+    cost->AddParameterBlock(static_cast<int>(theta0.size()));
+    cost->SetNumResiduals(static_cast<int>(theta0.size()));
+    return cost;
   }
 
-  ParameterVector theta0;
-  ParameterVector inv_sigma;
+  Eigen::VectorXd theta0;
+  Eigen::VectorXd inv_sigma;
 };
 
 // The gauge (MODEL.md 9): accelerations cannot see a constant and a slope of R (at constant

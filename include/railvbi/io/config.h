@@ -90,6 +90,9 @@ struct CalibrationConfig {
   // `calibrate`: which parameters are free (any of k, mc, E, c, zeta, mb, Jc) and the prior's
   // standard deviation of each one's log-multiplier (0.25: about 25%).
   std::vector<std::string> parameters = {"k", "mc", "E"};
+  // Of those, the vehicle parameters (k, mc, c, Jc) that each crossing has its own value of
+  // (another vehicle, or the same one loaded differently); the others are shared.
+  std::vector<std::string> per_crossing;
   std::map<std::string, double> prior_sigma = {{"k", 0.25}, {"mc", 0.25},   {"E", 0.25},
                                                {"c", 0.25}, {"zeta", 0.25}, {"mb", 0.25},
                                                {"Jc", 0.25}};
