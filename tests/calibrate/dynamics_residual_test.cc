@@ -142,5 +142,52 @@ TEST(DynamicsResidual, EqualsTheRecurrenceOfCrossingDynamics) {
   EXPECT_LT((residual - expected).norm(), 1e-12 * expected.norm());
 }
 
+// With k and mc per crossing (two crossings), the second crossing's residual reads k and mc
+// from its own part of the block and the rest from the shared part: it equals the one-block
+// residual at those values, its Jacobian lands in those columns, and it passes the checker.
+TEST(DynamicsResidual, APerCrossingLayoutReadsTheCrossingsOwnEntries) {
+  const Fixture f;
+  const int n = f.model.num_dofs();
+  const Eigen::VectorXd info = Eigen::VectorXd::LinSpaced(n, 1e-3, 2e-3);
+  const ThetaLayout layout(2, {kSpringK, kBodyMassMc});
+  ASSERT_EQ(layout.size(), 3 * kNumModelParameters);
+  const DynamicsResidual shared(*f.dynamics, 9, f.grid, info);
+  const DynamicsResidual own(*f.dynamics, 9, f.grid, info, layout, 1);
+
+  std::vector<std::vector<double>> one_block = Blocks(shared, n);
+  std::vector<std::vector<double>> blocks = one_block;
+  std::vector<double> theta(layout.size(), 0.0);
+  for (int p = 0; p < kNumModelParameters; ++p) theta[p] = one_block[3][p];
+  theta[kSpringK] = 0.3;  // shared values the second crossing must not read
+  theta[kBodyMassMc] = -0.4;
+  theta[kNumModelParameters + kBodyMassMc] = 0.2;  // the first crossing's own
+  theta[2 * kNumModelParameters + kSpringK] = one_block[3][kSpringK];
+  theta[2 * kNumModelParameters + kBodyMassMc] = one_block[3][kBodyMassMc];
+  blocks[3] = theta;
+
+  std::vector<const double*> pointers, one_pointers;
+  for (const auto& b : blocks) pointers.push_back(b.data());
+  for (const auto& b : one_block) one_pointers.push_back(b.data());
+  Eigen::VectorXd residual(n), expected(n);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor J(n, layout.size()), J_one(n, kNumModelParameters);
+  std::vector<double*> jacobians(blocks.size(), nullptr), one_jacobians(blocks.size(), nullptr);
+  jacobians[3] = J.data();
+  one_jacobians[3] = J_one.data();
+  ASSERT_TRUE(own.Evaluate(pointers.data(), residual.data(), jacobians.data()));
+  ASSERT_TRUE(shared.Evaluate(one_pointers.data(), expected.data(), one_jacobians.data()));
+  EXPECT_LT((residual - expected).norm(), 1e-14 * expected.norm());
+  for (int p = 0; p < kNumModelParameters; ++p) {
+    const int column = layout.Index(static_cast<ModelParameter>(p), 1);
+    EXPECT_EQ(column, p == kSpringK || p == kBodyMassMc ? 2 * kNumModelParameters + p : p);
+    EXPECT_LT((J.col(column) - J_one.col(p)).norm(), 1e-14 * (J_one.col(p).norm() + 1e-300));
+  }
+  EXPECT_EQ(J.col(kSpringK).norm(), 0.0);
+  EXPECT_EQ(J.col(kNumModelParameters + kBodyMassMc).norm(), 0.0);
+  EXPECT_GT(J.col(2 * kNumModelParameters + kBodyMassMc).norm(), 0.0);
+  std::string log;
+  EXPECT_TRUE(Probe(own, blocks, &log)) << log;
+}
+
 }  // namespace
 }  // namespace railvbi

@@ -121,6 +121,16 @@ TEST(ConfigYaml, CalibrationSettingsAreChecked) {
               AllOf(HasSubstr("calibration.huber_scale: must be >= 0"), HasSubstr("found -1")));
   EXPECT_THAT(ErrorOf("calibration: {coarse_modes_per_span: -2}\n"),
               HasSubstr("calibration.coarse_modes_per_span: must be >= 0"));
+  EXPECT_THAT(ErrorOf("calibration: {per_crossing: [E]}\n"),
+              AllOf(HasSubstr("calibration.per_crossing: expected vehicle parameters"),
+                    HasSubstr("found 'E'")));
+  EXPECT_THAT(ErrorOf("calibration: {parameters: [k, E], per_crossing: [mc]}\n"),
+              HasSubstr("calibration.per_crossing: lists 'mc', which calibration.parameters"));
+  EXPECT_THAT(ErrorOf("calibration: {per_crossing: [mc, mc]}\n"),
+              HasSubstr("calibration.per_crossing: lists 'mc' more than once"));
+  EXPECT_EQ(
+      ParseConfig("calibration: {per_crossing: [mc, k]}\n", "test.yaml").calibration.per_crossing,
+      (std::vector<std::string>{"mc", "k"}));
 }
 
 TEST(ConfigYaml, EveryProblemIsReportedAtOnce) {

@@ -136,6 +136,53 @@ TEST(Calibration, ThreeCrossingsPinEveryParameterWithinAFewPerMille) {
               out.smoother.report.solve_time_s);
 }
 
+// Per-crossing vehicle parameters: two crossings (200 and 250 km/h) of the same bridge, the
+// second with the car body 10% heavier (loaded). With calibration.per_crossing: [mc] each
+// crossing gets its own mc back (within 1.5%) and k and E stay within 1.5%; with mc shared the
+// single value falls between the two.
+TEST(Calibration, PerCrossingBodyMassFollowsEachCrossingsLoad) {
+  Config c = DefaultJob();
+  c.estimator.parameter_factors.mc = 1.2;
+  c.estimator.parameter_factors.E = 0.85;
+  std::vector<Simulated> runs;
+  std::vector<SmoothingCrossing> inputs;
+  std::vector<double> true_mc;
+  for (const double speed : {200.0, 250.0}) {
+    Config at = c;
+    at.run.speed_kmh = speed;
+    at.measurement.seed = static_cast<std::uint64_t>(speed);
+    if (speed > 200.0) at.vehicle.body_mass_kg *= 1.1;
+    true_mc.push_back(at.vehicle.body_mass_kg);
+    runs.push_back(Simulate(at));
+    inputs.push_back(runs.back().input);
+  }
+  Config per_crossing = c;
+  per_crossing.calibration.per_crossing = {"mc"};
+  const CalibrationOutcome out = RunCalibration(per_crossing, inputs);
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  ASSERT_TRUE(out.report.has_value());
+  std::vector<std::string> names;
+  for (const CalibratedParameter& p : out.report->calibrated) names.push_back(p.Name());
+  EXPECT_EQ(names, (std::vector<std::string>{"k", "E", "mc[1]", "mc[2]"}));
+  ASSERT_EQ(out.crossing_estimate.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const double ratio = out.crossing_estimate[i](kBodyMassMc) / true_mc[i];
+    std::printf("crossing %d: mc %.4f of its truth (std %.2f%%)\n", i + 1, ratio,
+                100.0 * out.report->theta_std(2 + i));
+    EXPECT_NEAR(ratio, 1.0, 0.015);
+  }
+  EXPECT_NEAR(Ratio(c, out, kSpringK), 1.0, 0.015);
+  EXPECT_NEAR(Ratio(c, out, kModulusE), 1.0, 0.015);
+  std::printf("k %.4f, E %.4f of the truth\n", Ratio(c, out, kSpringK), Ratio(c, out, kModulusE));
+
+  const CalibrationOutcome shared = RunCalibration(c, inputs);
+  ASSERT_TRUE(shared.smoother.report.converged) << shared.smoother.report.message;
+  const double mc = shared.estimate(kBodyMassMc);
+  std::printf("mc shared: %.4f and %.4f of the two truths\n", mc / true_mc[0], mc / true_mc[1]);
+  EXPECT_GT(mc, 1.02 * true_mc[0]);
+  EXPECT_LT(mc, true_mc[1] / 1.02);
+}
+
 // Acceptance 7: with k, mc, E, c, zeta and mb free the report says that E and mb are not
 // separately determined (the bridge's frequencies go with E / mb, and the car body hardly
 // feels anything else of the bridge's mass).
