@@ -62,15 +62,16 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
   Eigen::Index nnz = 0;
   for (size_t i = 0; i < blocks_.size(); ++i)
     nnz += static_cast<Eigen::Index>(block_columns[i].size()) * blocks_[i].cost->num_residuals();
-  pattern_.resize(num_inner_, num_rows_);
-  pattern_.reserve(nnz);
+  jacobian_t_.resize(num_inner_, num_rows_);
+  jacobian_t_.reserve(nnz);
   for (size_t i = 0; i < blocks_.size(); ++i) {
     for (int row = 0; row < blocks_[i].cost->num_residuals(); ++row) {
-      pattern_.startVec(blocks_[i].row + row);
-      for (int column : block_columns[i]) pattern_.insertBack(column, blocks_[i].row + row) = 0.0;
+      jacobian_t_.startVec(blocks_[i].row + row);
+      for (int column : block_columns[i])
+        jacobian_t_.insertBack(column, blocks_[i].row + row) = 0.0;
     }
   }
-  pattern_.finalize();
+  jacobian_t_.finalize();
 
   // Where each local Jacobian entry of a row lands in the pattern's value array.
   for (size_t i = 0; i < blocks_.size(); ++i) {
@@ -85,7 +86,7 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
       }
     }
     for (int row = 0; row < b.cost->num_residuals(); ++row) {
-      const int start = pattern_.outerIndexPtr()[b.row + row];
+      const int start = jacobian_t_.outerIndexPtr()[b.row + row];
       for (int r : rank) b.slots.push_back(start + r);
     }
   }
@@ -113,28 +114,27 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
     int rows = 0;
     for (int v : after[u]) prefix[u].push_back(std::exchange(rows, rows + block_size[v]));
   }
-  normal_pattern_.resize(num_inner_, num_inner_);
+  normal_.resize(num_inner_, num_inner_);
   Eigen::Index normal_nnz = 0;
   for (int u = 0; u < num_blocks; ++u) {
     const int later = after[u].empty() ? 0 : prefix[u].back() + block_size[after[u].back()];
     normal_nnz += static_cast<Eigen::Index>(block_size[u]) * (block_size[u] + 1) / 2 +
                   static_cast<Eigen::Index>(block_size[u]) * later;
   }
-  normal_pattern_.reserve(normal_nnz);
+  normal_.reserve(normal_nnz);
   for (int u = 0; u < num_blocks; ++u) {
     const int start = offset[inner_[u]];
     for (int l = 0; l < block_size[u]; ++l) {
-      normal_pattern_.startVec(start + l);
-      for (int i = l; i < block_size[u]; ++i)
-        normal_pattern_.insertBack(start + i, start + l) = 0.0;
+      normal_.startVec(start + l);
+      for (int i = l; i < block_size[u]; ++i) normal_.insertBack(start + i, start + l) = 0.0;
       for (int v : after[u]) {
         const int v_start = offset[inner_[v]];
-        for (int i = 0; i < block_size[v]; ++i)
-          normal_pattern_.insertBack(v_start + i, start + l) = 0.0;
+        for (int i = 0; i < block_size[v]; ++i) normal_.insertBack(v_start + i, start + l) = 0.0;
       }
     }
   }
-  normal_pattern_.finalize();
+  normal_.finalize();
+  normal_share_.assign(normal_.nonZeros(), 0.0);  // touched here, not in the first Linearize()
   for (Block& b : blocks_) {
     int column = 0;
     for (size_t p = 0; p < b.parameters.size(); ++p) {
@@ -158,7 +158,7 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
 }
 
 void SeparableProblem::AddGram(const Block& b, const Eigen::MatrixXd& G, double* values) const {
-  const int* outer = normal_pattern_.outerIndexPtr();
+  const int* outer = normal_.outerIndexPtr();
   const auto& sizes = b.cost->parameter_block_sizes();
   for (const Block::NormalPair& pair : b.normal_pairs) {
     const int a = pair.column_block, c = pair.row_block;
@@ -220,8 +220,8 @@ Eigen::VectorXd SeparableProblem::ThetaPlus(const Eigen::VectorXd& theta,
   return moved;
 }
 
-double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
-                                   Eigen::MatrixXd* J_theta, SparseMatrix* normal) const {
+double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
+                                   Derivatives derivatives) {
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const int ambient = problem_->ParameterBlockSize(theta_);
   RowMajor plus_jacobian = RowMajor::Identity(ambient, std::max(num_theta_, 1));
@@ -229,20 +229,15 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
     plus_jacobian.resize(ambient, num_theta_);
     manifold->PlusJacobian(theta_, plus_jacobian.data());
   }
-  CHECK(J_z_t != nullptr || normal == nullptr) << "the normal matrix needs J_z";
-  // Every entry of J_z^T is written below; the normal matrix is summed into.
-  if (J_z_t != nullptr &&
-      (J_z_t->nonZeros() != pattern_.nonZeros() || J_z_t->cols() != pattern_.cols())) {
-    *J_z_t = pattern_;
-  }
   r->resize(num_rows_);
   J_theta->setZero(num_rows_, num_theta_);
-  double* values = J_z_t != nullptr ? J_z_t->valuePtr() : nullptr;
-  if (normal != nullptr) {
-    if (normal->nonZeros() != normal_pattern_.nonZeros() || normal->cols() != num_inner_)
-      *normal = normal_pattern_;
-    std::fill_n(normal->valuePtr(), normal->nonZeros(), 0.0);
-    normal_share_.assign(normal->nonZeros(), 0.0);
+  // Every entry of J_z^T is written below; the normal matrix is summed into.
+  double* values = derivatives == Derivatives::kTheta ? nullptr : jacobian_t_.valuePtr();
+  double* normal = nullptr;
+  if (derivatives == Derivatives::kJacobianAndNormal) {
+    normal = normal_.valuePtr();
+    std::fill_n(normal, normal_.nonZeros(), 0.0);
+    normal_share_.assign(normal_.nonZeros(), 0.0);
   }
 
   const auto evaluate = [&](size_t first, size_t last, double* cost, double* normal_values) {
@@ -308,16 +303,14 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t,
   for (int t = 0; t < kThreads; ++t) {
     const size_t first = std::min(blocks_.size(), t * chunk);
     const size_t last = std::min(blocks_.size(), first + chunk);
-    double* normal_values = normal == nullptr ? nullptr
-                            : t == 0          ? normal->valuePtr()
-                                              : normal_share_.data();
+    double* normal_values = normal == nullptr ? nullptr : t == 0 ? normal : normal_share_.data();
     threads.emplace_back(evaluate, first, last, &costs[t], normal_values);
   }
   for (std::thread& t : threads) t.join();
   if (normal != nullptr) {
     static_assert(kThreads == 2, "the normal matrix is summed from two shares");
-    Eigen::Map<Eigen::VectorXd>(normal->valuePtr(), normal->nonZeros()) +=
-        Eigen::Map<const Eigen::VectorXd>(normal_share_.data(), normal->nonZeros());
+    Eigen::Map<Eigen::VectorXd>(normal, normal_.nonZeros()) +=
+        Eigen::Map<const Eigen::VectorXd>(normal_share_.data(), normal_.nonZeros());
   }
   double cost = 0.0;
   for (double c : costs) cost += c;

@@ -325,7 +325,6 @@ struct VariableProjection::Workspace {
   SeparableProblem separable;
   InnerSolver inner;
   Eigen::VectorXd r;
-  SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
   double setup_time_s = 0.0;
 };
@@ -343,11 +342,8 @@ VariableProjection::VariableProjection(ceres::Problem* problem, double* nonlinea
     }
   }
   w_->inner.OrderLast(reported);
-  // The outputs' storage, touched here (fresh memory's page faults are a good part of the first
-  // evaluation's cost), and the analysis; a failure of the latter shows in Solve().
-  w_->J_z_t = w_->separable.jacobian_pattern();
-  w_->normal = w_->separable.normal_pattern();
-  w_->inner.Analyze(w_->normal);
+  // The analysis; a failure shows in Solve().
+  w_->inner.Analyze(w_->separable.normal());
   w_->setup_time_s = Seconds(start);
 }
 
@@ -366,7 +362,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   SeparableProblem& separable = w_->separable;
   InnerSolver& inner = w_->inner;
   Eigen::VectorXd& r = w_->r;
-  SparseMatrix &J_z_t = w_->J_z_t, &normal = w_->normal;
+  const SparseMatrix &J_z_t = separable.jacobian_t(), &normal = separable.normal();
   Eigen::MatrixXd& J_theta = w_->J_theta;
   const auto elapsed = [&]() { return w_->setup_time_s + Seconds(start); };
 
@@ -376,9 +372,10 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   const auto project = [&]() {
     // Linear in z: J_z, and so the factorization, stays that of the first linearization, and
     // only the residuals and J_theta are evaluated again at the new z.
-    SparseMatrix* const reweighted = separable.linear_in_z() ? nullptr : &normal;
-    SparseMatrix* const reweighted_J_z_t = separable.linear_in_z() ? nullptr : &J_z_t;
-    double cost = separable.Linearize(&r, &J_z_t, &J_theta, &normal);
+    using Derivatives = SeparableProblem::Derivatives;
+    const Derivatives again =
+        separable.linear_in_z() ? Derivatives::kTheta : Derivatives::kJacobianAndNormal;
+    double cost = separable.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal);
     for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
       if (!std::isfinite(cost) || !inner.Factorize(J_z_t, normal))
         return std::numeric_limits<double>::infinity();
@@ -386,7 +383,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       inner.FitResiduals(-r, &step);
       separable.SetZ(separable.GetZ() + step);
       const double previous = cost;
-      cost = separable.Linearize(&r, reweighted_J_z_t, &J_theta, reweighted);
+      cost = separable.Linearize(&r, &J_theta, again);
       if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
     }
     if (!separable.linear_in_z() && !inner.Factorize(J_z_t, normal))  // at the final weights

@@ -59,11 +59,11 @@ TEST_F(SeparableProblemTest, NormalMatrixIsTheLowerTriangleOfJzTransposeJz) {
   EXPECT_FALSE(separable.linear_in_z());
 
   Eigen::VectorXd r;
-  SeparableProblem::SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
-  for (int call = 0; call < 2; ++call) {  // the second reuses the outputs' storage
-    separable.Linearize(&r, &J_z_t, &J_theta, &normal);
-    const Eigen::MatrixXd dense_J_z_t(J_z_t);
+  for (int call = 0; call < 2; ++call) {  // the second sums into the same storage again
+    separable.Linearize(&r, &J_theta, SeparableProblem::Derivatives::kJacobianAndNormal);
+    const SeparableProblem::SparseMatrix& normal = separable.normal();
+    const Eigen::MatrixXd dense_J_z_t(separable.jacobian_t());
     const Eigen::MatrixXd expected = dense_J_z_t * dense_J_z_t.transpose();
     const Eigen::MatrixXd lower(normal);
     ASSERT_EQ(lower.rows(), expected.rows());
@@ -82,17 +82,29 @@ TEST_F(SeparableProblemTest, NormalMatrixIsTheLowerTriangleOfJzTransposeJz) {
 TEST_F(SeparableProblemTest, NormalMatrixFollowsTheParameters) {
   SeparableProblem separable(&problem_, theta_.data());
   Eigen::VectorXd r;
-  SeparableProblem::SparseMatrix J_z_t, normal;
   Eigen::MatrixXd J_theta;
-  separable.Linearize(&r, &J_z_t, &J_theta, &normal);
-  const Eigen::MatrixXd before(normal);
+  using Derivatives = SeparableProblem::Derivatives;
+  separable.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal);
+  const Eigen::MatrixXd before(separable.normal());
+  const Eigen::VectorXd r_before = r;
+  const Eigen::MatrixXd J_theta_before = J_theta;
   separable.SetTheta(Eigen::Vector2d(0.5, 2.0));
-  separable.Linearize(&r, &J_z_t, &J_theta, &normal);
-  const Eigen::MatrixXd dense_J_z_t(J_z_t);
+  separable.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal);
+  const Eigen::MatrixXd dense_J_z_t(separable.jacobian_t());
   const Eigen::MatrixXd expected = dense_J_z_t * dense_J_z_t.transpose();
-  EXPECT_TRUE(Eigen::MatrixXd(normal).isApprox(
-      Eigen::MatrixXd(expected.triangularView<Eigen::Lower>()), 1e-14));
-  EXPECT_FALSE(Eigen::MatrixXd(normal).isApprox(before, 1e-3));  // the negative control
+  EXPECT_TRUE(Eigen::MatrixXd(separable.normal())
+                  .isApprox(Eigen::MatrixXd(expected.triangularView<Eigen::Lower>()), 1e-14));
+  EXPECT_FALSE(Eigen::MatrixXd(separable.normal()).isApprox(before, 1e-3));  // negative control
+
+  // Without the z derivatives: the same residuals and J_theta, J_z^T and the normal matrix as
+  // they were.
+  Eigen::VectorXd r_theta;
+  Eigen::MatrixXd J_theta_only;
+  separable.SetTheta(Eigen::Vector2d(1.5, -0.5));
+  separable.Linearize(&r_theta, &J_theta_only, Derivatives::kTheta);
+  EXPECT_TRUE(r_theta.isApprox(r_before, 1e-14));
+  EXPECT_TRUE(J_theta_only.isApprox(J_theta_before, 1e-14));
+  EXPECT_TRUE(Eigen::MatrixXd(separable.jacobian_t()).isApprox(dense_J_z_t, 1e-14));
 }
 
 }  // namespace

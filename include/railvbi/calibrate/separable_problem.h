@@ -26,10 +26,6 @@ class SeparableProblem {
   // No robust loss: the residuals are linear in z.
   bool linear_in_z() const { return linear_in_z_; }
 
-  // The structures Linearize() fills (values zero).
-  const SparseMatrix& jacobian_pattern() const { return pattern_; }
-  const SparseMatrix& normal_pattern() const { return normal_pattern_; }
-
   // The index in z of a scalar inside an inner block; -1 when it is not in one.
   int ZIndexOf(const double* value) const;
 
@@ -40,16 +36,22 @@ class SeparableProblem {
   // theta moved by a step in the tangent space.
   Eigen::VectorXd ThetaPlus(const Eigen::VectorXd& theta, const Eigen::VectorXd& step) const;
 
-  // The residuals, J_z transposed (column i: row i of J_z) and J_theta (dense, tangent) at the
-  // blocks' current values; returns the cost. A robust loss is applied as iteratively
-  // reweighted least squares: residual and Jacobian rows scaled by sqrt(rho'(|r|^2)).
-  // With `normal`, also the lower triangle of J_z^T J_z, summed residual block by residual
-  // block (each block's small dense Gram matrix): CHOLMOD factorizes it twice as fast as it
-  // forms and factorizes J_z J_z^T from J_z^T itself. Without J_z_t (nor `normal`), the
-  // residuals and J_theta only: the z derivatives are not evaluated. Reuses the outputs'
-  // storage.
-  double Linearize(Eigen::VectorXd* r, SparseMatrix* J_z_t, Eigen::MatrixXd* J_theta,
-                   SparseMatrix* normal = nullptr) const;
+  enum class Derivatives {
+    kTheta,              // J_theta only (the z derivatives are not evaluated)
+    kJacobian,           // and J_z^T
+    kJacobianAndNormal,  // and J_z^T J_z
+  };
+  // The residuals and J_theta (dense, tangent) at the blocks' current values, and as asked J_z
+  // transposed (column i: row i of J_z) and the lower triangle of J_z^T J_z, each into its
+  // fixed pattern here (jacobian_t(), normal()); returns the cost. The normal matrix is summed
+  // residual block by residual block (each block's small dense Gram matrix): CHOLMOD
+  // factorizes it twice as fast as it forms and factorizes J_z J_z^T from J_z^T itself. A
+  // robust loss is applied as iteratively reweighted least squares: residual and Jacobian rows
+  // scaled by sqrt(rho'(|r|^2)).
+  double Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta, Derivatives derivatives);
+  // As last evaluated; their patterns (values zero) before.
+  const SparseMatrix& jacobian_t() const { return jacobian_t_; }
+  const SparseMatrix& normal() const { return normal_; }
 
  private:
   struct Block {  // one residual block
@@ -80,11 +82,11 @@ class SeparableProblem {
   std::vector<Block> blocks_;
   int num_inner_ = 0, num_theta_ = 0, num_rows_ = 0;
   bool linear_in_z_ = true;
-  SparseMatrix pattern_;         // J_z^T's structure (values zero)
-  SparseMatrix normal_pattern_;  // J_z^T J_z's lower triangle (values zero)
+  SparseMatrix jacobian_t_;  // J_z^T
+  SparseMatrix normal_;      // J_z^T J_z's lower triangle
   // The second thread's share of the normal matrix, summed into it after (kept between calls:
   // fresh memory costs page faults that cost as much as the sums).
-  mutable std::vector<double> normal_share_;
+  std::vector<double> normal_share_;
 };
 
 }  // namespace railvbi
