@@ -9,6 +9,17 @@ namespace {
 
 constexpr double kTimeWeight[3] = {0.25, 0.5, 0.25};  // (p_{k-1} + 2 p_k + p_{k+1}) / 4
 
+// y += w A x and Y += w A, an empty A (a member its group never has) being zero.
+void AddProduct(double w, const Eigen::MatrixXd& A, const Eigen::VectorXd& x, Eigen::VectorXd* y) {
+  if (A.size() > 0) y->noalias() += w * (A * x);
+}
+void AddScaled(double w, const Eigen::MatrixXd& A, Eigen::MatrixXd* Y) {
+  if (A.size() > 0) *Y += w * A;
+}
+void AddColumn(double w, const Eigen::MatrixXd& A, int column, Eigen::VectorXd* y) {
+  if (A.size() > 0) *y += w * A.col(column);
+}
+
 }  // namespace
 
 DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, const ProfileGrid& grid,
@@ -66,19 +77,23 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
 
   // Each group's unscaled residual r_g, and the total.
   Eigen::MatrixXd r_group(n_, VbiTerms::kNumGroups);
+  Eigen::VectorXd r(n_);
   for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
     const VbiMatrices& now = terms[1]->group[g];
-    Eigen::VectorXd r =
-        now.M * d2q + now.C * dq +
-        0.25 * (terms[0]->group[g].K * q0 + 2.0 * now.K * q1 + terms[2]->group[g].K * q2);
+    r.setZero();
+    AddProduct(1.0, now.M, d2q, &r);
+    AddProduct(1.0, now.C, dq, &r);
+    AddProduct(0.25, terms[0]->group[g].K, q0, &r);
+    AddProduct(0.5, now.K, q1, &r);
+    AddProduct(0.25, terms[2]->group[g].K, q2, &r);
     for (int t = 0; t < 3; ++t) {
       const VbiMatrices& at = terms[t]->group[g];
-      Eigen::VectorXd p = at.f;
+      if (at.f.size() > 0) r -= kTimeWeight[t] * at.f;
       for (int j = 0; j < 2; ++j) {
-        p += at.F.col(j) * R[t][j][0] + at.F_slope.col(j) * R[t][j][1] +
-             at.F_curvature.col(j) * R[t][j][2];
+        AddColumn(-kTimeWeight[t] * R[t][j][0], at.F, j, &r);
+        AddColumn(-kTimeWeight[t] * R[t][j][1], at.F_slope, j, &r);
+        AddColumn(-kTimeWeight[t] * R[t][j][2], at.F_curvature, j, &r);
       }
-      r -= kTimeWeight[t] * p;
     }
     r_group.col(g) = r;
   }
@@ -97,8 +112,9 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n_, n_);
     for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
       const VbiMatrices& now = terms[1]->group[g];
-      J += s(g) * (coefficient[b][0] * now.M + coefficient[b][1] * now.C +
-                   coefficient[b][2] * terms[b]->group[g].K);
+      AddScaled(s(g) * coefficient[b][0], now.M, &J);
+      if (coefficient[b][1] != 0.0) AddScaled(s(g) * coefficient[b][1], now.C, &J);
+      AddScaled(s(g) * coefficient[b][2], terms[b]->group[g].K, &J);
     }
     Eigen::Map<RowMajor>(jacobians[b], n_, n_) = W * J;
   }
@@ -120,9 +136,9 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
       Eigen::VectorXd dp = Eigen::VectorXd::Zero(n_);
       for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
         const VbiMatrices& at = terms[read.time]->group[g];
-        dp += s(g) * (at.F.col(read.axle) * read.stencil.w[m] +
-                      at.F_slope.col(read.axle) * read.stencil.dw[m] +
-                      at.F_curvature.col(read.axle) * read.stencil.d2w[m]);
+        AddColumn(s(g) * read.stencil.w[m], at.F, read.axle, &dp);
+        AddColumn(s(g) * read.stencil.dw[m], at.F_slope, read.axle, &dp);
+        AddColumn(s(g) * read.stencil.d2w[m], at.F_curvature, read.axle, &dp);
       }
       Eigen::Map<Eigen::VectorXd>(jac, n_) -= kTimeWeight[read.time] * (W * dp);
     }

@@ -20,14 +20,44 @@ struct Axle {
   double body_share_N;  // the car body's weight carried by this axle
 };
 
-void ZeroMatrices(int n, VbiMatrices* s) {
-  s->M.setZero(n, n);
-  s->C.setZero(n, n);
-  s->K.setZero(n, n);
-  s->f.setZero(n);
-  s->F.setZero(n, 2);
-  s->F_slope.setZero(n, 2);
-  s->F_curvature.setZero(n, 2);
+// Which of a VbiMatrices' members a term group adds to (Accumulate); the others stay empty.
+enum Member { kM = 1, kC = 2, kK = 4, kf = 8, kF = 16, kFSlope = 32, kFCurvature = 64, kAll = 127 };
+constexpr int kGroupMembers[VbiTerms::kNumGroups] = {
+    kM | kf,                                    // kBodyMass
+    kM,                                         // kBodyInertia
+    kM | kC | kK | kf | kFSlope | kFCurvature,  // kWheels
+    kK | kF,                                    // kSprings
+    kC | kK | kFSlope,                          // kDampers
+    kM,                                         // kBridgeMass
+    kK,                                         // kBridgeStiffness
+    kC,                                         // kBridgeDamping
+};
+
+void ZeroMatrices(int n, int members, VbiMatrices* s) {
+  const auto zero = [members](int member, int rows, int cols, Eigen::MatrixXd* m) {
+    if (members & member) {
+      m->setZero(rows, cols);
+    } else {
+      m->resize(0, 0);
+    }
+  };
+  zero(kM, n, n, &s->M);
+  zero(kC, n, n, &s->C);
+  zero(kK, n, n, &s->K);
+  if (members & kf) {
+    s->f.setZero(n);
+  } else {
+    s->f.resize(0);
+  }
+  zero(kF, n, 2, &s->F);
+  zero(kFSlope, n, 2, &s->F_slope);
+  zero(kFCurvature, n, 2, &s->F_curvature);
+}
+
+// dst += m * src, an empty src being zero.
+template <class Matrix>
+void AddScaled(double m, const Matrix& src, Matrix* dst) {
+  if (src.size() > 0) *dst += m * src;
 }
 
 }  // namespace
@@ -40,12 +70,13 @@ VbiModel::VbiModel(const VehicleParams& vehicle, std::shared_ptr<const ModalBasi
       num_modes_(basis_ ? basis_->num_modes() : 0) {}
 
 void VbiModel::Assemble(const VehicleKinematics& kin, VbiMatrices* out) const {
-  ZeroMatrices(num_dofs(), out);
+  ZeroMatrices(num_dofs(), kAll, out);
   Accumulate(kin, [out](VbiTerms::Group) -> VbiMatrices& { return *out; });
 }
 
 void VbiModel::AssembleTerms(const VehicleKinematics& kin, VbiTerms* out) const {
-  for (VbiMatrices& s : out->group) ZeroMatrices(num_dofs(), &s);
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g)
+    ZeroMatrices(num_dofs(), kGroupMembers[g], &out->group[g]);
   Accumulate(kin, [out](VbiTerms::Group g) -> VbiMatrices& { return out->group[g]; });
 }
 
@@ -119,23 +150,16 @@ void VbiModel::Accumulate(const VehicleKinematics& kin, const Target& target) co
 }
 
 void VbiTerms::Combine(const Multipliers& multipliers, VbiMatrices* out) const {
-  *out = group[0];
-  out->M *= multipliers(0);
-  out->C *= multipliers(0);
-  out->K *= multipliers(0);
-  out->f *= multipliers(0);
-  out->F *= multipliers(0);
-  out->F_slope *= multipliers(0);
-  out->F_curvature *= multipliers(0);
-  for (int i = 1; i < kNumGroups; ++i) {
+  ZeroMatrices(static_cast<int>(group[kBodyMass].M.rows()), kAll, out);
+  for (int i = 0; i < kNumGroups; ++i) {
     const double m = multipliers(i);
-    out->M += m * group[i].M;
-    out->C += m * group[i].C;
-    out->K += m * group[i].K;
-    out->f += m * group[i].f;
-    out->F += m * group[i].F;
-    out->F_slope += m * group[i].F_slope;
-    out->F_curvature += m * group[i].F_curvature;
+    AddScaled(m, group[i].M, &out->M);
+    AddScaled(m, group[i].C, &out->C);
+    AddScaled(m, group[i].K, &out->K);
+    AddScaled(m, group[i].f, &out->f);
+    AddScaled(m, group[i].F, &out->F);
+    AddScaled(m, group[i].F_slope, &out->F_slope);
+    AddScaled(m, group[i].F_curvature, &out->F_curvature);
   }
 }
 

@@ -55,6 +55,8 @@ struct VbiTerms {
   };
   using Multipliers = Eigen::Matrix<double, kNumGroups, 1>;
 
+  // Each group's members that it never adds to (a spring has no mass) are empty, read as
+  // zero: a crossing's terms at every sample take a quarter of the memory.
   std::array<VbiMatrices, kNumGroups> group;
 
   // sum_g multipliers(g) * group[g].
