@@ -41,10 +41,10 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
                       FLAGS_force);
   std::string per_crossing;
   for (const std::string& name : config.calibration.per_crossing)
-    per_crossing += (per_crossing.empty() ? ", " : " and ") + name;
-  if (!per_crossing.empty()) per_crossing += " per crossing";
+    per_crossing += (per_crossing.empty() ? "" : ", ") + name;
+  if (!per_crossing.empty()) per_crossing += " per crossing; ";
   progress.Stage("solve with " + std::to_string(config.calibration.parameters.size()) +
-                 " parameters free" + per_crossing + " (" + CrossingsSummary(crossings) + ")");
+                 " parameters free (" + per_crossing + CrossingsSummary(crossings) + ")");
   const CalibrationOutcome outcome = RunCalibration(config, crossings);
   progress.Stage("write " + FLAGS_out + "/calibrate");
   const std::optional<ParameterVector> truth =

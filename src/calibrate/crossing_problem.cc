@@ -270,7 +270,11 @@ std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
 }
 
 std::optional<Eigen::MatrixXd> CrossingProblem::ParameterCovariance() const {
-  if (!reduced_information_) return std::nullopt;
+  // A calibration that could not start leaves no information (0 x 0).
+  if (!reduced_information_ ||
+      reduced_information_->rows() != static_cast<Eigen::Index>(FreeParameters().size())) {
+    return std::nullopt;
+  }
   const Eigen::MatrixXd& info = *reduced_information_;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;

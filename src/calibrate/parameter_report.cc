@@ -1,5 +1,7 @@
 #include "railvbi/calibrate/parameter_report.h"
 
+#include <glog/logging.h>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,10 @@ ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& cali
                                     const Eigen::VectorXd& theta, const Eigen::MatrixXd& covariance,
                                     const Eigen::VectorXd& prior) {
   const int m = static_cast<int>(calibrated.size());
+  CHECK_EQ(theta.size(), m);
+  CHECK_EQ(covariance.rows(), m);
+  CHECK_EQ(covariance.cols(), m);
+  CHECK_EQ(prior.size(), m);
   ParameterReport r;
   r.calibrated = calibrated;
   r.theta = theta;

@@ -47,7 +47,7 @@ class InnerSolver {
   }
 
   // The ordering and symbolic factorization from the pattern of `normal`, the lower triangle of
-  // J_z^T J_z (SeparableProblem::normal_pattern()). Once; false when CHOLMOD fails.
+  // J_z^T J_z (SeparableProblem::normal()). Once; false when CHOLMOD fails.
   bool Analyze(const SparseMatrix& normal) {
     if (factor_ != nullptr) return true;
     if (!ChooseOrdering(normal)) return false;
@@ -62,7 +62,12 @@ class InnerSolver {
     common_.nmethods = nmethods;
     common_.method[0].ordering = ordering;
     common_.postorder = postorder;
-    return factor_ != nullptr;
+    if (factor_ == nullptr) return false;
+    // Solve(), QuadraticForms() and TrailingBlock() take the factor's own order as perm_'s.
+    const int* identity = static_cast<const int*>(factor_->Perm);
+    for (size_t k = 0; k < factor_->n; ++k)
+      CHECK_EQ(identity[k], static_cast<int>(k)) << "CHOLMOD reordered a natural-order analysis";
+    return true;
   }
 
   // J_z_t: J_z transposed (column j holds row j of J_z); normal: the lower triangle of
@@ -187,8 +192,8 @@ class InnerSolver {
     } else {
       std::vector<int> perm(n);
       for (int t : trailing_) member[t] = 1;
-      // cholmod_camd keeps pointers into the workspace that its A A^T product may reallocate
-      // (CHOLMOD 3.0.14): size the workspace for both first.
+      // cholmod_camd keeps pointers into the workspace that a reallocation would invalidate
+      // (CHOLMOD 3.0.14, seen with an unsymmetric A): size it for the worst case first.
       if (!cholmod_allocate_work(A.nrow, std::max<size_t>(4 * A.nrow, A.ncol), 0, &common_) ||
           !cholmod_camd(&A, nullptr, 0, member.data(), perm.data(), &common_)) {
         return false;
@@ -413,8 +418,8 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   // residual part S is learnt by a symmetric rank-one secant update from the exact gradients.
   Eigen::MatrixXd S, previous_step, X, D;
   Eigen::VectorXd previous_gradient;
-  // False after a rejected trial: the factorization is the trial's, while D, r and J_theta are
-  // this theta's, kept from before it.
+  // False after a rejected trial: the factorization (and J_z^T and the normal matrix, with a
+  // robust loss) are the trial's, while D, r and J_theta are this theta's, kept from before.
   bool factorization_at_theta = true;
   for (;;) {
     // Kaufman's reduced Jacobian at (z*(theta), theta): J_theta off the range of J_z, with the

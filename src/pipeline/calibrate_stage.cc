@@ -61,7 +61,8 @@ CalibrationOutcome RunCalibration(const Config& config,
   const std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
   CalibrationOutcome out;
   // The full problem and its calibrator's set-up do not depend on theta: built in a second
-  // thread while the coarse stage runs (the two cores' other one is mostly idle then).
+  // thread while the coarse stage runs (single-threaded but for its residual evaluations). An
+  // error in either surfaces once both are done (the future's destructor waits).
   auto building = std::async(std::launch::async, [&model, &inputs, &options] {
     auto built = std::make_unique<CrossingProblem>(model, inputs, options);
     if (built->calibrating()) built->PrepareCalibration();

@@ -162,5 +162,53 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
   }
 }
 
+// With per-crossing parameters the covariance comes back in FreeParameters()' order, whose
+// entries sit at ThetaLayout::Index in the theta block: against ceres::Covariance over the
+// whole block, off-diagonal terms included (one crossing, mc its own).
+TEST(CrossingProblem, PerCrossingParameterCovarianceIsCeresCovarianceInLayoutOrder) {
+  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
+  c.filter.methods = {"vbi"};
+  c.calibration.run_smoother = false;
+  const PipelineResult filtered = RunPipeline(c);
+  const VbiModel model = MakeEstimatorModel(c, true);
+  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
+  const SmootherStart start =
+      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m());
+  SmootherOptions options;
+  options.calibrated = {kModulusE, kBodyMassMc, kSpringK};
+  options.per_crossing = {kBodyMassMc};
+  options.profile_std = false;
+  CrossingProblem calibrator(model, filtered.crossing.measured, P, options, start);
+  EXPECT_FALSE(calibrator.ParameterCovariance().has_value());  // nothing before Calibrate()
+  ASSERT_TRUE(calibrator.Calibrate().converged);
+  const std::vector<CalibratedParameter> free = calibrator.FreeParameters();
+  ASSERT_EQ(free.size(), 3u);
+  EXPECT_EQ(free[2].Name(), "mc[1]");
+  const Eigen::MatrixXd ours = *calibrator.ParameterCovariance();
+
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::SPARSE_QR;
+  ceres::Covariance covariance(co);
+  const double* theta = calibrator.theta().data();
+  const std::vector<std::pair<const double*, const double*>> block = {{theta, theta}};
+  ASSERT_TRUE(covariance.Compute(block, &calibrator.problem()));
+  const int size = calibrator.layout().size();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> reference(size, size);
+  covariance.GetCovarianceBlock(theta, theta, reference.data());
+  for (size_t i = 0; i < free.size(); ++i) {
+    for (size_t j = 0; j < free.size(); ++j) {
+      const int a = calibrator.layout().Index(free[i].parameter, 0);
+      const int b = calibrator.layout().Index(free[j].parameter, 0);
+      const double scale = std::sqrt(reference(a, a) * reference(b, b));
+      EXPECT_NEAR(ours(i, j), reference(a, b), 1e-3 * scale)
+          << free[i].Name() << ", " << free[j].Name();
+    }
+  }
+  EXPECT_GT(std::abs(reference(calibrator.layout().Index(kBodyMassMc, 0), kModulusE)),
+            0.1 * std::sqrt(reference(kModulusE, kModulusE) *
+                            reference(calibrator.layout().Index(kBodyMassMc, 0),
+                                      calibrator.layout().Index(kBodyMassMc, 0))));
+}
+
 }  // namespace
 }  // namespace railvbi

@@ -1,5 +1,5 @@
 // Issue 4's acceptance 8: the smoother's Huber loss (calibration.huber_scale) on measurements
-// with spikes.
+// with spikes, and the calibrator's.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 
 #include "railvbi/evaluate/profile_metrics.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
@@ -117,6 +118,48 @@ TEST(RobustLoss, HuberKeepsTheProfileErrorWithSpikesWithin1Point5xTheCleanCase) 
               huber / clean);
   EXPECT_LE(huber, 1.5 * clean);
   EXPECT_GE(no_huber, 3.0 * clean);  // the spikes do damage: the test can fail
+}
+
+// The calibrator's robust path (iteratively reweighted inner solves inside the variable
+// projection) on the same spiked crossing, from k 0.8, mc 1.2, E 0.85: with Huber at 3 sigma
+// the parameters land within acceptance 4's bounds (k 3%, mc and E 1.5%) and it converges;
+// without it the spikes pull them off (the negative control).
+TEST(RobustLoss, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
+  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
+  const SimulatedCrossing sim = SimulateFromConfig(c);
+  const auto& noise = sim.noise;
+  const Eigen::Matrix2d P =
+      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
+          .asDiagonal();
+  int num_spikes = 0;
+  const Crossing spiked = WithSpikes(sim.measured, 0.01, 10.0, /*seed=*/4, &num_spikes);
+  c.estimator.parameter_factors.k = 0.8;
+  c.estimator.parameter_factors.mc = 1.2;
+  c.estimator.parameter_factors.E = 0.85;
+  c.calibration.profile_std = false;
+  const SmoothingCrossing input = WithFilter(c, spiked, P);
+  const ParameterVector truth = TrueParameterValues(c);
+  const auto worst_error = [&](double huber_scale, const char* name) {
+    Config config = c;
+    config.calibration.huber_scale = huber_scale;
+    const CalibrationOutcome out = RunCalibration(config, {input});
+    const Eigen::Array3d ratio(out.estimate(kSpringK) / truth(kSpringK),
+                               out.estimate(kBodyMassMc) / truth(kBodyMassMc),
+                               out.estimate(kModulusE) / truth(kModulusE));
+    std::printf("%-12s k %.4f, mc %.4f, E %.4f of the truth; %s after %d steps\n", name, ratio(0),
+                ratio(1), ratio(2), out.smoother.report.termination.c_str(),
+                out.smoother.report.iterations);
+    if (huber_scale > 0.0) {
+      EXPECT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+      EXPECT_NEAR(ratio(0), 1.0, 0.03);
+      EXPECT_NEAR(ratio(1), 1.0, 0.015);
+      EXPECT_NEAR(ratio(2), 1.0, 0.015);
+    }
+    return (ratio - 1.0).abs().maxCoeff();
+  };
+  const double huber = worst_error(3.0, "Huber at 3:");
+  const double plain = worst_error(0.0, "no Huber:");
+  EXPECT_GT(plain, 2.0 * huber);
 }
 
 }  // namespace

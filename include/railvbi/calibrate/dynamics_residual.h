@@ -21,7 +21,7 @@ namespace railvbi {
 //   p_gt = f_gt + F_gt R_t + F'_gt R'_t + F''_gt R''_t  (R of both axles from the B-spline),
 //   s_g = exp(A_g theta) (TermGroupExponents),  W = diag(sqrt_information).
 // Bilinear in the states and the profile given theta; analytic Jacobians.
-// Parameter blocks: q_{k-1}, q_k, q_{k+1} (n each), theta (kNumModelParameters), then one
+// Parameter blocks: q_{k-1}, q_k, q_{k+1} (n each), theta (layout.size(): ThetaLayout), then one
 // block of size 1 per profile coefficient in knots().
 class DynamicsResidual final : public ceres::CostFunction {
  public:

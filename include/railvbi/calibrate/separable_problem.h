@@ -38,14 +38,13 @@ class SeparableProblem {
 
   enum class Derivatives {
     kTheta,              // J_theta only (the z derivatives are not evaluated)
-    kJacobian,           // and J_z^T
-    kJacobianAndNormal,  // and J_z^T J_z
+    kJacobianAndNormal,  // and J_z^T and J_z^T J_z
   };
   // The residuals and J_theta (dense, tangent) at the blocks' current values, and as asked J_z
   // transposed (column i: row i of J_z) and the lower triangle of J_z^T J_z, each into its
   // fixed pattern here (jacobian_t(), normal()); returns the cost. The normal matrix is summed
   // residual block by residual block (each block's small dense Gram matrix): CHOLMOD
-  // factorizes it twice as fast as it forms and factorizes J_z J_z^T from J_z^T itself. A
+  // factorizes it twice as fast as it forms and factorizes J_z^T J_z from J_z^T itself. A
   // robust loss is applied as iteratively reweighted least squares: residual and Jacobian rows
   // scaled by sqrt(rho'(|r|^2)).
   double Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta, Derivatives derivatives);
