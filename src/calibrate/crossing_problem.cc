@@ -146,12 +146,11 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
     problem_->AddResidualBlock(
         ParameterPriorResidual::Create(Eigen::VectorXd::Zero(layout_.size()), sigma), nullptr,
         theta_.data());
+    std::vector<bool> is_free(layout_.size(), false);
+    for (const CalibratedParameter& f : free) is_free[layout_.Index(f)] = true;
     std::vector<int> fixed;
     for (int i = 0; i < layout_.size(); ++i) {
-      const auto is_free = [&](const CalibratedParameter& f) {
-        return layout_.Index(f.parameter, std::max(f.crossing, 0)) == i;
-      };
-      if (std::none_of(free.begin(), free.end(), is_free)) fixed.push_back(i);
+      if (!is_free[i]) fixed.push_back(i);
     }
     if (!fixed.empty()) {
       problem_->SetManifold(theta_.data(), new ceres::SubsetManifold(layout_.size(), fixed));

@@ -329,8 +329,6 @@ struct VariableProjection::Workspace {
   VariableProjectionOptions options;
   SeparableProblem separable;
   InnerSolver inner;
-  Eigen::VectorXd r;
-  Eigen::MatrixXd J_theta;
   double setup_time_s = 0.0;
 };
 
@@ -366,9 +364,9 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   const VariableProjectionOptions& options = w_->options;
   SeparableProblem& separable = w_->separable;
   InnerSolver& inner = w_->inner;
-  Eigen::VectorXd& r = w_->r;
   const SparseMatrix &J_z_t = separable.jacobian_t(), &normal = separable.normal();
-  Eigen::MatrixXd& J_theta = w_->J_theta;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J_theta;
   const auto elapsed = [&]() { return w_->setup_time_s + Seconds(start); };
 
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.

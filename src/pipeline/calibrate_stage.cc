@@ -107,7 +107,7 @@ CalibrationOutcome RunCalibration(const Config& config,
       const std::vector<CalibratedParameter> free = problem.FreeParameters();
       Eigen::VectorXd theta_free(free.size()), prior(free.size());
       for (size_t i = 0; i < free.size(); ++i) {
-        theta_free(i) = problem.CrossingTheta(std::max(free[i].crossing, 0))(free[i].parameter);
+        theta_free(i) = problem.theta()(problem.layout().Index(free[i]));
         prior(i) = options.prior_sigma(free[i].parameter);
       }
       out.report = MakeParameterReport(free, theta_free, *covariance, prior);

@@ -1,9 +1,12 @@
 #include "railvbi/calibrate/crossing_problem.h"
 
+#include <glog/logging.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
@@ -107,20 +110,50 @@ Eigen::VectorXd CeresKnotStd(CrossingProblem* problem, const std::vector<int>& k
   return std_m;
 }
 
+// ceres::Covariance (sparse QR) of the whole theta block (its layout's order).
+Eigen::MatrixXd CeresThetaCovariance(CrossingProblem* problem) {
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::SPARSE_QR;
+  ceres::Covariance covariance(options);
+  const double* theta = problem->theta().data();
+  const std::vector<std::pair<const double*, const double*>> block = {{theta, theta}};
+  CHECK(covariance.Compute(block, &problem->problem()));
+  const int size = problem->layout().size();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(size, size);
+  covariance.GetCovarianceBlock(theta, theta, out.data());
+  return out;
+}
+
+// Example 2 (the paper's, 250 km/h) simulated and filtered: the estimator's model, the
+// crossing, its noise covariance and the smoother's start from the filter.
+struct FilteredExample2 {
+  FilteredExample2()
+      : config(Example2()),
+        filtered(RunPipeline(config)),
+        model(MakeEstimatorModel(config, true)),
+        P(RecordedCovariance(filtered.crossing)),
+        start(StartFromFilter(filtered.estimates[0], model.num_dofs(),
+                              config.vehicle.axle_spacing_m())) {}
+  static Config Example2() {
+    Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
+    c.filter.methods = {"vbi"};
+    c.calibration.run_smoother = false;
+    return c;
+  }
+  Config config;
+  PipelineResult filtered;
+  VbiModel model;
+  Eigen::Matrix2d P;
+  SmootherStart start;
+};
+
 // The standard deviations railvbi reports come from its own factorization of the normal
 // equations; they must be Ceres' (ceres::Covariance, sparse QR) for the smoother and, marginal
 // over the parameters, for the calibrator; the parameters' covariance likewise.
 TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
-  c.filter.methods = {"vbi"};
-  c.calibration.run_smoother = false;
-  const PipelineResult filtered = RunPipeline(c);
-  const VbiModel model = MakeEstimatorModel(c, true);
-  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
-  const SmootherStart start =
-      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m());
+  const FilteredExample2 e;
 
-  CrossingProblem smoother(model, filtered.crossing.measured, P, SmootherOptions(), start);
+  CrossingProblem smoother(e.model, e.filtered.crossing.measured, e.P, SmootherOptions(), e.start);
   ASSERT_EQ(smoother.Solve().termination_type, ceres::CONVERGENCE);
   const int n = smoother.grid().num_knots();
   const std::vector<int> knots = {5, n / 4, n / 2, 3 * n / 4, n - 6};
@@ -134,7 +167,7 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
 
   SmootherOptions options;
   options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
-  CrossingProblem calibrator(model, filtered.crossing.measured, P, options, start);
+  CrossingProblem calibrator(e.model, e.filtered.crossing.measured, e.P, options, e.start);
   ASSERT_TRUE(calibrator.Calibrate().converged);
   const Eigen::VectorXd marginal = *calibrator.ProfileStdAtKnots();
   const Eigen::VectorXd ceres_marginal = CeresKnotStd(&calibrator, knots);
@@ -144,14 +177,7 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
     EXPECT_NEAR(marginal(knots[j]), ceres_marginal(j), 1e-3 * ceres_marginal(j));
   }
   const auto theta_cov = *calibrator.ParameterCovariance();
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::SPARSE_QR;
-  ceres::Covariance covariance(co);
-  const double* theta = calibrator.theta().data();
-  const std::vector<std::pair<const double*, const double*>> theta_pair = {{theta, theta}};
-  ASSERT_TRUE(covariance.Compute(theta_pair, &calibrator.problem()));
-  Eigen::Matrix<double, kNumModelParameters, kNumModelParameters, Eigen::RowMajor> reference;
-  covariance.GetCovarianceBlock(theta, theta, reference.data());
+  const Eigen::MatrixXd reference = CeresThetaCovariance(&calibrator);
   const std::vector<CalibratedParameter> free = calibrator.FreeParameters();
   ASSERT_EQ(free.size(), options.calibrated.size());
   for (size_t i = 0; i < free.size(); ++i) {
@@ -166,39 +192,23 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
 // entries sit at ThetaLayout::Index in the theta block: against ceres::Covariance over the
 // whole block, off-diagonal terms included (one crossing, mc its own).
 TEST(CrossingProblem, PerCrossingParameterCovarianceIsCeresCovarianceInLayoutOrder) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
-  c.filter.methods = {"vbi"};
-  c.calibration.run_smoother = false;
-  const PipelineResult filtered = RunPipeline(c);
-  const VbiModel model = MakeEstimatorModel(c, true);
-  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
-  const SmootherStart start =
-      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m());
+  const FilteredExample2 e;
   SmootherOptions options;
   options.calibrated = {kModulusE, kBodyMassMc, kSpringK};
   options.per_crossing = {kBodyMassMc};
   options.profile_std = false;
-  CrossingProblem calibrator(model, filtered.crossing.measured, P, options, start);
+  CrossingProblem calibrator(e.model, e.filtered.crossing.measured, e.P, options, e.start);
   EXPECT_FALSE(calibrator.ParameterCovariance().has_value());  // nothing before Calibrate()
   ASSERT_TRUE(calibrator.Calibrate().converged);
   const std::vector<CalibratedParameter> free = calibrator.FreeParameters();
   ASSERT_EQ(free.size(), 3u);
   EXPECT_EQ(free[2].Name(), "mc[1]");
   const Eigen::MatrixXd ours = *calibrator.ParameterCovariance();
-
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::SPARSE_QR;
-  ceres::Covariance covariance(co);
-  const double* theta = calibrator.theta().data();
-  const std::vector<std::pair<const double*, const double*>> block = {{theta, theta}};
-  ASSERT_TRUE(covariance.Compute(block, &calibrator.problem()));
-  const int size = calibrator.layout().size();
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> reference(size, size);
-  covariance.GetCovarianceBlock(theta, theta, reference.data());
+  const Eigen::MatrixXd reference = CeresThetaCovariance(&calibrator);
   for (size_t i = 0; i < free.size(); ++i) {
     for (size_t j = 0; j < free.size(); ++j) {
-      const int a = calibrator.layout().Index(free[i].parameter, 0);
-      const int b = calibrator.layout().Index(free[j].parameter, 0);
+      const int a = calibrator.layout().Index(free[i]);
+      const int b = calibrator.layout().Index(free[j]);
       const double scale = std::sqrt(reference(a, a) * reference(b, b));
       EXPECT_NEAR(ours(i, j), reference(a, b), 1e-3 * scale)
           << free[i].Name() << ", " << free[j].Name();

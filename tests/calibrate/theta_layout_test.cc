@@ -36,10 +36,11 @@ TEST(ThetaLayout, PerCrossingEntriesFollowTheSharedOnes) {
   std::vector<std::string> names;
   for (const CalibratedParameter& p : free) names.push_back(p.Name());
   EXPECT_EQ(names, (std::vector<std::string>{"k", "E", "mc[1]", "mc[2]"}));
+  EXPECT_EQ(layout.Index(free[0]), kSpringK);
+  EXPECT_EQ(layout.Index(free[3]), 2 * kNumModelParameters + kBodyMassMc);
   // Index order: what a SubsetManifold's tangent space follows.
   for (size_t i = 1; i < free.size(); ++i) {
-    EXPECT_LT(layout.Index(free[i - 1].parameter, std::max(free[i - 1].crossing, 0)),
-              layout.Index(free[i].parameter, std::max(free[i].crossing, 0)));
+    EXPECT_LT(layout.Index(free[i - 1]), layout.Index(free[i]));
   }
 }
 

@@ -60,6 +60,23 @@ Crossing WithSpikes(const Crossing& clean, double fraction, double factor, std::
   return spiked;
 }
 
+// The default job (example 2 at 250 km/h, full fidelity, 5% noise) simulated, its noise
+// covariance, and its measurements with 1% of the samples spiked at 10x RMS (seed 4).
+struct SpikedDefaultJob {
+  SpikedDefaultJob()
+      : config(LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml")),
+        sim(SimulateFromConfig(config)),
+        P(Eigen::Vector2d(sim.noise[0].sigma * sim.noise[0].sigma,
+                          sim.noise[1].sigma * sim.noise[1].sigma)
+              .asDiagonal()),
+        spiked(WithSpikes(sim.measured, 0.01, 10.0, /*seed=*/4, &num_spikes)) {}
+  Config config;
+  SimulatedCrossing sim;
+  Eigen::Matrix2d P;
+  int num_spikes = 0;
+  Crossing spiked;
+};
+
 // Acceptance 8 on the default job (example 2 at 250 km/h, full fidelity, 5% noise): 1% of the
 // samples replaced by spikes of 10x the channel's RMS (about 200 sigma of the noise) in both
 // car-body channels. Without a robust loss the spikes pull the least-squares profile far off;
@@ -73,19 +90,14 @@ Crossing WithSpikes(const Crossing& clean, double fraction, double factor, std::
 // error); Huber at 3 on the clean data changes nothing (0.0115 mm); spike seeds 1-3 give
 // 1.00-1.16x.
 TEST(RobustLoss, HuberKeepsTheProfileErrorWithSpikesWithin1Point5xTheCleanCase) {
-  const Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
-  ASSERT_EQ(c.calibration.huber_scale, 0.0);
   auto start = std::chrono::steady_clock::now();
-  const SimulatedCrossing sim = SimulateFromConfig(c);
-  const auto& noise = sim.noise;
-  const Eigen::Matrix2d P =
-      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
-          .asDiagonal();
-  int num_spikes = 0;
-  const Crossing spiked = WithSpikes(sim.measured, 0.01, 10.0, /*seed=*/4, &num_spikes);
-  const SmoothingCrossing clean_input = WithFilter(c, sim.measured, P);
-  const SmoothingCrossing spiked_input = WithFilter(c, spiked, P);
-  std::printf("%d of %d samples spiked; simulated and filtered in %.2f s\n", num_spikes,
+  const SpikedDefaultJob job;
+  const Config& c = job.config;
+  const SimulatedCrossing& sim = job.sim;
+  ASSERT_EQ(c.calibration.huber_scale, 0.0);
+  const SmoothingCrossing clean_input = WithFilter(c, sim.measured, job.P);
+  const SmoothingCrossing spiked_input = WithFilter(c, job.spiked, job.P);
+  std::printf("%d of %d samples spiked; simulated and filtered in %.2f s\n", job.num_spikes,
               sim.measured.num_samples(), Seconds(start));
 
   const auto [x0, x1] = EvaluatedRange(c);
@@ -125,19 +137,13 @@ TEST(RobustLoss, HuberKeepsTheProfileErrorWithSpikesWithin1Point5xTheCleanCase) 
 // the parameters land within acceptance 4's bounds (k 3%, mc and E 1.5%) and it converges;
 // without it the spikes pull them off (the negative control).
 TEST(RobustLoss, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
-  const SimulatedCrossing sim = SimulateFromConfig(c);
-  const auto& noise = sim.noise;
-  const Eigen::Matrix2d P =
-      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
-          .asDiagonal();
-  int num_spikes = 0;
-  const Crossing spiked = WithSpikes(sim.measured, 0.01, 10.0, /*seed=*/4, &num_spikes);
+  const SpikedDefaultJob job;
+  Config c = job.config;
   c.estimator.parameter_factors.k = 0.8;
   c.estimator.parameter_factors.mc = 1.2;
   c.estimator.parameter_factors.E = 0.85;
   c.calibration.profile_std = false;
-  const SmoothingCrossing input = WithFilter(c, spiked, P);
+  const SmoothingCrossing input = WithFilter(c, job.spiked, job.P);
   const ParameterVector truth = TrueParameterValues(c);
   const auto worst_error = [&](double huber_scale, const char* name) {
     Config config = c;

@@ -33,6 +33,10 @@ class ThetaLayout {
   bool per_crossing(ModelParameter p) const;
   // The index in the block of the value crossing `crossing` uses for p.
   int Index(ModelParameter p, int crossing) const;
+  // The index of a calibrated scalar (a shared one's is every crossing's).
+  int Index(const CalibratedParameter& p) const {
+    return Index(p.parameter, p.crossing < 0 ? 0 : p.crossing);
+  }
   // The parameters crossing `crossing` uses.
   ParameterVector Effective(const double* theta, int crossing) const;
   // The block's free entries in index order (a SubsetManifold's tangent order) for these
