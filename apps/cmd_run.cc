@@ -5,8 +5,10 @@
 #include "flags.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/io/parameters_files.h"
 #include "railvbi/io/simulation_files.h"
 #include "railvbi/io/smoother_files.h"
+#include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/run_pipeline.h"
@@ -31,6 +33,8 @@ int RunPipeline(const RepeatedFlags& repeated) {
   const auto filter_folders = MakeFilterOutputFolders(FLAGS_out, FLAGS_force);
   OutputFolder smoother_folder((std::filesystem::path(FLAGS_out) / "smoother").string(),
                                SmootherFileNames(), FLAGS_force);
+  OutputFolder calibrate_folder((std::filesystem::path(FLAGS_out) / "calibrate").string(),
+                                CalibrationFileNames(), FLAGS_force);
   OutputFolder compare_folder(FLAGS_out, CompareFileNames(), FLAGS_force);
 
   const PipelineResult result =
@@ -44,15 +48,38 @@ int RunPipeline(const RepeatedFlags& repeated) {
   } else {
     smoother_folder.RemoveEarlierOutputs();
   }
+  const ParameterVector truth = TrueParameterValues(config);
+  if (result.calibration) {
+    WriteCalibrationOutputs(*result.calibration, truth, ConfigToYaml(config), &calibrate_folder);
+  } else {
+    calibrate_folder.RemoveEarlierOutputs();
+  }
   WriteComparison(result.report, &compare_folder);
   progress.Done();
 
   for (const std::string& note : result.notes) std::printf("note: %s\n", note.c_str());
   std::printf("%s", MetricsMarkdown(result.report.metrics).c_str());
+  if (result.calibration) {
+    std::printf("\n## Calibrated parameters (calibrate/parameters.json)\n\n%s",
+                ParameterTable(*result.calibration, truth).c_str());
+  }
+  std::string plots = FLAGS_out + "/plots/";
+  if (result.calibration) plots += " and " + FLAGS_out + "/calibrate/plots/";
   std::printf(
-      "\nwrote %s: simulation files, one folder per method, metrics.json, metrics.md, "
-      "plots/\n",
-      FLAGS_out.c_str());
+      "\nwrote %s: simulation files, one folder per method, metrics.json, metrics.md; plots in "
+      "%s\n",
+      FLAGS_out.c_str(), plots.c_str());
+  // The outputs are written either way: solver.json says why a solve did not converge.
+  for (const auto& [name, report] :
+       {std::pair{"smoother", result.smoother ? &result.smoother->report : nullptr},
+        std::pair{"calibrate", result.calibration ? &result.calibration->smoother.report
+                                                  : nullptr}}) {
+    if (report != nullptr && !report->converged) {
+      std::fprintf(stderr, "railvbi run: the %s did not converge (%s: %s)\n", name,
+                   report->termination.c_str(), report->message.c_str());
+      return kExitFailed;
+    }
+  }
   return kExitOk;
 }
 
@@ -61,11 +88,12 @@ int RunPipeline(const RepeatedFlags& repeated) {
 const Command& RunCommand() {
   static const Command command = {
       "run",
-      "the whole pipeline on one config: simulate, filter, smooth, compare",
+      "the whole pipeline on one config: simulate, filter, smooth, calibrate, compare",
       "railvbi run [--config C] --out DIR [--force] [--set key.path=value]...\n"
-      "  Without --config: configs/default.yaml. Writes into DIR what simulate, filter, smooth "
-      "and\n"
-      "  compare write, and prints the metrics table. Exit 1 when the smoother does not converge.",
+      "  Without --config: configs/default.yaml. Runs run.stages (default: filter, smoother,\n"
+      "  calibrate) on a simulated crossing, writes into DIR what simulate, filter, smooth,\n"
+      "  calibrate and compare write, and prints the error table of every method and the\n"
+      "  calibrated parameters. Exit 1 when the smoother or the calibrator does not converge.",
       {"out", "force", "config_optional"},
       true,
       false,

@@ -3,7 +3,10 @@
 # the dampers feel the rate of the irregularity) and the estimators on a full-fidelity model
 # with 8 modes per span (the truth has 16). The profile is a seeded random profile from the
 # German low-disturbance spectrum (2-100 m). The truth starts from rest, where the filter's
-# start is right (docs/filter.md, Start).
+# start is right (docs/filter.md, Start). The estimators' model starts from wrong parameters, as
+# the paper's sensitivity study has them (k 20% low, mc 15% high, E 20% high): the filter and the
+# smoother carry the error into the profile; the calibrator (run.stages) recovers k, mc and E
+# and the profile with them.
 vehicle:
   body_mass_kg: 4.18e4
   body_pitch_inertia_kgm2: 2.08e6
@@ -43,3 +46,4 @@ measurement:
 estimator:
   modes_per_span: 8
   fidelity: full
+  parameter_factors: {k: 0.8, mc: 1.15, E: 1.2}

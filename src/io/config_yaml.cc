@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -81,6 +82,7 @@ void VisitRun(V& v, RunOptions& p) {
   v.Value("time_step_s", &p.time_step_s);
   v.Value("modes_per_span", &p.modes_per_span);
   v.Value("tail_s", &p.tail_s);
+  v.Value("stages", &p.stages);
 }
 
 template <class V>
@@ -497,6 +499,20 @@ void Validate(const Config& c, ReadContext* context) {
            << "' (did you mean '" << NearestName(m, methods) << "'?)\n";
     }
   }
+  const std::vector<std::string> stages = {"filter", "smoother", "calibrate"};
+  for (const std::string& s : c.run.stages) {
+    if (std::find(stages.begin(), stages.end(), s) == stages.end()) {
+      more << "run.stages expected names among filter, smoother, calibrate, found '" << s
+           << "' (did you mean '" << NearestName(s, stages) << "'?)\n";
+    }
+  }
+  const bool has_vbi = std::find(c.filter.methods.begin(), c.filter.methods.end(), "vbi") !=
+                       c.filter.methods.end();
+  if ((c.run.HasStage("smoother") || c.run.HasStage("calibrate")) &&
+      (!c.run.HasStage("filter") || !has_vbi)) {
+    more << "run.stages lists smoother or calibrate, which start from the paper's filter: "
+            "expected filter in run.stages and vbi in filter.methods\n";
+  }
   if (!(c.filter.process_noise >= 0.0)) {
     more << "filter.process_noise must be >= 0, found " << c.filter.process_noise << "\n";
   }
@@ -659,6 +675,25 @@ std::string ConfigToYaml(const Config& config, const YAML::Node& provenance) {
     out << YAML::Key << "provenance" << YAML::Value << provenance;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::string> ConfigKeyPaths() {
+  std::vector<std::string> paths;
+  // Walks the written default config, so that the list is the writer's (and so the reader's).
+  std::function<void(const YAML::Node&, const std::string&)> walk =
+      [&](const YAML::Node& node, const std::string& prefix) {
+        for (const auto& entry : node) {
+          const std::string path =
+              prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
+          if (entry.second.IsMap()) {
+            walk(entry.second, path);
+          } else {
+            paths.push_back(path);
+          }
+        }
+      };
+  walk(YAML::Load(ConfigToYaml(Config())), "");
+  return paths;
 }
 
 }  // namespace railvbi

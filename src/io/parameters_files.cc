@@ -1,5 +1,6 @@
 #include "railvbi/io/parameters_files.h"
 
+#include <cstdio>
 #include <sstream>
 
 #include "railvbi/io/json_text.h"
@@ -54,6 +55,39 @@ std::string ParametersJson(const CalibrationOutcome& o,
     out << "],\n  \"correlation\": null,\n  \"identifiability\": null\n}\n";
   }
   return out.str();
+}
+
+std::string ParameterTable(const CalibrationOutcome& o,
+                           const std::optional<ParameterVector>& truth) {
+  if (!o.report) return "";
+  const ParameterReport& r = *o.report;
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-9s %12s %12s %10s", "parameter", "start", "estimate", "std");
+  text += line;
+  if (truth) {
+    std::snprintf(line, sizeof line, " %12s %9s %11s", "true", "error", "error/std");
+    text += line;
+  }
+  text += "\n";
+  for (size_t i = 0; i < r.calibrated.size(); ++i) {
+    const ModelParameter p = r.calibrated[i].parameter;
+    const double estimate = o.Estimate(r.calibrated[i]);
+    const double std = estimate * r.theta_std(static_cast<Eigen::Index>(i));
+    std::snprintf(line, sizeof line, "%-9s %12.5g %12.5g %10.3g", r.calibrated[i].Name().c_str(),
+                  o.nominal(p), estimate, std);
+    text += line;
+    if (truth) {
+      const double t = (*truth)(p);
+      std::snprintf(line, sizeof line, " %12.5g %+8.2f%% %+11.2f", t, 100.0 * (estimate / t - 1.0),
+                    (estimate - t) / std);
+      text += line;
+    }
+    text += "\n";
+  }
+  for (const std::string& w : r.warnings) text += "warning: " + w + "\n";
+  text += "identifiability: " + r.verdict + "\n";
+  return text;
 }
 
 }  // namespace railvbi

@@ -7,6 +7,9 @@
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/core/input_error.h"
+#include "railvbi/evaluate/parameter_figure.h"
+#include "railvbi/io/parameters_files.h"
+#include "railvbi/io/smoother_files.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
@@ -32,6 +35,23 @@ ModelParameter ParameterNamed(const std::string& name) {
       return static_cast<ModelParameter>(p);
   }
   throw InputError("calibration.parameters: unknown parameter '" + name + "'");
+}
+
+// The report's calibrated parameters as the figure takes them (SI units).
+CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterReport& r,
+                                const std::optional<ParameterVector>& truth) {
+  CalibratedParameters data;
+  if (truth) data.truth.emplace();
+  for (size_t i = 0; i < r.calibrated.size(); ++i) {
+    const ModelParameter p = r.calibrated[i].parameter;
+    const double estimate = o.Estimate(r.calibrated[i]);
+    data.names.push_back(r.calibrated[i].Name());
+    data.estimate.push_back(estimate);
+    data.estimate_std.push_back(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
+    data.nominal.push_back(o.nominal(p));
+    if (truth) data.truth->push_back((*truth)(p));
+  }
+  return data;
 }
 
 }  // namespace
@@ -116,6 +136,20 @@ CalibrationOutcome RunCalibration(const Config& config,
     }
   }
   return out;
+}
+
+void WriteCalibrationOutputs(const CalibrationOutcome& outcome,
+                             const std::optional<ParameterVector>& truth,
+                             const std::string& run_yaml, OutputFolder* folder) {
+  WriteSmootherOutputs(outcome.smoother, run_yaml, folder);
+  folder->Write("parameters.json",
+                [&](std::ostream& out) { out << ParametersJson(outcome, truth); });
+  if (outcome.report) {  // without the covariance there are no error bars to draw
+    folder->WriteFile("plots/parameters.svg", [&](const std::string& path) {
+      WriteFigureSvg(ParameterFigure(FigureData(outcome, *outcome.report, truth)), path);
+    });
+  }
+  folder->Commit();
 }
 
 }  // namespace railvbi

@@ -1,5 +1,6 @@
 #include "railvbi/pipeline/run_pipeline.h"
 
+#include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
 #include "railvbi/pipeline/smoother_stage.h"
@@ -16,19 +17,27 @@ PipelineResult RunPipeline(const Config& config,
   result.crossing = SimulateFromConfig(config);
   const SimulatedCrossing& c = result.crossing;
 
-  tell("filter (" + std::to_string(config.filter.methods.size()) + " methods)");
-  const Eigen::Matrix2d recorded =
-      Eigen::Vector2d(c.noise[0].sigma * c.noise[0].sigma, c.noise[1].sigma * c.noise[1].sigma)
-          .asDiagonal();
-  result.estimates = RunFilterMethods(
-      config, c.measured, FilterMeasurementCovariance(config, recorded, "the simulated crossing"),
-      &result.notes);
-
-  const Eigen::Matrix2d P = FilterMeasurementCovariance(config, recorded, "the simulated crossing");
-  for (const MethodEstimate& e : result.estimates) {
-    if (e.method != "filter" || !config.calibration.run_smoother) continue;
-    tell("smooth (Ceres, parameters fixed)");
-    result.smoother = RunSmoother(config, {{"", c.measured, P, e, true}});
+  if (config.run.HasStage("filter")) {
+    tell("filter (" + std::to_string(config.filter.methods.size()) + " methods)");
+    const Eigen::Matrix2d recorded =
+        Eigen::Vector2d(c.noise[0].sigma * c.noise[0].sigma, c.noise[1].sigma * c.noise[1].sigma)
+            .asDiagonal();
+    const Eigen::Matrix2d P =
+        FilterMeasurementCovariance(config, recorded, "the simulated crossing");
+    result.estimates = RunFilterMethods(config, c.measured, P, &result.notes);
+    for (const MethodEstimate& e : result.estimates) {
+      if (e.method != "filter" || !config.calibration.run_smoother) continue;
+      const std::vector<SmoothingCrossing> crossings = {{"", c.measured, P, e, true}};
+      if (config.run.HasStage("smoother")) {
+        tell("smooth (Ceres, parameters fixed)");
+        result.smoother = RunSmoother(config, crossings);
+      }
+      if (config.run.HasStage("calibrate")) {
+        tell("calibrate (" + std::to_string(config.calibration.parameters.size()) +
+             " parameters free)");
+        result.calibration = RunCalibration(config, crossings);
+      }
+    }
   }
 
   tell("compare with the truth and draw");
@@ -38,6 +47,10 @@ PipelineResult RunPipeline(const Config& config,
   }
   if (result.smoother)
     profiles.push_back({"smoother", {result.smoother->x_m, result.smoother->R_m}});
+  if (result.calibration) {
+    profiles.push_back(
+        {"calibrate", {result.calibration->smoother.x_m, result.calibration->smoother.R_m}});
+  }
   result.report = CompareWithTruth(config, {c.profile_x_m, c.profile_R_m}, &c.measured, profiles);
   return result;
 }

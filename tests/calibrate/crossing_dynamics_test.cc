@@ -9,6 +9,7 @@
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/simulation.h"
 #include "railvbi/track/make_profile.h"
+#include "../default_job.h"
 
 namespace railvbi {
 namespace {
@@ -33,7 +34,7 @@ class SmootherDiscretization : public ::testing::TestWithParam<const char*> {};
 // 1e-4 s with twice the modes; the model: the recurrence at the 1 kHz samples with the
 // estimator's modes, run open loop from the truth's first two states.
 TEST_P(SmootherDiscretization, ReproducesTheTruthsCarBodyAccelerationsWithinOnePercent) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/" + GetParam());
+  Config c = testing_support::ShippedWithTrueParameters(GetParam());
   c.measurement.noise_level = 0.0;
   const SimulatedCrossing sim = SimulateFromConfig(c);
   const CrossingDynamics dynamics(MakeEstimatorModel(c, true), sim.measured);

@@ -12,6 +12,7 @@
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/run_pipeline.h"
 #include "railvbi/pipeline/smoother_start.h"
+#include "../default_job.h"
 
 namespace railvbi {
 namespace {
@@ -61,7 +62,8 @@ TEST(CrossingProblem, SmootherBeatsTheFilterOnExample2) {
 // fidelity with 16 modes per span; the estimators at full fidelity with 8): the smoother's
 // detrended RMS error is at most half the filter's and at most 0.05 mm.
 TEST(CrossingProblem, SmootherHalvesTheFiltersErrorOnTheDefaultJob) {
-  const Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
+  Config c = testing_support::DefaultJobWithTrueParameters();
+  c.run.stages = {"filter", "smoother"};  // the calibrator is not what this checks
   ASSERT_EQ(c.run.fidelity, Fidelity::kFull);
   ASSERT_TRUE(c.calibration.run_smoother);
   const PipelineResult result = RunPipeline(c);

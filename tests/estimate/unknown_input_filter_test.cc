@@ -8,6 +8,7 @@
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/simulation.h"
+#include "../default_job.h"
 
 namespace railvbi {
 namespace {
@@ -153,7 +154,7 @@ TEST(UnknownInputFilter, RemoveDamperLagInvertsTheFirstOrderLag) {
 // filter identifies R + (c/k) R' and recovers R from it; the wheel-inertia terms that stay
 // out of its model cost little. Same bounds as the paper-fidelity correctness test.
 TEST(UnknownInputFilter, FullFidelityFilterRecoversTheProfileThroughTheDamperRoute) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml");
+  Config c = testing_support::DefaultJobWithTrueParameters();
   c.measurement.noise_level = 0.0;
   ASSERT_EQ(c.run.fidelity, Fidelity::kFull);
   ASSERT_EQ(c.estimator.fidelity, Fidelity::kFull);

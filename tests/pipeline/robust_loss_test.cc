@@ -20,6 +20,7 @@
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
 #include "railvbi/pipeline/smoother_stage.h"
+#include "../default_job.h"
 
 namespace railvbi {
 namespace {
@@ -64,7 +65,7 @@ Crossing WithSpikes(const Crossing& clean, double fraction, double factor, std::
 // covariance, and its measurements with 1% of the samples spiked at 10x RMS (seed 4).
 struct SpikedDefaultJob {
   SpikedDefaultJob()
-      : config(LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/default.yaml")),
+      : config(testing_support::DefaultJobWithTrueParameters()),
         sim(SimulateFromConfig(config)),
         P(Eigen::Vector2d(sim.noise[0].sigma * sim.noise[0].sigma,
                           sim.noise[1].sigma * sim.noise[1].sigma)

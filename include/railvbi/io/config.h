@@ -29,6 +29,16 @@ struct RunOptions {
   double time_step_s = 1e-4;
   int modes_per_span = 0;  // 0: twice estimator.modes_per_span
   double tail_s = 0.0;
+  // What `run` does after simulating and before comparing: any of filter, smoother, calibrate
+  // (the last two start from the paper's filter, so they need filter and filter.methods' vbi).
+  std::vector<std::string> stages = {"filter", "smoother", "calibrate"};
+
+  bool HasStage(const std::string& stage) const {
+    for (const std::string& s : stages) {
+      if (s == stage) return true;
+    }
+    return false;
+  }
 };
 
 // measurement.*: sampling and noise of the simulated measurements.
@@ -73,7 +83,8 @@ struct FilterConfig {
 
 // calibration.*: the batch smoother (docs/calibration.md).
 struct CalibrationConfig {
-  bool run_smoother = true;         // `run` smooths after the filter
+  // false: `run` neither smooths nor calibrates, whatever run.stages says (the older key).
+  bool run_smoother = true;
   double grid_spacing_m = 0.25;     // the profile's knot spacing
   double dynamics_sigma = 1e-3;     // trust in the force balance (m/s^2 per degree of freedom)
   double roughness_sigma_m = 5e-5;  // expected second difference of the profile's coefficients

@@ -18,6 +18,13 @@ std::vector<std::string> CalibrationFileNames();
 std::string ParametersJson(const CalibrationOutcome& outcome,
                            const std::optional<ParameterVector>& truth);
 
+// The calibrated parameters as a table a person reads, one row each: where the calibration
+// started (the estimator's value), the estimate, its std and, when `truth` is given, the truth,
+// the error in percent and in stds; then the warnings and the identifiability verdict. Empty
+// when the covariance could not be computed.
+std::string ParameterTable(const CalibrationOutcome& outcome,
+                           const std::optional<ParameterVector>& truth);
+
 }  // namespace railvbi
 
 #endif  // RAILVBI_IO_PARAMETERS_FILES_H_

@@ -2,11 +2,14 @@
 #define RAILVBI_PIPELINE_CALIBRATE_STAGE_H_
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "railvbi/calibrate/calibration_outcome.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
+#include "railvbi/io/output_folder.h"
 #include "railvbi/pipeline/smoothing_inputs.h"
 #include "railvbi/simulate/crossing.h"
 
@@ -23,6 +26,13 @@ ParameterVector TrueParameterValues(const Config& config);
 // calibration.coarse_modes_per_span modes, then from there with the estimator's.
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings);
+
+// Writes the calibrator's folder (profile.csv, solver.json, run.yaml, parameters.json and, when
+// the covariance was computed, plots/parameters.svg) and commits it. `truth`: the true
+// parameter values of a simulated crossing.
+void WriteCalibrationOutputs(const CalibrationOutcome& outcome,
+                             const std::optional<ParameterVector>& truth,
+                             const std::string& run_yaml, OutputFolder* folder);
 
 }  // namespace railvbi
 
