@@ -22,6 +22,7 @@ struct RepeatedFlags {
   std::vector<std::string> measurements;  // --measurements M
   std::vector<std::string> init;          // --init DIR (one per --measurements)
   std::vector<std::string> estimates;     // --estimates DIR
+  std::vector<std::string> merge;         // --merge DIR...
 };
 
 struct Command {
@@ -33,6 +34,7 @@ struct Command {
   bool takes_measurements;         // accepts --measurements (required then)
   int (*run)(const RepeatedFlags& repeated);
   bool takes_estimates = false;  // accepts --estimates
+  bool takes_merge = false;      // accepts --merge
 };
 
 const Command& ModesCommand();
@@ -42,6 +44,7 @@ const Command& CompareCommand();
 const Command& SmoothCommand();
 const Command& CalibrateCommand();
 const Command& RunCommand();
+const Command& ExperimentCommand();
 
 // Prints the solver's report and what was written; returns kExitFailed (saying so) when the
 // solver did not converge, kExitOk otherwise.

@@ -28,7 +28,7 @@ namespace {
 const std::vector<const Command*>& Commands() {
   static const std::vector<const Command*> commands = {
       &ModesCommand(),     &SimulateCommand(), &FilterCommand(), &SmoothCommand(),
-      &CalibrateCommand(), &CompareCommand(),  &RunCommand()};
+      &CalibrateCommand(), &CompareCommand(),  &RunCommand(),    &ExperimentCommand()};
   return commands;
 }
 
@@ -58,16 +58,24 @@ const Command* FindCommand(const std::string& name) {
 // with code 1). Throws InputError for an unknown flag or a bad value.
 RepeatedFlags ParseFlags(const Command& command, int argc, char** argv) {
   std::vector<std::string> allowed = command.flags;
-  // "config_optional": the command takes --config but does not require it.
+  // "config_optional", "out_optional": the command takes the flag but does not require it.
   std::replace(allowed.begin(), allowed.end(), std::string("config_optional"),
                std::string("config"));
+  std::replace(allowed.begin(), allowed.end(), std::string("out_optional"), std::string("out"));
   allowed.insert(allowed.end(), kCommonFlags.begin(), kCommonFlags.end());
   if (command.takes_set) allowed.push_back("set");
   if (command.takes_measurements) allowed.push_back("measurements");
   if (command.takes_estimates) allowed.push_back("estimates");
+  if (command.takes_merge) allowed.push_back("merge");
   RepeatedFlags repeated;
+  bool after_merge = false;  // `--merge A B C` (as a shell glob gives them) takes A, B and C
   for (int i = 2; i < argc; ++i) {
     std::string arg = argv[i];
+    if (after_merge && arg.rfind("--", 0) != 0) {
+      repeated.merge.push_back(arg);
+      continue;
+    }
+    after_merge = false;
     if (arg.rfind("--", 0) != 0) {
       throw InputError(std::string("argument '") + arg + "': expected a flag --name=value");
     }
@@ -100,6 +108,9 @@ RepeatedFlags ParseFlags(const Command& command, int argc, char** argv) {
       repeated.init.push_back(value);
     } else if (name == "estimates") {
       repeated.estimates.push_back(value);
+    } else if (name == "merge") {
+      repeated.merge.push_back(value);
+      after_merge = true;
     } else if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
       throw InputError("flag --" + name + ": expected a " + info.type + ", found '" + value + "'");
     }
