@@ -104,10 +104,14 @@ ParameterFields ReadParameterFields(const std::string& path) {
   return out;
 }
 
-std::string ReadSolverTermination(const std::string& path) {
-  if (!std::filesystem::exists(path)) return "";
+Fields ReadSolverFields(const std::string& path) {
+  if (!std::filesystem::exists(path)) return {};
   const YAML::Node root = LoadJson(path, "a solver.json");
-  return root.IsMap() && root["termination"] ? ScalarText(root["termination"]) : "";
+  Fields fields;
+  for (const char* name : {"termination", "iterations", "final_cost"}) {
+    if (root.IsMap() && root[name]) fields.emplace_back(name, ScalarText(root[name]));
+  }
+  return fields;
 }
 
 int ResultTable::Column(const std::string& name) const {

@@ -62,7 +62,8 @@ std::vector<PendingRow> CaseRows(const Sweep& sweep, const SweepCase& c, const f
         }
         row.Set("identifiability", p.verdict);
       }
-      row.Set("termination", ReadSolverTermination((dir / folder / "solver.json").string()));
+      for (const auto& [name, value] : ReadSolverFields((dir / folder / "solver.json").string()))
+        row.Set(name, value);
     }
     row.Set("error", row_error);
     row.Set("wall_s", record ? std::to_string(record->wall_s) : "");

@@ -333,8 +333,9 @@ std::vector<Figure> CoverageFigures(const ResultTable& table, std::vector<std::s
 }  // namespace
 
 const std::vector<std::string>& SummaryMetrics() {
-  static const std::vector<std::string> metrics = {"rms_error_mm_detrended", "max_abs_error_mm",
-                                                   "rms_error_mm", "peak_error_pct"};
+  static const std::vector<std::string> metrics = {
+      "rms_error_mm_detrended", "max_abs_error_mm", "rms_error_mm", "peak_error_pct",
+      "peak_error_pct_bandlimited"};
   return metrics;
 }
 
@@ -433,7 +434,31 @@ std::string ResultsMarkdown(const Sweep& sweep, const ResultTable& table) {
       md += "\n";
     }
   }
-  if (!CalibratedNames(table).empty()) {
+  const std::vector<std::string> calibrated = CalibratedNames(table);
+  size_t most = 0;  // the most calibrate rows at one grid point
+  for (const GridPoint& p : points) most = std::max(most, RowsOf(table, p.rows, "calibrate").size());
+  if (!calibrated.empty() && most == 1) {
+    // One case per grid point: its errors, in percent and in reported stds.
+    std::vector<std::string> columns;
+    for (const std::string& name : calibrated) {
+      columns.push_back(name + " error %");
+      columns.push_back(name + " error / std");
+    }
+    md += "\n## Calibrated parameters: (estimate - truth) / truth and / std\n\n" + header(columns);
+    for (const GridPoint& p : points) {
+      const std::vector<size_t> rows = RowsOf(table, p.rows, "calibrate");
+      if (rows.empty()) continue;
+      md += point_cells(p);
+      for (const std::string& name : calibrated) {
+        const double estimate = ColumnValues(table, name + "_estimate", rows)[0];
+        const double std = ColumnValues(table, name + "_std", rows)[0];
+        const double truth = ColumnValues(table, name + "_true", rows)[0];
+        md += " " + Format(100.0 * (estimate / truth - 1.0), "%+.2f") + " | " +
+              Format((estimate - truth) / std, "%+.2f") + " |";
+      }
+      md += "\n";
+    }
+  } else if (!calibrated.empty()) {
     md +=
         "\n## Calibrated parameters: error and the honesty of the reported std\n\n"
         "z = (estimate - truth) / std; an honest std gives mean z near 0, sd z near 1 and "

@@ -64,6 +64,16 @@ TEST(ExperimentSummary, ResultsMarkdownHasAGridRowPerPointAndTheCoverage) {
   EXPECT_THAT(md, HasSubstr("| 50% | 50% | 0 | case-4 (+3.00) |"));
 }
 
+TEST(ExperimentSummary, OneCasePerGridPointGivesEachCasesErrors) {
+  const ResultTable t = TableWithZ({0.5, -2.0});
+  const Sweep sweep = ParseSweep(
+      "base: c.yaml\nmethods: [calibrate]\naxes: {run.speed_kmh: [200, 250]}\n", "s.yaml", "");
+  const std::string md = ResultsMarkdown(sweep, t);
+  EXPECT_THAT(md, HasSubstr("| run.speed_kmh | k error % | k error / std |"));
+  EXPECT_THAT(md, HasSubstr("| 250 | -2.00 | -2.00 |"));  // a 2% error with a 1% std
+  EXPECT_THAT(md, ::testing::Not(HasSubstr("68% held")));
+}
+
 TEST(ExperimentSummary, FiguresForEachMetricTheParametersAndTheCoverage) {
   const ResultTable t = TableWithZ({0.5, -0.5, 1.0, 3.0});
   const Sweep sweep = ParseSweep(

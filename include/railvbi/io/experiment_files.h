@@ -34,8 +34,8 @@ struct ParameterFields {
   std::string verdict;
 };
 ParameterFields ReadParameterFields(const std::string& path);
-// solver.json's termination type ("" when the file is missing).
-std::string ReadSolverTermination(const std::string& path);
+// solver.json's termination, iterations and final_cost (nothing when the file is missing).
+Fields ReadSolverFields(const std::string& path);
 
 // A results table: named columns and text cells.
 struct ResultTable {

@@ -19,7 +19,8 @@ inline constexpr const char* kCaseLogFile = "log.txt";       // its run's output
 // results.csv (CONTRACT.md): one row per case and method of the sweep, in case order:
 // `case`, the sweep's varying keys as named, `repeat`, `method`, the method's metrics.json
 // fields, for calibrate each parameter's `<p>_<field>` (estimate, std, true, ...) and the
-// identifiability verdict, the solver's termination (smoother, calibrate), `error` (why the
+// identifiability verdict, the solver's termination, iterations and final_cost (smoother,
+// calibrate), `error` (why the
 // case failed; empty when it did not) and `wall_s`. Columns are the union over the cases, so
 // the same case folders give the same table whatever order or shard they were run in.
 // `case_dir` gives each case's folder. A case without a record is listed as not run.
