@@ -111,6 +111,15 @@ Fields ReadSolverFields(const std::string& path) {
   for (const char* name : {"termination", "iterations", "final_cost"}) {
     if (root.IsMap() && root[name]) fields.emplace_back(name, ScalarText(root[name]));
   }
+  const YAML::Node fit = root.IsMap() ? root["model_fit"] : YAML::Node();
+  if (fit && fit.IsMap()) {
+    fields.emplace_back("model_fit", ScalarText(fit["verdict"]));
+    for (const auto& entry : fit) {
+      if (!entry.second.IsMap()) continue;
+      for (const char* name : {"reduced_chi_square", "ljung_box_p"})
+        fields.emplace_back(entry.first.Scalar() + "_" + name, ScalarText(entry.second[name]));
+    }
+  }
   return fields;
 }
 

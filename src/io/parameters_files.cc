@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "railvbi/io/json_text.h"
+#include "railvbi/io/smoother_files.h"
 
 namespace railvbi {
 
@@ -14,7 +15,10 @@ std::vector<std::string> CalibrationFileNames() {
 std::string ParametersJson(const CalibrationOutcome& o,
                            const std::optional<ParameterVector>& truth) {
   std::ostringstream out;
-  out << "{\n  \"parameters\": [";
+  out << "{\n";
+  if (o.smoother.report.model_fit)
+    out << "  \"model_fit\": " << ModelFitJson(*o.smoother.report.model_fit) << ",\n";
+  out << "  \"parameters\": [";
   if (o.report) {
     const ParameterReport& r = *o.report;
     for (size_t i = 0; i < r.calibrated.size(); ++i) {
@@ -87,6 +91,17 @@ std::string ParameterTable(const CalibrationOutcome& o,
   }
   for (const std::string& w : r.warnings) text += "warning: " + w + "\n";
   text += "identifiability: " + r.verdict + "\n";
+  if (const auto& fit = o.smoother.report.model_fit) {
+    text += "model fit: " + fit->verdict;
+    for (const ChannelFit& c : fit->channels) {
+      std::snprintf(line, sizeof line, "%s %s reduced chi-square %.3f, Ljung-Box p %.2g",
+                    &c == &fit->channels.front() ? " (" : ";", c.channel.c_str(),
+                    c.reduced_chi_square, c.ljung_box_p);
+      text += line;
+    }
+    text += fit->channels.empty() ? "\n" : ")\n";
+    if (!fit->reason.empty()) text += "  inconsistent: " + fit->reason + " (docs/calibration.md, Model adequacy)\n";
+  }
   return text;
 }
 

@@ -10,6 +10,20 @@ namespace railvbi {
 
 std::vector<std::string> SmootherFileNames() { return {"profile.csv", "solver.json", "run.yaml"}; }
 
+std::string ModelFitJson(const ModelFit& fit) {
+  std::ostringstream out;
+  out << "{";
+  for (const ChannelFit& c : fit.channels) {
+    out << JsonString(c.channel) << ": {\"samples\": " << c.samples
+        << ", \"reduced_chi_square\": " << JsonNumber(c.reduced_chi_square)
+        << ", \"ljung_box\": " << JsonNumber(c.ljung_box) << ", \"lags\": " << c.lags
+        << ", \"ljung_box_p\": " << JsonNumber(c.ljung_box_p) << "}, ";
+  }
+  out << "\"verdict\": " << JsonString(fit.verdict) << ", \"reason\": " << JsonString(fit.reason)
+      << "}";
+  return out.str();
+}
+
 std::string SolverJson(const SolverReport& r) {
   std::ostringstream out;
   out << "{\n"
@@ -22,8 +36,9 @@ std::string SolverJson(const SolverReport& r) {
       << "  \"covariance_time_s\": " << JsonNumber(r.covariance_time_s) << ",\n"
       << "  \"linear_solver\": " << JsonString(r.linear_solver) << ",\n"
       << "  \"num_parameters\": " << r.num_parameters << ",\n"
-      << "  \"num_residuals\": " << r.num_residuals << ",\n"
-      << "  \"message\": " << JsonString(r.message) << "\n}\n";
+      << "  \"num_residuals\": " << r.num_residuals << ",\n";
+  if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";
+  out << "  \"message\": " << JsonString(r.message) << "\n}\n";
   return out.str();
 }
 

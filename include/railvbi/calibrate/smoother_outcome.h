@@ -2,7 +2,10 @@
 #define RAILVBI_CALIBRATE_SMOOTHER_OUTCOME_H_
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+
+#include "railvbi/calibrate/model_fit.h"
 
 namespace railvbi {
 
@@ -16,6 +19,7 @@ struct SolverReport {
   std::string linear_solver;  // the one Ceres used
   int num_parameters = 0, num_residuals = 0;
   std::string message;  // Ceres' own words
+  std::optional<ModelFit> model_fit;  // the residuals' test at the solution
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

@@ -34,7 +34,9 @@ struct ParameterFields {
   std::string verdict;
 };
 ParameterFields ReadParameterFields(const std::string& path);
-// solver.json's termination, iterations and final_cost (nothing when the file is missing).
+// solver.json's termination, iterations, final_cost and model fit (its verdict as `model_fit`,
+// each channel's `<channel>_reduced_chi_square` and `<channel>_ljung_box_p`); nothing when the
+// file is missing.
 Fields ReadSolverFields(const std::string& path);
 
 // A results table: named columns and text cells.

@@ -12,6 +12,9 @@ namespace railvbi {
 // The files of the smoother's folder (smoother/).
 std::vector<std::string> SmootherFileNames();
 
+// The model-fit test as a JSON object: per channel its figures, then verdict and reason.
+std::string ModelFitJson(const ModelFit& fit);
+
 // solver.json: the solver's report (termination, converged, iterations, costs, times, the
 // linear solver used, problem size, message).
 std::string SolverJson(const SolverReport& report);
