@@ -1,16 +1,58 @@
 #include "railvbi/evaluate/comparison_figures.h"
 
-#include <tuple>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
 #include <utility>
 
 #include "railvbi/core/interpolation.h"
+#include "railvbi/evaluate/method_style.h"
 #include "railvbi/evaluate/welch_psd.h"
 
 namespace railvbi {
 namespace {
 
+// The error figure zooms in on the accurate methods when their largest max |error| is at least
+// this factor below the largest of all (they would fill less than a third of the first panel).
+constexpr double kErrorZoomFactor = 3.0;
+
+// The PSD figure's wavelength window, relative to the band-limit (the shortest wavelength of the
+// track spectra) and to D2's longest wavelength, so that both ends of the bands have room.
+constexpr double kShortestShownFactor = 0.5;
+constexpr double kLongestShownFactor = 1.5;
+// Its y window, around the truth's PSD: a decade below its lowest value (so that an estimate's
+// noise floor a little above it shows) and half a decade above its highest.
+constexpr double kPsdBelowTruth = 10.0;
+constexpr double kPsdAboveTruth = 3.0;
+// The wavelengths named on the PSD figure's axis: the bands' edges and round values between.
+constexpr double kPsdAxisWavelengths_m[] = {1.0, 2.0, 3.0, 5.0, 10.0, 25.0, 50.0, 70.0, 100.0};
+
+// Light tints for the D1 and D2 bands: neutral and warm, told apart also by colour-blind readers.
+constexpr RgbColour kD1Tint{228, 228, 228};
+constexpr RgbColour kD2Tint{252, 234, 206};
+
+std::string Format(const char* format, double a, double b = 0.0) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, a, b);
+  return buffer;
+}
+
 XSpan EvaluatedRange(double x0_m, double x1_m) {
   return {"evaluated range", x0_m, x1_m, XSpan::Style::kShaded};
+}
+
+MethodStyle TruthStyle() { return MethodStyles({"truth"}).front(); }
+
+std::vector<MethodStyle> StylesOf(const std::vector<NamedProfile>& estimates) {
+  std::vector<std::string> methods;
+  for (const NamedProfile& e : estimates) methods.push_back(e.method);
+  return MethodStyles(methods);
+}
+
+Eigen::VectorXd FromStd(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 PlotSeries TruthSeries(const ProfileSeries& truth, double x_min, double x_max) {
@@ -22,31 +64,49 @@ PlotSeries TruthSeries(const ProfileSeries& truth, double x_min, double x_max) {
       y.push_back(truth.R_m(i) * 1e3);
     }
   }
-  PlotSeries s;
-  s.label = "truth";
-  s.x = Eigen::Map<Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-  s.y = Eigen::Map<Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
-  s.colour = RgbColour{0, 0, 0};
-  s.line_width_px = 2.5;
-  return s;
+  return StyledSeries(TruthStyle(), FromStd(x), FromStd(y));
 }
 
-LineStyle StyleFor(size_t index) {
-  const LineStyle styles[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDotted};
-  return styles[index % 3];
+// The largest |y| at the x in [x0, x1] (NaN samples skipped; 0 when there is none).
+double MaxAbsInRange(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double x0, double x1) {
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (x(i) >= x0 && x(i) <= x1 && std::isfinite(y(i)))
+      largest = std::max(largest, std::abs(y(i)));
+  }
+  return largest;
 }
 
-// The i-th estimate's line: its own colour and dash, thinner than the truth's.
-PlotSeries EstimateSeries(size_t index, const std::string& label, const Eigen::VectorXd& x,
-                          const Eigen::VectorXd& y) {
-  PlotSeries s;
-  s.label = label;
-  s.x = x;
-  s.y = y;
-  s.style = StyleFor(index);
-  s.colour = PaletteColour(static_cast<int>(index));
-  s.line_width_px = 1.5;
-  return s;
+// The x extent of the evaluated range and all the estimates.
+std::pair<double, double> Extent(const std::vector<NamedProfile>& estimates, double x0_m,
+                                 double x1_m) {
+  double x_min = x0_m, x_max = x1_m;
+  for (const NamedProfile& e : estimates) {
+    x_min = std::min(x_min, e.profile.x_m.minCoeff());
+    x_max = std::max(x_max, e.profile.x_m.maxCoeff());
+  }
+  return {x_min, x_max};
+}
+
+// Two neighbours among the methods' max |errors| in ascending order.
+struct ErrorGap {
+  double below_mm, above_mm;
+};
+
+// The widest step (by ratio) between consecutive max |errors| in ascending order: the methods
+// at or below it are the accurate ones. None when there are fewer than two or all are 0.
+std::optional<ErrorGap> WidestErrorGap(std::vector<double> max_abs_mm) {
+  std::sort(max_abs_mm.begin(), max_abs_mm.end());
+  std::optional<ErrorGap> widest;
+  for (size_t k = 0; k + 1 < max_abs_mm.size(); ++k) {
+    const ErrorGap gap{max_abs_mm[k], max_abs_mm[k + 1]};
+    if (!(gap.above_mm > 0.0)) continue;
+    // above / below > widest's, without dividing by a zero error.
+    if (!widest || gap.above_mm * widest->below_mm > widest->above_mm * gap.below_mm) {
+      widest = gap;
+    }
+  }
+  return widest;
 }
 
 }  // namespace
@@ -58,15 +118,12 @@ Figure ProfileComparisonFigure(const ProfileSeries& truth,
   panel.title = "identified and true irregularity (front axle)";
   panel.x_label = "x along the track [m]";
   panel.y_label = "R [mm] (positive down)";
-  double x_min = x0_m, x_max = x1_m;
-  for (const NamedProfile& e : estimates) {
-    x_min = std::min(x_min, e.profile.x_m.minCoeff());
-    x_max = std::max(x_max, e.profile.x_m.maxCoeff());
-  }
+  const auto [x_min, x_max] = Extent(estimates, x0_m, x1_m);
   panel.series.push_back(TruthSeries(truth, x_min, x_max));
+  const std::vector<MethodStyle> styles = StylesOf(estimates);
   for (size_t i = 0; i < estimates.size(); ++i) {
     const ProfileSeries& p = estimates[i].profile;
-    panel.series.push_back(EstimateSeries(i, estimates[i].method, p.x_m, p.R_m * 1e3));
+    panel.series.push_back(StyledSeries(styles[i], p.x_m, p.R_m * 1e3));
   }
   panel.x_spans.push_back(EvaluatedRange(x0_m, x1_m));
   return {"Track irregularity", {panel}, 1100, 420};
@@ -74,53 +131,96 @@ Figure ProfileComparisonFigure(const ProfileSeries& truth,
 
 Figure ProfileErrorFigure(const ProfileSeries& truth, const std::vector<NamedProfile>& estimates,
                           double x0_m, double x1_m) {
-  PlotPanel panel;
-  panel.title = "error of the identified irregularity (estimate - truth)";
-  panel.x_label = "x along the track [m]";
-  panel.y_label = "error [mm]";
+  PlotPanel all;
+  all.title = "error of the identified irregularity (estimate - truth), every method";
+  all.x_label = "x along the track [m]";
+  all.y_label = "error [mm]";
+  all.x_spans.push_back(EvaluatedRange(x0_m, x1_m));
+  const std::vector<MethodStyle> styles = StylesOf(estimates);
+  std::vector<double> max_abs_mm;  // per method, over the evaluated range
   for (size_t i = 0; i < estimates.size(); ++i) {
     const ProfileSeries& p = estimates[i].profile;
-    const Eigen::VectorXd error =
-        p.R_m - InterpolateLinear(truth.x_m, truth.R_m, p.x_m, OutsideRange::kNaN);
-    panel.series.push_back(EstimateSeries(i, estimates[i].method, p.x_m, error * 1e3));
+    const Eigen::VectorXd error_mm =
+        (p.R_m - InterpolateLinear(truth.x_m, truth.R_m, p.x_m, OutsideRange::kNaN)) * 1e3;
+    all.series.push_back(StyledSeries(styles[i], p.x_m, error_mm));
+    max_abs_mm.push_back(MaxAbsInRange(p.x_m, error_mm, x0_m, x1_m));
   }
-  panel.x_spans.push_back(EvaluatedRange(x0_m, x1_m));
-  return {"Identification error", {panel}, 1100, 420};
+  Figure figure{"Identification error", {all}, 1100, 400};
+
+  const std::optional<ErrorGap> gap = WidestErrorGap(max_abs_mm);
+  if (!gap) return figure;
+  const double largest_mm = *std::max_element(max_abs_mm.begin(), max_abs_mm.end());
+  if (kErrorZoomFactor * gap->below_mm > largest_mm) return figure;  // alike: one panel will do
+  PlotPanel close = all;
+  close.series.clear();
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    if (max_abs_mm[i] <= gap->below_mm) close.series.push_back(all.series[i]);
+  }
+  close.title = "zoom: max |error| ≤ " +
+                Format("%.2g mm in the range (the others ≥ %.2g mm)", gap->below_mm, gap->above_mm);
+  // Symmetric about 0 over the evaluated range (the errors outside it are clipped), and the
+  // same x window as the first panel, so that the two read together.
+  if (gap->below_mm > 0.0) close.y_range = AxisRange{-1.15 * gap->below_mm, 1.15 * gap->below_mm};
+  const auto [x_min, x_max] = Extent(estimates, x0_m, x1_m);
+  const double margin = 0.02 * (x_max - x_min);
+  figure.panels[0].x_range = close.x_range = AxisRange{x_min - margin, x_max + margin};
+  figure.panels.push_back(close);
+  return figure;
 }
 
 Figure ProfilePsdFigure(const ProfileSeries& truth, const std::vector<NamedProfile>& estimates,
-                        double x0_m, double x1_m, double grid_spacing_m) {
+                        double x0_m, double x1_m, double grid_spacing_m,
+                        double shortest_wavelength_m) {
   const Eigen::VectorXd grid = UniformGridSpanning(x0_m, x1_m, grid_spacing_m);
   const double dx = grid.size() > 1 ? grid(1) - grid(0) : grid_spacing_m;
-  PlotPanel panel;
-  panel.title = "PSD over the evaluated range (Welch)";
-  panel.x_label = "spatial frequency [cycles/m]";
-  panel.y_label = "PSD [mm^2 / (cycle/m)]";
-  panel.log_x = true;
-  panel.log_y = true;
-  // PSD of a profile over the evaluated range, f = 0 dropped for the log axis, in mm^2/(c/m).
+  WelchOptions welch;  // two half-overlapping segments (the header says why)
+  welch.segment_length_m = 2.0 / 3.0 * (x1_m - x0_m);
+  // PSD of a profile over the evaluated range against wavelength (f = 0 dropped), in
+  // mm^2/(cycle/m).
   const auto psd_of = [&](const ProfileSeries& p) {
     const SpatialPsd psd =
-        WelchPsd(InterpolateLinear(p.x_m, p.R_m, grid, OutsideRange::kHoldEnds), dx);
+        WelchPsd(InterpolateLinear(p.x_m, p.R_m, grid, OutsideRange::kHoldEnds), dx, welch);
     const Eigen::Index n = psd.f_cpm.size() - 1;
-    return std::pair<Eigen::VectorXd, Eigen::VectorXd>(psd.f_cpm.tail(n),
+    return std::pair<Eigen::VectorXd, Eigen::VectorXd>(psd.f_cpm.tail(n).cwiseInverse(),
                                                        psd.S_m2pcpm.tail(n) * 1e6);
   };
-  PlotSeries truth_line;
-  std::tie(truth_line.x, truth_line.y) = psd_of(truth);
-  truth_line.label = "truth";
-  truth_line.colour = RgbColour{0, 0, 0};
-  truth_line.line_width_px = 2.5;
-  panel.series.push_back(truth_line);
-  for (size_t i = 0; i < estimates.size(); ++i) {
-    const auto [f, S] = psd_of(estimates[i].profile);
-    panel.series.push_back(EstimateSeries(i, estimates[i].method, f, S));
+  PlotPanel panel;
+  panel.title = "PSD over the evaluated range " + Format("%.0f-%.0f m", x0_m, x1_m) + " (Welch, " +
+                Format("%.3g", welch.segment_length_m) + " m segments)";
+  panel.x_label = "wavelength [m] (long wavelengths on the left)";
+  panel.y_label = "PSD [mm²/(cycle/m)]";
+  panel.log_x = panel.log_y = panel.reverse_x = true;
+  const double shortest_shown_m = kShortestShownFactor * shortest_wavelength_m;
+  const double longest_shown_m = kLongestShownFactor * kD2LongestWavelength_m;
+  panel.x_range = AxisRange{shortest_shown_m, longest_shown_m};
+  for (const double wavelength_m : kPsdAxisWavelengths_m) {
+    panel.x_ticks.push_back({wavelength_m, Format("%g", wavelength_m)});
   }
-  // Eight decades below the largest value: below that a band-limited truth only shows its
-  // filter's roll-off, which would squash everything else.
-  double top = 0.0;
-  for (const PlotSeries& s : panel.series) top = std::max(top, s.y.maxCoeff());
-  if (top > 0.0) panel.y_range = AxisRange{top * 1e-8, top * 3.0};
+  panel.x_spans.push_back({"EN 13848 D1 (3-25 m)", kD1ShortestWavelength_m, kD1LongestWavelength_m,
+                           XSpan::Style::kShaded, kD1Tint});
+  panel.x_spans.push_back({"EN 13848 D2 (25-70 m)", kD2ShortestWavelength_m, kD2LongestWavelength_m,
+                           XSpan::Style::kShaded, kD2Tint});
+
+  const auto [truth_wavelength, truth_psd] = psd_of(truth);
+  panel.series.push_back(StyledSeries(TruthStyle(), truth_wavelength, truth_psd));
+  const std::vector<MethodStyle> styles = StylesOf(estimates);
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    const auto [wavelength, S] = psd_of(estimates[i].profile);
+    panel.series.push_back(StyledSeries(styles[i], wavelength, S));
+  }
+  // The y window covers the truth where it has content (beyond the band-limit), not a
+  // baseline's drift far above it or the truth's own roll-off below the band-limit.
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  for (Eigen::Index k = 0; k < truth_psd.size(); ++k) {
+    const double wavelength_m = truth_wavelength(k);
+    if (wavelength_m < shortest_wavelength_m || wavelength_m > longest_shown_m) continue;
+    if (!(truth_psd(k) > 0.0)) continue;
+    lowest = std::min(lowest, truth_psd(k));
+    highest = std::max(highest, truth_psd(k));
+  }
+  if (lowest < highest) {
+    panel.y_range = AxisRange{lowest / kPsdBelowTruth, highest * kPsdAboveTruth};
+  }
   return {"Spectra of the identified irregularity", {panel}, 1100, 480};
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "railvbi/core/input_error.h"
+#include "railvbi/evaluate/method_style.h"
 
 namespace railvbi {
 namespace {
@@ -92,20 +93,19 @@ PlotSeries Point(std::string label, double x, double y, RgbColour colour) {
 // Palette colours without its black, which marks the truth.
 RgbColour ColumnColour(size_t i) { return PaletteColour(static_cast<int>(i % 6)); }
 
-// PLplot labels the x axis every 1 only when the window spans 3 to 6 units: columns 1..n sit
-// in such a window for n <= 5 (beyond, every other column is labelled).
+// Columns 1..n with room for the marks, and at least three columns wide so that one or two
+// parameters do not get marks as wide as the figure.
 AxisRange ColumnRange(size_t n) {
   const double centre = 0.5 * (n + 1.0);
   const double half = 0.5 * std::max(n + 0.2, 3.2);
   return {centre - half, centre + half};
 }
 
-std::string ColumnKey(const std::vector<std::string>& names) {
-  std::string key = "parameter (column:";
-  for (size_t i = 0; i < names.size(); ++i) {
-    key += (i ? ", " : " ") + std::to_string(i + 1) + " " + names[i];
-  }
-  return key + ")";
+// Each column named by its parameter on the x axis.
+std::vector<XTick> ColumnNames(const std::vector<std::string>& names) {
+  std::vector<XTick> ticks;
+  for (size_t i = 0; i < names.size(); ++i) ticks.push_back({i + 1.0, names[i]});
+  return ticks;
 }
 
 // How far the worst estimate is from its truth, or (no truth) the largest 2 sigma relative to
@@ -151,7 +151,8 @@ Figure ParameterFigure(const CalibratedParameters& p) {
 
   PlotPanel ratios;
   ratios.title = "estimate / " + reference_name + " with 2σ error bars";
-  ratios.x_label = ColumnKey(p.names);
+  ratios.x_label = "parameter";
+  ratios.x_ticks = ColumnNames(p.names);
   ratios.y_label = "estimate / " + reference_name;
   ratios.x_range = ColumnRange(n);
   Pieces truth_marks, nominal_marks;
@@ -165,7 +166,9 @@ Figure ParameterFigure(const CalibratedParameters& p) {
     nominal_marks.Add(x - kNominalHalfWidth, v, x + kNominalHalfWidth, v);
   }
   if (p.truth) {
-    ratios.series.push_back(truth_marks.Series("truth", LineStyle::kSolid, {0, 0, 0}, 2.5));
+    const MethodStyle truth = MethodStyles({"truth"}).front();
+    ratios.series.push_back(
+        truth_marks.Series(truth.label, truth.style, truth.colour, truth.line_width_px));
   }
   ratios.series.push_back(
       nominal_marks.Series("nominal (prior)", LineStyle::kDashed, kNominalColour, 2.0));
@@ -178,8 +181,8 @@ Figure ParameterFigure(const CalibratedParameters& p) {
     bar.Add(x - kCapHalfWidth, ratio - two_sigma, x + kCapHalfWidth, ratio - two_sigma);
     bar.Add(x - kCapHalfWidth, ratio + two_sigma, x + kCapHalfWidth, ratio + two_sigma);
     ratios.series.push_back(bar.Series("", LineStyle::kSolid, ColumnColour(i), 2.0));
-    ratios.series.push_back(Point(p.names[i] + " = " + Format("%.4f ± %.4f", ratio, two_sigma), x,
-                                  ratio, ColumnColour(i)));
+    ratios.series.push_back(Point(p.names[i] + " = " + Format("%.4f ± %.4f (2σ)", ratio, two_sigma),
+                                  x, ratio, ColumnColour(i)));
   }
 
   Figure figure{Title(p), {ratios}, 1000, 400};
@@ -189,6 +192,7 @@ Figure ParameterFigure(const CalibratedParameters& p) {
   PlotPanel sigmas;
   sigmas.title = "(estimate - truth) / std";
   sigmas.x_label = ratios.x_label;
+  sigmas.x_ticks = ratios.x_ticks;
   sigmas.y_label = "error [σ]";
   sigmas.x_range = ratios.x_range;
   const AxisRange columns = *ratios.x_range;

@@ -58,19 +58,25 @@ constexpr double kLegendTextOffset = 0.5;  // From the line sample, in character
 constexpr double kAverageCharWidthEm =
     0.62;  // A generous average for DejaVu-like sans-serif fonts.
 
-// Colour map 0 layout.
+// Colour map 0 layout: the fixed colours, then per panel its series' colours and then its
+// spans'.
 constexpr int kWhite = 0;
 constexpr int kBlack = 1;
 constexpr int kMajorGrid = 2;
 constexpr int kMinorGrid = 3;
-constexpr int kSpanFill = 4;
-constexpr int kSpanLine = 5;
-constexpr int kFirstSeriesColour = 6;
+constexpr int kFirstSeriesColour = 4;
+
+constexpr RgbColour kSpanFill{232, 232, 232};
+constexpr RgbColour kSpanLine{80, 80, 80};
 
 // PLplot's built-in line patterns (pllsty), which its legend also uses.
 constexpr int kSolidPattern = 1;
-constexpr int kDottedPattern = 2;  // 1 mm marks, 1 mm gaps.
-constexpr int kDashedPattern = 4;  // 2 mm marks, 1 mm gaps.
+constexpr int kDottedPattern = 2;   // 1 mm marks, 1 mm gaps.
+constexpr int kDashedPattern = 4;   // 2 mm marks, 1 mm gaps.
+constexpr int kDashDotPattern = 5;  // 2.5 mm and 1 mm marks, 1 mm gaps.
+
+// PLplot's default length of a major tick (plsmaj).
+constexpr double kMajorTickMm = 3.0;
 
 constexpr const char* kPointSymbol = "•";
 
@@ -95,6 +101,27 @@ std::string Literal(const std::string& text) {
   return out;
 }
 
+PLINT Pattern(LineStyle style) {
+  switch (style) {
+    case LineStyle::kDashed:
+      return kDashedPattern;
+    case LineStyle::kDotted:
+      return kDottedPattern;
+    case LineStyle::kDashDot:
+      return kDashDotPattern;
+    case LineStyle::kSolid:
+    case LineStyle::kPoints:
+      break;
+  }
+  return kSolidPattern;
+}
+
+PLINT SeriesColourIndex(size_t series) { return kFirstSeriesColour + static_cast<PLINT>(series); }
+
+PLINT SpanColourIndex(const PlotPanel& panel, size_t span) {
+  return kFirstSeriesColour + static_cast<PLINT>(panel.series.size() + span);
+}
+
 int CodePoints(const std::string& text) {
   return static_cast<int>(
       std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
@@ -116,15 +143,15 @@ struct LegendEntry {
 // The legend entries of a panel: its labelled spans, then its labelled series.
 std::vector<LegendEntry> LegendEntries(const PlotPanel& panel) {
   std::vector<LegendEntry> entries;
-  for (const XSpan& span : panel.x_spans) {
+  for (size_t j = 0; j < panel.x_spans.size(); ++j) {
+    const XSpan& span = panel.x_spans[j];
     if (span.label.empty()) continue;
     LegendEntry entry;
     entry.text = span.label;
+    entry.colour = SpanColourIndex(panel, j);
     if (span.style == XSpan::Style::kShaded) {
       entry.opt = PL_LEGEND_COLOR_BOX;
-      entry.colour = kSpanFill;
     } else {
-      entry.colour = kSpanLine;
       entry.line_style = kDashedPattern;
       entry.line_width = 1.5;
     }
@@ -135,22 +162,12 @@ std::vector<LegendEntry> LegendEntries(const PlotPanel& panel) {
     if (series.label.empty()) continue;
     LegendEntry entry;
     entry.text = series.label;
-    entry.colour = kFirstSeriesColour + static_cast<PLINT>(i);
+    entry.colour = SeriesColourIndex(i);
     entry.line_width = series.line_width_px;
-    switch (series.style) {
-      case LineStyle::kSolid:
-        entry.line_style = kSolidPattern;
-        break;
-      case LineStyle::kDashed:
-        entry.line_style = kDashedPattern;
-        break;
-      case LineStyle::kDotted:
-        entry.line_style = kDottedPattern;
-        break;
-      case LineStyle::kPoints:
-        entry.opt = PL_LEGEND_SYMBOL;
-        entry.symbol_scale = series.line_width_px / 2.0;
-        break;
+    entry.line_style = Pattern(series.style);
+    if (series.style == LineStyle::kPoints) {
+      entry.opt = PL_LEGEND_SYMBOL;
+      entry.symbol_scale = series.line_width_px / 2.0;
     }
     entries.push_back(entry);
   }
@@ -266,46 +283,66 @@ void DrawPanel(plstream& pls, const PlotPanel& panel, const PanelBox& box, doubl
                double height_px) {
   const auto [x0, x1] = AxisWindow(panel, /*is_x=*/true);
   const auto [y0, y1] = AxisWindow(panel, /*is_x=*/false);
+  // The x window's values at the left and right edges of the axes.
+  const double x_left = panel.reverse_x ? x1 : x0;
+  const double x_right = panel.reverse_x ? x0 : x1;
   pls.vpor(box.left, box.right, box.bottom, box.top);
-  pls.wind(x0, x1, y0, y1);
+  pls.wind(x_left, x_right, y0, y1);
 
   for (size_t i = 0; i < panel.series.size(); ++i) {
     const RgbColour c = panel.series[i].colour.value_or(PaletteColour(static_cast<int>(i)));
-    pls.scol0(kFirstSeriesColour + static_cast<PLINT>(i), c.r, c.g, c.b);
+    pls.scol0(SeriesColourIndex(i), c.r, c.g, c.b);
+  }
+  for (size_t j = 0; j < panel.x_spans.size(); ++j) {
+    const XSpan& span = panel.x_spans[j];
+    const RgbColour c =
+        span.colour.value_or(span.style == XSpan::Style::kShaded ? kSpanFill : kSpanLine);
+    pls.scol0(SpanColourIndex(panel, j), c.r, c.g, c.b);
   }
 
   // Spans under everything else.
-  for (const XSpan& span : panel.x_spans) {
+  for (size_t j = 0; j < panel.x_spans.size(); ++j) {
+    const XSpan& span = panel.x_spans[j];
     const double a = Transform(span.x_min, panel.log_x);
     const double b = Transform(span.x_max, panel.log_x);
     if (std::isnan(a) || std::isnan(b)) continue;
     if (span.style == XSpan::Style::kShaded) {
       const PLFLT xs[4] = {a, b, b, a};
       const PLFLT ys[4] = {y0, y0, y1, y1};
-      pls.col0(kSpanFill);
+      pls.col0(SpanColourIndex(panel, j));
       pls.psty(0);
       pls.fill(4, xs, ys);
     }
   }
 
+  // Named ticks (at window positions: log10 on a log axis) replace the x axis' own ticks, grid
+  // and numbers.
+  std::vector<XTick> ticks;
+  for (const XTick& tick : panel.x_ticks) {
+    const double x = Transform(tick.x, panel.log_x);
+    if (x >= x0 && x <= x1) ticks.push_back({x, tick.text});
+  }
+  const bool named_x = !panel.x_ticks.empty();
   const std::string x_log = panel.log_x ? "l" : "";
   const std::string y_log = panel.log_y ? "l" : "";
   const std::vector<double> x_labels =
-      panel.log_x ? SparseLogAxisLabels(x0, x1) : std::vector<double>();
+      panel.log_x && !named_x ? SparseLogAxisLabels(x0, x1) : std::vector<double>();
   const std::vector<double> y_labels =
       panel.log_y ? SparseLogAxisLabels(y0, y1) : std::vector<double>();
   pls.lsty(kSolidPattern);
   pls.width(1.0);
   pls.col0(kMinorGrid);
-  pls.box(("h" + x_log).c_str(), 0.0, 0, ("h" + y_log).c_str(), 0.0, 0);
+  pls.box((named_x ? "" : "h" + x_log).c_str(), 0.0, 0, ("h" + y_log).c_str(), 0.0, 0);
   pls.col0(kMajorGrid);
-  pls.box(("g" + x_log).c_str(), 0.0, 0, ("g" + y_log).c_str(), 0.0, 0);
+  pls.box((named_x ? "" : "g" + x_log).c_str(), 0.0, 0, ("g" + y_log).c_str(), 0.0, 0);
   for (const double x : x_labels) pls.join(x, y0, x, y1);
+  for (const XTick& tick : ticks) pls.join(tick.x, y0, tick.x, y1);
   for (const double y : y_labels) pls.join(x0, y, x1, y);
 
-  for (const XSpan& span : panel.x_spans) {
+  for (size_t j = 0; j < panel.x_spans.size(); ++j) {
+    const XSpan& span = panel.x_spans[j];
     if (span.style != XSpan::Style::kLines) continue;
-    pls.col0(kSpanLine);
+    pls.col0(SpanColourIndex(panel, j));
     pls.lsty(kDashedPattern);
     pls.width(1.5);
     for (const double x : {span.x_min, span.x_max}) {
@@ -316,20 +353,9 @@ void DrawPanel(plstream& pls, const PlotPanel& panel, const PanelBox& box, doubl
 
   for (size_t i = 0; i < panel.series.size(); ++i) {
     const PlotSeries& series = panel.series[i];
-    pls.col0(kFirstSeriesColour + static_cast<PLINT>(i));
+    pls.col0(SeriesColourIndex(i));
     pls.width(series.line_width_px);
-    switch (series.style) {
-      case LineStyle::kSolid:
-      case LineStyle::kPoints:
-        pls.lsty(kSolidPattern);
-        break;
-      case LineStyle::kDashed:
-        pls.lsty(kDashedPattern);
-        break;
-      case LineStyle::kDotted:
-        pls.lsty(kDottedPattern);
-        break;
-    }
+    pls.lsty(Pattern(series.style));
     if (series.style == LineStyle::kPoints) {
       pls.schr(0.0, kLegendTextScale * series.line_width_px / 2.0);
       DrawSeries(pls, panel, series);
@@ -343,12 +369,19 @@ void DrawPanel(plstream& pls, const PlotPanel& panel, const PanelBox& box, doubl
   pls.col0(kBlack);
   pls.lsty(kSolidPattern);
   pls.width(1.0);
-  const std::string x_numbers = x_labels.empty() ? "n" : "";
+  const std::string x_axis = named_x ? "bc" : "bcst" + std::string(x_labels.empty() ? "n" : "");
   const std::string y_numbers = y_labels.empty() ? "n" : "";
-  pls.box(("bcst" + x_numbers + x_log).c_str(), 0.0, 0, ("bcstv" + y_numbers + y_log).c_str(), 0.0,
-          0);
+  pls.box((x_axis + x_log).c_str(), 0.0, 0, ("bcstv" + y_numbers + y_log).c_str(), 0.0, 0);
+  const auto x_fraction = [&](double x) { return (x - x_left) / (x_right - x_left); };
   for (const double x : x_labels) {
-    pls.mtex("b", kXNumbersOffset, (x - x0) / (x1 - x0), 0.5, LogLabelText(x).c_str());
+    pls.mtex("b", kXNumbersOffset, x_fraction(x), 0.5, LogLabelText(x).c_str());
+  }
+  const double tick_height =
+      kMajorTickMm / ((box.top - box.bottom) * height_px * kMmPerPx) * (y1 - y0);
+  for (const XTick& tick : ticks) {
+    pls.join(tick.x, y0, tick.x, y0 + tick_height);
+    pls.join(tick.x, y1, tick.x, y1 - tick_height);
+    pls.mtex("b", kXNumbersOffset, x_fraction(tick.x), 0.5, Literal(tick.text).c_str());
   }
   for (const double y : y_labels) {
     pls.mtex("lv", kYNumbersOffset, (y - y0) / (y1 - y0), 1.0, LogLabelText(y).c_str());
@@ -439,10 +472,10 @@ void Render(const Figure& figure, const std::string& file) {
   const double height_px = title_px + figure.height_px_per_panel * figure.panels.size();
   // One horizontal placement for all panels, so that their x axes line up.
   double legend_px = 0.0;
-  size_t max_series = 0;
+  size_t max_colours = 0;  // Per panel: its series' and its spans'.
   for (const PlotPanel& panel : figure.panels) {
     legend_px = std::max(legend_px, LegendWidthPx(panel));
-    max_series = std::max(max_series, panel.series.size());
+    max_colours = std::max(max_colours, panel.series.size() + panel.x_spans.size());
   }
   const double left = kMarginLeftPx / width_px;
   const double right = std::max(left + 0.2, 1.0 - (kMarginRightPx + legend_px) / width_px);
@@ -451,14 +484,12 @@ void Render(const Figure& figure, const std::string& file) {
   pls.sdev("svg");
   pls.sfnam(file.c_str());
   pls.spage(0.0, 0.0, figure.width_px, static_cast<PLINT>(std::lround(height_px)), 0, 0);
-  pls.scmap0n(kFirstSeriesColour + static_cast<PLINT>(max_series));
+  pls.scmap0n(kFirstSeriesColour + static_cast<PLINT>(max_colours));
   pls.scolbg(255, 255, 255);
   pls.init();
   pls.scol0(kBlack, 0, 0, 0);
   pls.scol0(kMajorGrid, 205, 205, 205);
   pls.scol0(kMinorGrid, 235, 235, 235);
-  pls.scol0(kSpanFill, 232, 232, 232);
-  pls.scol0(kSpanLine, 80, 80, 80);
   pls.schr(kCharHeightMm, 1.0);
   pls.adv(0);
 

@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kMmPerM = 1e3;
 
-void CheckSeries(const ProfileSeries& s, const char* name, double x0_m, double x1_m) {
+void CheckSeries(const ProfileSeries& s, const std::string& name, double x0_m, double x1_m) {
   std::ostringstream where;
   where << "profile metrics, " << name << ": ";
   if (s.x_m.size() != s.R_m.size()) {
@@ -121,6 +121,56 @@ ProfileFigures Figures(const CommonGrid& g, const Eigen::VectorXd& estimate,
   return f;
 }
 
+// The estimates, by the names their errors call them, against the truth on one common grid
+// over the extent all of them and the truth cover.
+std::vector<ProfileMetrics> Evaluate(const std::vector<const ProfileSeries*>& estimates,
+                                     const std::vector<std::string>& names,
+                                     const ProfileSeries& truth, double x0_m, double x1_m,
+                                     const ProfileMetricsOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+  if (!std::isfinite(x0_m) || !std::isfinite(x1_m) || !(x1_m > x0_m)) {
+    std::ostringstream msg;
+    msg << "profile metrics: expected an evaluated range [x0, x1] with x1 > x0, found [" << x0_m
+        << ", " << x1_m << "] m";
+    throw InputError(msg.str());
+  }
+  CheckSeries(truth, "the truth", x0_m, x1_m);
+  double c0 = truth.x_m[0];
+  double c1 = truth.x_m[truth.x_m.size() - 1];
+  for (size_t k = 0; k < estimates.size(); ++k) {
+    const ProfileSeries& e = *estimates[k];
+    CheckSeries(e, names[k], x0_m, x1_m);
+    c0 = std::max(c0, e.x_m[0]);
+    c1 = std::min(c1, e.x_m[e.x_m.size() - 1]);
+  }
+
+  const CommonGrid g = MakeCommonGrid(x0_m, x1_m, c0, c1, options.grid_spacing_m);
+  const ZeroPhaseFilter d1 = ZeroPhaseFilter::BandPass(
+      kD1ShortestWavelength_m, kD1LongestWavelength_m, g.dx_m, options.filter_order);
+  const ZeroPhaseFilter d2 = ZeroPhaseFilter::BandPass(
+      kD2ShortestWavelength_m, kD2LongestWavelength_m, g.dx_m, options.filter_order);
+  const ZeroPhaseFilter low_pass =
+      ZeroPhaseFilter::LowPass(options.shortest_wavelength_m, g.dx_m, options.filter_order);
+  // Every grid point lies in every series' extent (up to InterpolateLinear's end tolerance).
+  const Eigen::VectorXd r = InterpolateLinear(truth.x_m, truth.R_m, g.x_m, OutsideRange::kHoldEnds);
+  const Eigen::VectorXd r_low = low_pass.Apply(r);
+
+  std::vector<ProfileMetrics> metrics;
+  for (const ProfileSeries* estimate : estimates) {
+    const Eigen::VectorXd r_hat =
+        InterpolateLinear(estimate->x_m, estimate->R_m, g.x_m, OutsideRange::kHoldEnds);
+    ProfileMetrics& m = metrics.emplace_back();
+    static_cast<ProfileFigures&>(m) = Figures(g, r_hat, r, d1, d2);
+    m.x0_m = x0_m;
+    m.x1_m = x1_m;
+    m.grid_spacing_m = g.dx_m;
+    m.detrended = Figures(g, Detrend(g, r_hat, r), r, d1, d2);
+    m.bandlimited = Figures(g, Detrend(g, low_pass.Apply(r_hat), r_low), r_low, d1, d2);
+  }
+  return metrics;
+}
+
 }  // namespace
 
 bool ProfileMetricsOptions::IsValid(std::string* why) const {
@@ -146,43 +196,19 @@ bool ProfileMetricsOptions::IsValid(std::string* why) const {
 
 ProfileMetrics EvaluateProfile(const ProfileSeries& estimate, const ProfileSeries& truth,
                                double x0_m, double x1_m, const ProfileMetricsOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError(why);
-  if (!std::isfinite(x0_m) || !std::isfinite(x1_m) || !(x1_m > x0_m)) {
-    std::ostringstream msg;
-    msg << "profile metrics: expected an evaluated range [x0, x1] with x1 > x0, found [" << x0_m
-        << ", " << x1_m << "] m";
-    throw InputError(msg.str());
+  return Evaluate({&estimate}, {"the estimate"}, truth, x0_m, x1_m, options).front();
+}
+
+std::vector<ProfileMetrics> EvaluateProfiles(const std::vector<NamedProfile>& estimates,
+                                             const ProfileSeries& truth, double x0_m, double x1_m,
+                                             const ProfileMetricsOptions& options) {
+  std::vector<const ProfileSeries*> series;
+  std::vector<std::string> names;
+  for (const NamedProfile& e : estimates) {
+    series.push_back(&e.profile);
+    names.push_back("the " + e.method + " estimate");
   }
-  CheckSeries(estimate, "the estimate", x0_m, x1_m);
-  CheckSeries(truth, "the truth", x0_m, x1_m);
-
-  const double c0 = std::max(estimate.x_m[0], truth.x_m[0]);
-  const double c1 =
-      std::min(estimate.x_m[estimate.x_m.size() - 1], truth.x_m[truth.x_m.size() - 1]);
-  const CommonGrid g = MakeCommonGrid(x0_m, x1_m, c0, c1, options.grid_spacing_m);
-  // Every grid point lies in both series' extents (up to InterpolateLinear's end tolerance).
-  const Eigen::VectorXd r_hat =
-      InterpolateLinear(estimate.x_m, estimate.R_m, g.x_m, OutsideRange::kHoldEnds);
-  const Eigen::VectorXd r = InterpolateLinear(truth.x_m, truth.R_m, g.x_m, OutsideRange::kHoldEnds);
-
-  const ZeroPhaseFilter d1 = ZeroPhaseFilter::BandPass(
-      kD1ShortestWavelength_m, kD1LongestWavelength_m, g.dx_m, options.filter_order);
-  const ZeroPhaseFilter d2 = ZeroPhaseFilter::BandPass(
-      kD2ShortestWavelength_m, kD2LongestWavelength_m, g.dx_m, options.filter_order);
-  const ZeroPhaseFilter low_pass =
-      ZeroPhaseFilter::LowPass(options.shortest_wavelength_m, g.dx_m, options.filter_order);
-
-  ProfileMetrics m;
-  static_cast<ProfileFigures&>(m) = Figures(g, r_hat, r, d1, d2);
-  m.x0_m = x0_m;
-  m.x1_m = x1_m;
-  m.grid_spacing_m = g.dx_m;
-  m.detrended = Figures(g, Detrend(g, r_hat, r), r, d1, d2);
-  const Eigen::VectorXd r_hat_low = low_pass.Apply(r_hat);
-  const Eigen::VectorXd r_low = low_pass.Apply(r);
-  m.bandlimited = Figures(g, Detrend(g, r_hat_low, r_low), r_low, d1, d2);
-  return m;
+  return Evaluate(series, names, truth, x0_m, x1_m, options);
 }
 
 }  // namespace railvbi

@@ -1,5 +1,7 @@
 #include "railvbi/io/metrics_files.h"
 
+#include <glog/logging.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -16,13 +18,29 @@ std::vector<std::pair<std::string, double>> Fields(const ProfileFigures& f) {
           {"d1_std_mm", f.d1_std_mm},           {"d2_std_mm", f.d2_std_mm}};
 }
 
+// Both NaN counts as the same: a figure undefined for the truth is undefined in every row.
+bool Same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+// The first row, whose range and truth figures the files state once for all rows.
+const ProfileMetrics& CommonTruth(const MethodMetrics& metrics) {
+  const ProfileMetrics& first = metrics.front().second;
+  for (const auto& [method, m] : metrics) {
+    CHECK(Same(m.x0_m, first.x0_m) && Same(m.x1_m, first.x1_m) &&
+          Same(m.truth_d1_std_mm, first.truth_d1_std_mm) &&
+          Same(m.truth_d2_std_mm, first.truth_d2_std_mm))
+        << method << " was scored on another range or grid than " << metrics.front().first
+        << " (score them together: EvaluateProfiles)";
+  }
+  return first;
+}
+
 }  // namespace
 
 std::string MetricsJson(const MethodMetrics& metrics) {
   std::ostringstream out;
   out << "{\n";
   if (!metrics.empty()) {
-    const ProfileMetrics& first = metrics.front().second;
+    const ProfileMetrics& first = CommonTruth(metrics);
     out << "  \"evaluated_range_m\": [" << JsonNumber(first.x0_m) << ", " << JsonNumber(first.x1_m)
         << "],\n";
     out << "  \"truth\": {\"d1_std_mm\": " << JsonNumber(first.truth_d1_std_mm)
@@ -49,7 +67,7 @@ std::string MetricsJson(const MethodMetrics& metrics) {
 std::string MetricsMarkdown(const MethodMetrics& metrics) {
   std::ostringstream out;
   if (metrics.empty()) return "no estimates\n";
-  const ProfileMetrics& first = metrics.front().second;
+  const ProfileMetrics& first = CommonTruth(metrics);
   char range[96];
   std::snprintf(range, sizeof(range), "%.2f - %.2f m", first.x0_m, first.x1_m);
   out << "Evaluated range of the front axle: " << range << ". Truth: D1 (3-25 m) std "

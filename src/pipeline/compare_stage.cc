@@ -22,14 +22,17 @@ ComparisonReport CompareWithTruth(const Config& config, const ProfileSeries& tru
   options.grid_spacing_m = config.evaluate.grid_spacing_m;
   options.shortest_wavelength_m = config.evaluate.shortest_wavelength_m;
   ComparisonReport report;
-  for (const NamedProfile& e : estimates) {
-    report.metrics.emplace_back(e.method, EvaluateProfile(e.profile, truth, x0, x1, options));
+  // One grid for all, so that the truth's figures are the same in every row.
+  const std::vector<ProfileMetrics> metrics = EvaluateProfiles(estimates, truth, x0, x1, options);
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    report.metrics.emplace_back(estimates[i].method, metrics[i]);
   }
   report.figures.emplace_back("plots/profile.svg",
                               ProfileComparisonFigure(truth, estimates, x0, x1));
   report.figures.emplace_back("plots/error.svg", ProfileErrorFigure(truth, estimates, x0, x1));
   report.figures.emplace_back(
-      "plots/psd.svg", ProfilePsdFigure(truth, estimates, x0, x1, config.evaluate.grid_spacing_m));
+      "plots/psd.svg", ProfilePsdFigure(truth, estimates, x0, x1, config.evaluate.grid_spacing_m,
+                                        config.evaluate.shortest_wavelength_m));
   if (measured != nullptr) {
     report.figures.emplace_back("plots/measurements.svg", MeasurementsFigure(*measured));
   }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "railvbi/evaluate/method_style.h"
 #include "railvbi/pipeline/experiment_results.h"
 
 namespace railvbi {
@@ -160,6 +161,7 @@ std::vector<Figure> MetricFigures(const Sweep& sweep, const ResultTable& table,
   const std::vector<std::string> keys = GridKeys(sweep);
   if (keys.empty()) return figures;
   const std::vector<std::string> methods = MethodsIn(table);
+  const std::vector<MethodStyle> styles = MethodStyles(methods);  // as in every case's plots
   for (const std::string& metric : SummaryMetrics()) {
     if (table.Column(metric) < 0) continue;
     Figure figure;
@@ -172,10 +174,6 @@ std::vector<Figure> MetricFigures(const Sweep& sweep, const ResultTable& table,
       panel.log_y = true;
       const int key_column = table.Column(key);
       for (size_t m = 0; m < methods.size(); ++m) {
-        PlotSeries series;
-        series.label = methods[m];
-        series.colour = PaletteColour(static_cast<int>(m));
-        series.style = m < 7 ? LineStyle::kSolid : LineStyle::kDashed;
         std::vector<double> x, y;
         for (size_t i = 0; i < axis.values.size(); ++i) {
           std::vector<size_t> rows;
@@ -185,9 +183,7 @@ std::vector<Figure> MetricFigures(const Sweep& sweep, const ResultTable& table,
           x.push_back(axis.x[i]);
           y.push_back(Mean(ColumnValues(table, metric, RowsOf(table, rows, methods[m]))));
         }
-        series.x = ToVector(x);
-        series.y = ToVector(y);
-        panel.series.push_back(series);
+        panel.series.push_back(StyledSeries(styles[m], ToVector(x), ToVector(y)));
       }
       figure.panels.push_back(panel);
     }

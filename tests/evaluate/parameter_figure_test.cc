@@ -61,8 +61,12 @@ TEST_F(ParameterFigureFile, WithATruthItIsAnSvgThatNamesEveryParameter) {
   EXPECT_THAT(svg, HasSubstr("<svg"));
   EXPECT_THAT(svg, HasSubstr("</svg>"));
   const std::string text = VisibleText(svg);
-  EXPECT_THAT(text, HasSubstr("column: 1 k, 2 mc, 3 E"));
-  EXPECT_THAT(text, HasSubstr("mc = 0.9978"));
+  // Each column named on the x axis of both panels, in order.
+  for (const char* name : {"\nk\n", "\nmc\n", "\nE\n"}) EXPECT_THAT(text, HasSubstr(name));
+  EXPECT_LT(svg_text::TextX(svg, "k"), svg_text::TextX(svg, "mc"));
+  EXPECT_LT(svg_text::TextX(svg, "mc"), svg_text::TextX(svg, "E"));
+  for (const PlotPanel& panel : figure.panels) EXPECT_EQ(panel.x_ticks.size(), 3u);
+  EXPECT_THAT(text, HasSubstr("mc = 0.9978 ± 0.0067 (2σ)"));  // the error bar is 2 sigma
   EXPECT_THAT(text, HasSubstr("nominal (prior)"));
   EXPECT_THAT(text, HasSubstr("truth"));
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "railvbi/core/input_error.h"
 #include "svg_text.h"
@@ -133,6 +134,81 @@ TEST(Plot, PathThatIsADirectoryThrowsInputErrorAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
   EXPECT_TRUE(fs::is_directory(parent / "figure.svg"));
   fs::remove_all(parent);
+}
+
+std::string WriteAndRead(const Figure& figure, const std::string& name) {
+  const fs::path path = fs::path(::testing::TempDir()) / name;
+  WriteFigureSvg(figure, path.string());
+  return ReadFile(path);
+}
+
+// A panel with two lines over x in [1, 9] and y in [10, 20].
+PlotPanel TwoLines() {
+  PlotPanel panel;
+  panel.series.push_back({"rising", Eigen::Vector2d(1.0, 9.0), Eigen::Vector2d(10.0, 20.0)});
+  panel.series.push_back({"falling", Eigen::Vector2d(1.0, 9.0), Eigen::Vector2d(20.0, 10.0)});
+  panel.x_range = AxisRange{0.5, 9.5};
+  panel.y_range = AxisRange{10.0, 20.0};
+  return panel;
+}
+
+TEST(Plot, NamedTicksReplaceTheNumbersOfTheXAxis) {
+  Figure figure;
+  figure.panels = {TwoLines()};
+  const std::string numbered = VisibleText(WriteAndRead(figure, "railvbi_plot_numbered.svg"));
+  EXPECT_THAT(numbered, HasSubstr("\n4\n"));  // PLplot's numbers 2, 4, 6, 8
+  figure.panels[0].x_ticks = {{1.0, "k"}, {5.0, "mc"}, {9.0, "E"}, {20.0, "outside"}};
+  const std::string svg = WriteAndRead(figure, "railvbi_plot_named.svg");
+  const std::string text = VisibleText(svg);
+  for (const char* name : {"\nk\n", "\nmc\n", "\nE\n"}) EXPECT_THAT(text, HasSubstr(name));
+  EXPECT_THAT(text, Not(HasSubstr("\n4\n")));
+  EXPECT_THAT(text, Not(HasSubstr("outside")));
+  EXPECT_LT(svg_text::TextX(svg, "k"), svg_text::TextX(svg, "mc"));
+  EXPECT_LT(svg_text::TextX(svg, "mc"), svg_text::TextX(svg, "E"));
+}
+
+TEST(Plot, AReversedXAxisHasItsLargestValueOnTheLeft) {
+  Figure figure;
+  figure.panels = {TwoLines()};
+  figure.panels[0].x_ticks = {{1.0, "one"}, {9.0, "nine"}};
+  const std::string forward = WriteAndRead(figure, "railvbi_plot_forward.svg");
+  EXPECT_LT(svg_text::TextX(forward, "one"), svg_text::TextX(forward, "nine"));
+  figure.panels[0].reverse_x = true;
+  const std::string reversed = WriteAndRead(figure, "railvbi_plot_reversed.svg");
+  // 1 and 9 lie symmetrically in [0.5, 9.5]: reversed, each is where the other was.
+  EXPECT_NEAR(svg_text::TextX(reversed, "one"), svg_text::TextX(forward, "nine"), 0.5);
+  EXPECT_NEAR(svg_text::TextX(reversed, "nine"), svg_text::TextX(forward, "one"), 0.5);
+  figure.panels[0].log_x = true;
+  const std::string log = WriteAndRead(figure, "railvbi_plot_reversed_log.svg");
+  EXPECT_GT(svg_text::TextX(log, "one"), svg_text::TextX(log, "nine"));
+}
+
+TEST(Plot, EachLinePatternDrawsDifferently) {
+  std::vector<std::string> svgs;
+  for (const LineStyle style :
+       {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDotted, LineStyle::kDashDot}) {
+    Figure figure;
+    figure.panels = {TwoLines()};
+    figure.panels[0].series[0].style = style;
+    svgs.push_back(WriteAndRead(figure, "railvbi_plot_pattern.svg"));
+  }
+  for (size_t a = 0; a < svgs.size(); ++a) {
+    for (size_t b = a + 1; b < svgs.size(); ++b) EXPECT_NE(svgs[a], svgs[b]) << a << " " << b;
+  }
+}
+
+TEST(Plot, SpansHaveTheirOwnColours) {
+  Figure figure;
+  figure.panels = {TwoLines()};
+  figure.panels[0].x_spans = {{"D1", 2.0, 4.0, XSpan::Style::kShaded, RgbColour{252, 234, 206}},
+                              {"plain", 5.0, 6.0},
+                              {"lines", 7.0, 8.0, XSpan::Style::kLines, RgbColour{0, 114, 178}}};
+  const std::string svg = WriteAndRead(figure, "railvbi_plot_spans.svg");
+  EXPECT_THAT(svg, HasSubstr("fill=\"#FCEACE\""));
+  EXPECT_THAT(svg, HasSubstr("fill=\"#E8E8E8\""));  // the default light grey
+  EXPECT_THAT(svg, HasSubstr("stroke=\"#0072B2\""));
+  const std::string text = VisibleText(svg);
+  for (const char* label : {"D1\n", "plain\n", "lines\n"}) EXPECT_THAT(text, HasSubstr(label));
 }
 
 TEST(Plot, PaletteCyclesThroughDistinctColours) {

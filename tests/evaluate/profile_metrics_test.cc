@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "railvbi/core/constants.h"
 #include "railvbi/core/input_error.h"
@@ -198,6 +200,62 @@ TEST(ProfileMetrics, GridSpacingDividesTheRange) {
   coarse.grid_spacing_m = 0.2;
   EXPECT_NEAR(EvaluateProfile(TruthSeries(), TruthSeries(), kX0, kX1, coarse).grid_spacing_m, 0.2,
               1e-12);
+}
+
+// The truth's figures, raw, detrended and band-limited, must be the same for every estimate
+// scored together, however far each extends beyond the range.
+void ExpectSameTruth(const ProfileMetrics& a, const ProfileMetrics& b) {
+  for (const auto& [fa, fb] : {std::pair<const ProfileFigures*, const ProfileFigures*>(&a, &b),
+                               {&a.detrended, &b.detrended},
+                               {&a.bandlimited, &b.bandlimited}}) {
+    EXPECT_EQ(fa->truth_d1_std_mm, fb->truth_d1_std_mm);
+    EXPECT_EQ(fa->truth_d2_std_mm, fb->truth_d2_std_mm);
+    EXPECT_EQ(fa->peak_x_m, fb->peak_x_m);
+  }
+  EXPECT_EQ(a.grid_spacing_m, b.grid_spacing_m);
+}
+
+TEST(ProfileMetrics, EstimatesScoredTogetherShareTheTruthsFigures) {
+  // Like the default job's filter (its own extent) and smoother (16 m more on the left), both
+  // covering the range; the D2 band-pass's edge effects reach some 28 m into the extent.
+  const NamedProfile wide{"smoother", Uniform(Truth, kStart, kEnd, 0.01)};
+  const NamedProfile narrow{"filter", Uniform(Truth, kX0 - 5.0, kX1 + 5.0, 0.01)};
+  const ProfileMetrics wide_alone = EvaluateProfile(wide.profile, TruthSeries(), kX0, kX1);
+  const ProfileMetrics narrow_alone = EvaluateProfile(narrow.profile, TruthSeries(), kX0, kX1);
+  // Alone, each would come with its own truth D2 (0.36% apart).
+  EXPECT_GT(std::abs(wide_alone.truth_d2_std_mm - narrow_alone.truth_d2_std_mm),
+            0.003 * wide_alone.truth_d2_std_mm);
+
+  const std::vector<ProfileMetrics> m = EvaluateProfiles({narrow, wide}, TruthSeries(), kX0, kX1);
+  ASSERT_EQ(m.size(), 2u);
+  ExpectSameTruth(m[0], m[1]);
+  // The common grid is the narrow one's, so its figures are those it has alone.
+  EXPECT_EQ(m[0].truth_d2_std_mm, narrow_alone.truth_d2_std_mm);
+  EXPECT_EQ(m[0].d2_std_mm, narrow_alone.d2_std_mm);
+  // Both are the truth, so both have the truth's bands on that grid.
+  EXPECT_NEAR(m[1].d2_std_mm, m[1].truth_d2_std_mm, 1e-9);
+  EXPECT_NEAR(m[1].d1_std_mm, m[1].truth_d1_std_mm, 1e-9);
+  // In the order given, each its own.
+  const ProfileSeries offset =
+      Uniform([](double x) { return Truth(x) + 1e-3; }, kStart, kEnd, 0.01);
+  const std::vector<ProfileMetrics> two =
+      EvaluateProfiles({{"offset", offset}, narrow}, TruthSeries(), kX0, kX1);
+  EXPECT_NEAR(two[0].rms_error_mm, 1.0, 1e-9);
+  EXPECT_NEAR(two[1].rms_error_mm, 0.0, 1e-9);
+  EXPECT_TRUE(EvaluateProfiles({}, TruthSeries(), kX0, kX1).empty());
+}
+
+TEST(ProfileMetrics, EstimatesScoredTogetherAreNamedInErrors) {
+  const NamedProfile late{"smoother", Uniform(Truth, 10.0, kEnd, 0.01)};
+  const NamedProfile good{"filter", TruthSeries()};
+  try {
+    EvaluateProfiles({good, late}, TruthSeries(), kX0, kX1);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the smoother estimate covers x = [10, 330] m"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 std::string ErrorMessage(const ProfileSeries& estimate, const ProfileSeries& truth, double x0,

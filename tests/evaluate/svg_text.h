@@ -3,6 +3,8 @@
 
 // Reading back the SVG figures PLplot writes, for the evaluate tests.
 
+#include <limits>
+#include <sstream>
 #include <string>
 
 namespace railvbi::svg_text {
@@ -51,6 +53,27 @@ inline std::string VisibleText(const std::string& svg) {
     pos = end;
   }
   return text;
+}
+
+// The horizontal position (px) of the first <text> element whose text is `text`, NaN if there
+// is none: PLplot places each text by the translation of its transform matrix(a b c d e f).
+inline double TextX(const std::string& svg, const std::string& text) {
+  size_t pos = 0;
+  while ((pos = svg.find("<text", pos)) != std::string::npos) {
+    const size_t end = svg.find("</text>", pos);
+    if (end == std::string::npos) break;
+    const std::string element = svg.substr(pos, end - pos + 7);
+    pos = end;
+    if (VisibleText(element) != text + "\n") continue;
+    const size_t matrix = element.find("matrix(");
+    if (matrix == std::string::npos) continue;
+    std::istringstream numbers(element.substr(matrix + 7));
+    double m[4];
+    for (double& v : m) numbers >> v;
+    double e = 0.0;
+    if (numbers >> e) return e;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace railvbi::svg_text

@@ -20,14 +20,15 @@ struct CalibratedParameters {
 };
 
 // The figure of how good a calibration is, one column per parameter (column i at x = i + 1,
-// named in the x label and the legend): the estimate divided by the truth (by the nominal
-// when the truth is unknown) with a 2-sigma error bar, the nominal and the truth marked by
-// short horizontal lines. With a truth a second panel shows (estimate - truth) / std against
-// the +-2 sigma lines, since the bars can be small beside the nominal's offset. The title
-// gives the parameter furthest from its truth, in percent and in sigmas (without a truth: the
-// largest 2 sigma relative to its estimate). Throws InputError when there is no parameter, the
-// vectors differ in length, a value is not finite, a std is negative, or an estimate, nominal
-// or truth is not positive (they are physical parameters, and the figure divides by them).
+// named on the x axis): the estimate divided by the truth (by the nominal when the truth is
+// unknown) with a 2-sigma error bar, the legend giving each as "k = 0.9949 ± 0.0161 (2σ)",
+// the nominal and the truth marked by short horizontal lines. With a truth a second panel
+// shows (estimate - truth) / std against the +-2 sigma lines, since the bars can be small
+// beside the nominal's offset. The title gives the parameter furthest from its truth, in
+// percent and in sigmas (without a truth: the largest 2 sigma relative to its estimate).
+// Throws InputError when there is no parameter, the vectors differ in length, a value is not
+// finite, a std is negative, or an estimate, nominal or truth is not positive (they are
+// physical parameters, and the figure divides by them).
 Figure ParameterFigure(const CalibratedParameters& parameters);
 
 }  // namespace railvbi

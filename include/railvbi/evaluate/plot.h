@@ -9,8 +9,8 @@
 
 namespace railvbi {
 
-// How a series is drawn: a line in one of three patterns, or unconnected markers.
-enum class LineStyle { kSolid, kDashed, kDotted, kPoints };
+// How a series is drawn: a line in one of four patterns, or unconnected markers.
+enum class LineStyle { kSolid, kDashed, kDotted, kDashDot, kPoints };
 
 // An sRGB colour, 0..255 per channel.
 struct RgbColour {
@@ -40,10 +40,19 @@ struct AxisRange {
 
 // Marks an x interval over the full height of a panel, e.g. the evaluated range of a bridge.
 struct XSpan {
-  enum class Style { kShaded, kLines };  // Light grey band, or two vertical dashed lines.
+  enum class Style { kShaded, kLines };  // A shaded band, or two vertical dashed lines.
   std::string label;                     // Legend entry; none if empty.
   double x_min = 0.0, x_max = 0.0;
   Style style = Style::kShaded;
+  // The band's or the lines' colour. Unset: light grey (kShaded), dark grey (kLines). Give
+  // adjacent bands their own light tints so that both read as bands.
+  std::optional<RgbColour> colour{};
+};
+
+// A named position on the x axis, e.g. a parameter's column.
+struct XTick {
+  double x = 0.0;
+  std::string text;
 };
 
 // One set of axes. Text is literal UTF-8 (no PLplot escape sequences), so put units in the
@@ -51,10 +60,16 @@ struct XSpan {
 struct PlotPanel {
   std::string title, x_label, y_label;
   bool log_x = false, log_y = false;
+  // The x axis runs from its largest value on the left to its smallest on the right (e.g.
+  // wavelengths, so that a spectrum reads as it does over frequency).
+  bool reverse_x = false;
   std::vector<PlotSeries> series;
   // Unset: the finite data of all series plus a small margin.
   std::optional<AxisRange> x_range{}, y_range{};
   std::vector<XSpan> x_spans{};
+  // When any, the x axis has a tick, a grid line and the text at each of these (those inside
+  // the range) instead of numbers.
+  std::vector<XTick> x_ticks{};
 };
 
 // Panels stacked vertically, all sharing the same horizontal placement so their x axes line

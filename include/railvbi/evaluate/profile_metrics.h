@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace railvbi {
 
@@ -32,6 +33,12 @@ struct ProfileMetricsOptions {
 struct ProfileSeries {
   Eigen::VectorXd x_m;
   Eigen::VectorXd R_m;
+};
+
+// One method's identified profile, by its metrics name (filter, filter_no_vbi, ...).
+struct NamedProfile {
+  std::string method;
+  ProfileSeries profile;
 };
 
 // One set of figures over the evaluated range (NaN where undefined: a peak error when the
@@ -84,6 +91,17 @@ struct ProfileMetrics : ProfileFigures {
 // the evaluated range (the message names the series, its extent and the range).
 ProfileMetrics EvaluateProfile(const ProfileSeries& estimate, const ProfileSeries& truth,
                                double x0_m, double x1_m, const ProfileMetricsOptions& options = {});
+
+// EvaluateProfile of every estimate (in order) on one common grid: the one above, continued
+// over the extent that the truth and all the estimates cover. The band-passes' edge effects
+// depend on that extent, so scoring each estimate on its own would give each its own truth
+// D1/D2 (on the default job the filters cover [0, 80] m, the smoother [-16, 80] m: truth D2
+// 1.01 and 1.35 mm); here every figure of the truth is the same for every estimate, and each
+// estimate's D1/D2 is comparable with it. The figures then depend on which estimates are
+// scored together, through that extent only. The errors name an estimate by its method.
+std::vector<ProfileMetrics> EvaluateProfiles(const std::vector<NamedProfile>& estimates,
+                                             const ProfileSeries& truth, double x0_m, double x1_m,
+                                             const ProfileMetricsOptions& options = {});
 
 }  // namespace railvbi
 

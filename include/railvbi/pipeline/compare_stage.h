@@ -21,9 +21,10 @@ struct ComparisonReport {
   std::vector<std::pair<std::string, Figure>> figures;  // file name (plots/...) and figure
 };
 
-// Scores every estimate against the truth (MODEL.md 10) and draws the comparison figures.
-// `measured` may be null (no measurements figure). Throws InputError when an estimate does not
-// cover the evaluated range.
+// Scores every estimate against the truth (MODEL.md 10) on one common grid (EvaluateProfiles:
+// the truth's figures are the same in every row) and draws the comparison figures. `measured`
+// may be null (no measurements figure). Throws InputError when an estimate does not cover the
+// evaluated range.
 ComparisonReport CompareWithTruth(const Config& config, const ProfileSeries& truth,
                                   const Crossing* measured,
                                   const std::vector<NamedProfile>& estimates);
