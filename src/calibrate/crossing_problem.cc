@@ -60,12 +60,8 @@ bool SmootherOptions::IsValid(std::string* why) const {
   return text.empty();
 }
 
-namespace {
-
-// The grid covers every axle's path of every crossing.
-// Validates the options first: the grid needs a positive spacing.
-ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
-                    const SmootherOptions& options) {
+ProfileGrid SmootherGrid(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
+                         const SmootherOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
   if (crossings.empty()) throw InputError("smoother: no crossing to smooth");
@@ -79,24 +75,11 @@ ProfileGrid GridFor(const VbiModel& nominal, const std::vector<CrossingInput>& c
   return ProfileGrid(x_min, x_max, spacing_m);
 }
 
-}  // namespace
-
-CrossingProblem::CrossingProblem(const VbiModel& nominal,
-                                 const std::vector<CrossingInput>& crossings,
-                                 const SmootherOptions& options)
-    : options_(options),
-      grid_(GridFor(nominal, crossings, options)),
-      layout_(static_cast<int>(crossings.size()), options.per_crossing),
-      theta_(Eigen::VectorXd::Zero(layout_.size())) {
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  problem_ = std::make_unique<ceres::Problem>(problem_options);
-
-  // The profile's initial guess: at each knot the mean of the starts that reach it (held at
-  // the ends beyond every start's range).
-  const int knots = grid_.num_knots();
+Eigen::VectorXd StartCoefficients(const ProfileGrid& grid,
+                                  const std::vector<CrossingInput>& crossings) {
+  const int knots = grid.num_knots();
   Eigen::VectorXd knot_x(knots), sum = Eigen::VectorXd::Zero(knots), count = sum;
-  for (int i = 0; i < knots; ++i) knot_x(i) = grid_.knot_x(i);
+  for (int i = 0; i < knots; ++i) knot_x(i) = grid.knot_x(i);
   for (const CrossingInput& c : crossings) {
     const Eigen::VectorXd& x = c.start.profile_x_m;
     const Eigen::VectorXd R =
@@ -105,12 +88,39 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
       if (knot_x(i) >= x(0) && knot_x(i) <= x(x.size() - 1)) sum(i) += R(i), count(i) += 1.0;
     }
   }
-  coefficients_ =
+  Eigen::VectorXd coefficients =
       InterpolateLinear(crossings.front().start.profile_x_m, crossings.front().start.profile_R_m,
                         knot_x, OutsideRange::kHoldEnds);
   for (int i = 0; i < knots; ++i) {
-    if (count(i) > 0.0) coefficients_(i) = sum(i) / count(i);
+    if (count(i) > 0.0) coefficients(i) = sum(i) / count(i);
   }
+  return coefficients;
+}
+
+std::pair<double, double> GaugeTargets(const Eigen::VectorXd& c) {
+  const Eigen::Index knots = c.size();
+  const double mid = 0.5 * static_cast<double>(knots - 1);
+  double slope = 0.0, s2 = 0.0;
+  for (Eigen::Index i = 0; i < knots; ++i) {
+    slope += (static_cast<double>(i) - mid) * c(i);
+    s2 += (static_cast<double>(i) - mid) * (static_cast<double>(i) - mid);
+  }
+  return {c.mean(), slope / s2};
+}
+
+CrossingProblem::CrossingProblem(const VbiModel& nominal,
+                                 const std::vector<CrossingInput>& crossings,
+                                 const SmootherOptions& options)
+    : options_(options),
+      grid_(SmootherGrid(nominal, crossings, options)),
+      layout_(static_cast<int>(crossings.size()), options.per_crossing),
+      theta_(Eigen::VectorXd::Zero(layout_.size())) {
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  problem_ = std::make_unique<ceres::Problem>(problem_options);
+
+  const int knots = grid_.num_knots();
+  coefficients_ = StartCoefficients(grid_, crossings);
 
   dynamics_.reserve(crossings.size());
   q_.resize(crossings.size());
@@ -126,13 +136,7 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
                                &coefficients_(i - 1), &coefficients_(i), &coefficients_(i + 1));
   }
   // The gauge: the profile's mean and slope over the grid stay those of the initial guess.
-  const double mid = 0.5 * (knots - 1);
-  double mean0 = coefficients_.mean(), slope0 = 0.0, s2 = 0.0;
-  for (int i = 0; i < knots; ++i) {
-    slope0 += (i - mid) * coefficients_(i);
-    s2 += (i - mid) * (i - mid);
-  }
-  slope0 /= s2;
+  const auto [mean0, slope0] = GaugeTargets(coefficients_);
   std::vector<double*> all_knots;
   for (int i = 0; i < knots; ++i) all_knots.push_back(&coefficients_(i));
   problem_->AddResidualBlock(GaugeResidual::Create(knots, mean0, slope0, options.gauge_sigma_m),

@@ -22,6 +22,23 @@ double LjungBox(const Eigen::VectorXd& e, int lags) {
   return static_cast<double>(n) * static_cast<double>(n + 2) * q;
 }
 
+// One channel's sum of squares and Ljung-Box statistic over every crossing.
+struct ChannelStatistics {
+  double sum_squares = 0.0, ljung_box = 0.0;
+  int samples = 0, series = 0;
+};
+ChannelStatistics Statistics(const std::vector<Eigen::MatrixX2d>& residuals, int d, int lags) {
+  ChannelStatistics s;
+  for (const Eigen::MatrixX2d& r : residuals) {
+    if (r.rows() <= lags) continue;
+    s.sum_squares += r.col(d).squaredNorm();
+    s.samples += static_cast<int>(r.rows());
+    s.ljung_box += LjungBox(r.col(d), lags);
+    ++s.series;
+  }
+  return s;
+}
+
 }  // namespace
 
 bool ModelFitOptions::IsValid(std::string* why) const {
@@ -68,34 +85,51 @@ double ChiSquareSurvival(double q, double dof) {
 }
 
 ModelFit AssessModelFit(const std::vector<Eigen::MatrixX2d>& residuals,
+                        const std::vector<std::vector<Eigen::MatrixX2d>>& null_residuals,
                         const ModelFitOptions& options) {
   std::string why;
   CHECK(options.IsValid(&why)) << why;
   ModelFit fit;
   const char* const names[2] = {"yc_dd_mps2", "theta_dd_radps2"};
   for (int d = 0; d < 2; ++d) {
+    const ChannelStatistics s = Statistics(residuals, d, options.lags);
+    if (s.samples == 0) continue;
     ChannelFit c;
     c.channel = names[d];
     c.lags = options.lags;
-    double sum_squares = 0.0;
-    int series = 0;
-    for (const Eigen::MatrixX2d& r : residuals) {
-      if (r.rows() <= options.lags) continue;
-      sum_squares += r.col(d).squaredNorm();
-      c.samples += static_cast<int>(r.rows());
-      c.ljung_box += LjungBox(r.col(d), options.lags);
-      ++series;
+    c.samples = s.samples;
+    c.ljung_box = s.ljung_box;
+    c.degrees_of_freedom = s.samples;
+    double q_dof = static_cast<double>(options.lags * s.series);
+    if (!null_residuals.empty()) {
+      // A right model's chi-square has the null draws' mean (its degrees of freedom); its Q is
+      // matched by a scaled chi-square with the draws' mean and variance.
+      double ss = 0.0, q = 0.0, qq = 0.0;
+      for (const auto& draw : null_residuals) {
+        const ChannelStatistics n = Statistics(draw, d, options.lags);
+        ss += n.sum_squares;
+        q += n.ljung_box;
+        qq += n.ljung_box * n.ljung_box;
+      }
+      const double draws = static_cast<double>(null_residuals.size());
+      c.degrees_of_freedom = ss / draws;
+      const double mean = q / draws, variance = std::max(qq / draws - mean * mean, 1e-12);
+      const double scale = variance / (2.0 * mean);  // Q ~ scale * chi-square(mean / scale)
+      c.ljung_box_p = ChiSquareSurvival(c.ljung_box / scale, mean / scale);
+    } else {
+      c.ljung_box_p = ChiSquareSurvival(c.ljung_box, q_dof);
     }
-    if (c.samples == 0) continue;
-    c.reduced_chi_square = sum_squares / c.samples;
-    c.ljung_box_p = ChiSquareSurvival(c.ljung_box, static_cast<double>(options.lags * series));
+    c.reduced_chi_square = s.sum_squares / c.degrees_of_freedom;
     fit.channels.push_back(c);
   }
   for (const ChannelFit& c : fit.channels) {
     char text[200];
-    if (c.reduced_chi_square > options.max_reduced_chi_square) {
-      std::snprintf(text, sizeof text, "%s: reduced chi-square %.3g > %.3g", c.channel.c_str(),
-                    c.reduced_chi_square, options.max_reduced_chi_square);
+    const double chi_square_p =
+        ChiSquareSurvival(c.reduced_chi_square * c.degrees_of_freedom, c.degrees_of_freedom);
+    if (c.reduced_chi_square > options.max_reduced_chi_square || chi_square_p < options.min_p) {
+      std::snprintf(text, sizeof text,
+                    "%s: reduced chi-square %.3g (%.0f degrees of freedom, p %.2g) above the noise's",
+                    c.channel.c_str(), c.reduced_chi_square, c.degrees_of_freedom, chi_square_p);
     } else if (c.ljung_box_p < options.min_p) {
       std::snprintf(text, sizeof text, "%s: residuals not white (Ljung-Box p %.2g < %.2g)",
                     c.channel.c_str(), c.ljung_box_p, options.min_p);

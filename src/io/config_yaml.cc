@@ -126,6 +126,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("roughness_sigma_m", &p.roughness_sigma_m);
   v.Value("max_iterations", &p.max_iterations);
   v.Value("huber_scale", &p.huber_scale);
+  v.Value("formulation", &p.formulation);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);
@@ -578,6 +579,10 @@ void Validate(const Config& c, ReadContext* context) {
   if (!(c.calibration.huber_scale >= 0.0)) {
     more << "calibration.huber_scale must be >= 0 (0: no robust loss), found "
          << c.calibration.huber_scale << "\n";
+  }
+  if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
+    more << "calibration.formulation expected weak or strong, found '"
+         << c.calibration.formulation << "'\n";
   }
   if (c.calibration.coarse_modes_per_span < 0) {
     more << "calibration.coarse_modes_per_span must be >= 0 (0: no coarse stage), found "

@@ -1,11 +1,13 @@
 #include "railvbi/pipeline/calibrate_stage.h"
 
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <memory>
 #include <optional>
 
 #include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/parameters_files.h"
@@ -54,6 +56,71 @@ CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterRepo
   return data;
 }
 
+// The parameters' report from a solved problem's free parameters and covariance.
+template <class Problem>
+void ReportParameters(const Problem& problem, const SmootherOptions& options,
+                      CalibrationOutcome* out) {
+  const auto covariance = problem.ParameterCovariance();
+  if (!covariance) {
+    out->smoother.report.message += "; the parameters' covariance could not be computed";
+    return;
+  }
+  const std::vector<CalibratedParameter> free = problem.FreeParameters();
+  Eigen::VectorXd theta_free(free.size()), prior(free.size());
+  for (size_t i = 0; i < free.size(); ++i) {
+    theta_free(i) = problem.theta()(problem.layout().Index(free[i]));
+    prior(i) = options.prior_sigma(free[i].parameter);
+  }
+  out->report = MakeParameterReport(free, theta_free, *covariance, prior);
+}
+
+// The estimates every crossing uses.
+template <class Problem>
+void ReadEstimates(const Problem& problem, const Config& config, CalibrationOutcome* out) {
+  out->nominal = EstimatorParameterValues(config);
+  out->estimate = out->nominal.array() * problem.CrossingTheta(0).array().exp();
+  if (problem.layout().size() > kNumModelParameters) {
+    for (int c = 0; c < problem.num_crossings(); ++c)
+      out->crossing_estimate.push_back(out->nominal.array() *
+                                       problem.CrossingTheta(c).array().exp());
+  }
+}
+
+// The strong-constraint calibrator (OutputErrorProblem): one stage, no coarse one.
+CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
+                                        const std::vector<CrossingInput>& inputs,
+                                        const SmootherOptions& options) {
+  OutputErrorProblem problem(model, inputs, options);
+  OutputErrorOptions solve_options;
+  solve_options.max_iterations = options.max_iterations;
+  const OutputErrorSummary s = problem.Calibrate(solve_options, /*verbose=*/true);
+  CalibrationOutcome out;
+  SolverReport& r = out.smoother.report;
+  r.termination = s.termination;
+  r.converged = s.termination == "CONVERGENCE";
+  r.iterations = s.iterations;
+  r.initial_cost = s.initial_cost;
+  r.final_cost = s.final_cost;
+  r.solve_time_s = s.time_s;
+  r.linear_solver = "output error: dense Householder QR of the inner problem";
+  r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
+  r.num_residuals = problem.num_residuals();
+  r.message = s.message;
+  const int knots = problem.grid().num_knots();
+  out.smoother.x_m.resize(knots);
+  for (int i = 0; i < knots; ++i) out.smoother.x_m(i) = problem.grid().knot_x(i);
+  if (!s.usable) return out;
+  r.model_fit = AssessModelFit(problem.WhitenedMeasurementResiduals(), problem.NullResiduals(20));
+  out.smoother.R_m = problem.ProfileAtKnots();
+  const auto start = std::chrono::steady_clock::now();
+  out.smoother.R_std_m = problem.ProfileStdAtKnots();
+  ReadEstimates(problem, config, &out);
+  ReportParameters(problem, options, &out);
+  r.covariance_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
 }  // namespace
 
 ParameterVector EstimatorParameterValues(const Config& config) {
@@ -79,6 +146,8 @@ CalibrationOutcome RunCalibration(const Config& config,
   }
   const VbiModel model = MakeEstimatorModel(config, true);
   const std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
+  if (config.calibration.formulation == "strong")
+    return CalibrateOutputError(config, model, inputs, options);
   CalibrationOutcome out;
   // The full problem and its calibrator's set-up do not depend on theta: built in a second
   // thread while the coarse stage runs (single-threaded but for its residual evaluations). An
@@ -116,25 +185,8 @@ CalibrationOutcome RunCalibration(const Config& config,
   out.smoother = SolveAndReport(&problem);
   out.smoother.report.message += coarse_note;
   out.smoother.report.solve_time_s += coarse_time_s;
-  out.nominal = EstimatorParameterValues(config);
-  out.estimate = out.nominal.array() * problem.CrossingTheta(0).array().exp();
-  if (problem.layout().size() > kNumModelParameters) {
-    for (int c = 0; c < problem.num_crossings(); ++c)
-      out.crossing_estimate.push_back(out.nominal.array() * problem.CrossingTheta(c).array().exp());
-  }
-  if (!options.calibrated.empty()) {
-    if (const auto covariance = problem.ParameterCovariance()) {
-      const std::vector<CalibratedParameter> free = problem.FreeParameters();
-      Eigen::VectorXd theta_free(free.size()), prior(free.size());
-      for (size_t i = 0; i < free.size(); ++i) {
-        theta_free(i) = problem.theta()(problem.layout().Index(free[i]));
-        prior(i) = options.prior_sigma(free[i].parameter);
-      }
-      out.report = MakeParameterReport(free, theta_free, *covariance, prior);
-    } else {
-      out.smoother.report.message += "; the parameters' covariance could not be computed";
-    }
-  }
+  ReadEstimates(problem, config, &out);
+  if (!options.calibrated.empty()) ReportParameters(problem, options, &out);
   return out;
 }
 

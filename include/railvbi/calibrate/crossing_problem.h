@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "railvbi/calibrate/crossing_dynamics.h"
@@ -58,6 +59,18 @@ struct CrossingInput {
   Eigen::Matrix2d measurement_covariance;
   SmootherStart start;
 };
+
+// The profile's grid of a smoother or calibrator over these crossings: it covers every axle's
+// path. Throws InputError for invalid options or no crossing.
+ProfileGrid SmootherGrid(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
+                         const SmootherOptions& options);
+// The profile's initial guess on `grid`: at each knot the mean of the starts that reach it (held
+// at the ends beyond every start's range).
+Eigen::VectorXd StartCoefficients(const ProfileGrid& grid,
+                                  const std::vector<CrossingInput>& crossings);
+// The gauge's targets (GaugeResidual): the mean and the least-squares slope over the knot index
+// of the coefficients `c`.
+std::pair<double, double> GaugeTargets(const Eigen::VectorXd& c);
 
 // The batch smoother's least-squares problem over one or several crossings of the same bridge
 // by the same vehicle (MODEL.md 9): the states q_k at every sample of every crossing, one

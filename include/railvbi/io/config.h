@@ -91,6 +91,11 @@ struct CalibrationConfig {
   int max_iterations = 50;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
+  // How `calibrate` ties the states to the model: "weak" (every sample's states are unknowns
+  // under the soft force balance of dynamics_sigma; variable projection over sparse Cholesky)
+  // or "strong" (output error: the states are the model's exact response from each crossing's
+  // first two samples; docs/calibration.md).
+  std::string formulation = "weak";
   // `calibrate` first solves with this many modes per span (0: skip), then with the
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).

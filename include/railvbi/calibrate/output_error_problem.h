@@ -1,0 +1,120 @@
+#ifndef RAILVBI_CALIBRATE_OUTPUT_ERROR_PROBLEM_H_
+#define RAILVBI_CALIBRATE_OUTPUT_ERROR_PROBLEM_H_
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "railvbi/calibrate/crossing_dynamics.h"
+#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/dynamics_residual.h"
+#include "railvbi/calibrate/model_parameters.h"
+#include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/theta_layout.h"
+
+namespace railvbi {
+
+// What the output-error calibrator did.
+struct OutputErrorSummary {
+  // CONVERGENCE (a step below step_tolerance stds, or no decrease left), NO_CONVERGENCE
+  // (max_iterations), FAILURE (the inner problem could not be solved at the start).
+  std::string termination = "FAILURE";
+  bool usable = false;  // the parameters and profile hold a solved state (CONVERGENCE or not)
+  int iterations = 0;
+  double initial_cost = 0.0, final_cost = 0.0;
+  double time_s = 0.0;
+  std::string message;
+};
+
+struct OutputErrorOptions {
+  int max_iterations = 50;
+  // Converged when an accepted step moves no free parameter by more than this many of its
+  // standard deviations, or the cost by less than cost_tolerance (relative).
+  double step_tolerance = 1e-2;
+  double cost_tolerance = 1e-12;
+
+  bool IsValid(std::string* why) const;
+};
+
+// The calibrator in output-error (strong-constraint) form (docs/calibration.md). The states are
+// not unknowns: every crossing's states are the model's exact response (the Newmark recurrence
+// of CrossingDynamics solved forward, r_k = 0) from its first two samples' states, so for given
+// parameters theta the car-body accelerations are an affine function of z = (each crossing's
+// q_0 and q_1, the profile's B-spline coefficients). The inner problem, min over z of the
+// whitened measurement residuals and the priors on z (roughness, gauge, the bridge at its start
+// state), is a dense linear least-squares problem solved by Householder QR (no normal
+// equations: the gauge and the priors span 1e12 in scale). theta takes Levenberg-Marquardt
+// steps on the reduced cost (variable projection, Kaufman's Jacobian from the sensitivity
+// recursion of the states to theta), under the Gaussian prior of SmootherOptions.
+class OutputErrorProblem {
+ public:
+  OutputErrorProblem(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
+                     const SmootherOptions& options);
+  ~OutputErrorProblem();
+  OutputErrorProblem(const OutputErrorProblem&) = delete;
+  OutputErrorProblem& operator=(const OutputErrorProblem&) = delete;
+
+  // Minimizes over the free parameters from the current theta; the solution stays in the
+  // problem.
+  OutputErrorSummary Calibrate(const OutputErrorOptions& options = {}, bool verbose = false);
+  // The cost (half the squared whitened residuals and priors) at `theta` with z solved for; the
+  // problem's solution becomes theta's. Nothing when the inner problem cannot be solved.
+  std::optional<double> CostAt(const Eigen::VectorXd& theta);
+
+  const ThetaLayout& layout() const { return layout_; }
+  const Eigen::VectorXd& theta() const { return theta_; }
+  void set_theta(const Eigen::VectorXd& theta);
+  ParameterVector CrossingTheta(int crossing) const {
+    return layout_.Effective(theta_.data(), crossing);
+  }
+  std::vector<CalibratedParameter> FreeParameters() const {
+    return layout_.Free(options_.calibrated);
+  }
+  int num_crossings() const { return static_cast<int>(dynamics_.size()); }
+  const ProfileGrid& grid() const { return grid_; }
+  Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients()); }
+  // The profile's standard deviation at every knot, marginal over the free parameters.
+  Eigen::VectorXd ProfileStdAtKnots() const;
+  // The covariance of FreeParameters(): the inverse of the reduced information with the prior.
+  std::optional<Eigen::MatrixXd> ParameterCovariance() const;
+  // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution.
+  std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
+  // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
+  // residual (seeded: the same every time), in the same shape: AssessModelFit's null draws.
+  std::vector<std::vector<Eigen::MatrixX2d>> NullResiduals(int draws) const;
+  int num_residuals() const { return static_cast<int>(rows_); }
+  int num_unknowns() const { return static_cast<int>(nz_); }
+
+ private:
+  struct Linearization;
+  // The measurement rows of a residual vector, per crossing.
+  std::vector<Eigen::MatrixX2d> MeasurementRows(const Eigen::VectorXd& residual) const;
+  // Solves the inner problem at `theta`; with `sensitivity` also the reduced Jacobian of the
+  // free parameters. Nothing when the inner problem is singular.
+  std::unique_ptr<Linearization> Linearize(const Eigen::VectorXd& theta, bool sensitivity) const;
+  Eigen::VectorXd coefficients() const;
+  Eigen::Index QIndex(int crossing, int sample) const { return 2 * n_ * crossing + n_ * sample; }
+
+  SmootherOptions options_;
+  ProfileGrid grid_;
+  ThetaLayout layout_;
+  Eigen::VectorXd theta_;
+  std::vector<int> free_;  // indices of the free entries of theta
+  std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
+  std::vector<std::vector<std::unique_ptr<DynamicsResidual>>> residuals_;  // per crossing, k
+  std::vector<Eigen::MatrixX2d> measured_;
+  std::vector<Eigen::Vector2d> measurement_info_;
+  std::vector<Eigen::VectorXd> start_q0_, start_q1_;  // the bridge's start states
+  double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
+  int n_ = 0;
+  int num_coefficients_ = 0;
+  Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
+  std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
+};
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_CALIBRATE_OUTPUT_ERROR_PROBLEM_H_

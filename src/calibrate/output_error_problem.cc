@@ -1,0 +1,413 @@
+#include "railvbi/calibrate/output_error_problem.h"
+
+#include <glog/logging.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "railvbi/core/input_error.h"
+
+namespace railvbi {
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+bool OutputErrorOptions::IsValid(std::string* why) const {
+  if (max_iterations < 1 || !(step_tolerance > 0.0) || !(cost_tolerance > 0.0)) {
+    *why = "output-error calibrator: expected max_iterations >= 1 and positive tolerances";
+    return false;
+  }
+  return true;
+}
+
+// The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
+// sensitivity, the reduced Jacobian of the free parameters.
+struct OutputErrorProblem::Linearization {
+  Eigen::VectorXd theta;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  Eigen::VectorXd z;
+  Eigen::VectorXd residual;  // A z - b
+  double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
+  // Per crossing and interior sample: the recurrence's Jacobians in q_{k-1}, q_k and the LU of
+  // the one in q_{k+1} (they depend on theta only).
+  std::vector<std::vector<Eigen::MatrixXd>> J_previous, J_current;
+  std::vector<std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>>> J_next;
+  // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free).
+  Eigen::MatrixXd reduced_jacobian, coupling;
+};
+
+OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
+                                       const std::vector<CrossingInput>& crossings,
+                                       const SmootherOptions& options)
+    : options_(options),
+      grid_(SmootherGrid(nominal, crossings, options)),
+      layout_(static_cast<int>(crossings.size()), options.per_crossing),
+      theta_(Eigen::VectorXd::Zero(layout_.size())) {
+  for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
+  num_coefficients_ = grid_.num_knots();
+  std::tie(gauge_mean_, gauge_slope_) = GaugeTargets(StartCoefficients(grid_, crossings));
+  for (size_t c = 0; c < crossings.size(); ++c) {
+    const CrossingInput& input = crossings[c];
+    dynamics_.push_back(std::make_unique<CrossingDynamics>(nominal, *input.crossing));
+    const CrossingDynamics& dynamics = *dynamics_.back();
+    const int N = dynamics.num_samples();
+    n_ = dynamics.num_dofs();
+    if (N < 10) throw InputError("calibrator: a crossing of fewer than 10 samples");
+    // The recurrence's rows scaled by their masses, so its Jacobians are of order one.
+    VbiMatrices nominal_0;
+    dynamics.terms(0).Combine(VbiTerms::Multipliers::Ones(), &nominal_0);
+    const Eigen::VectorXd scale = nominal_0.M.diagonal().cwiseInverse();
+    std::vector<std::unique_ptr<DynamicsResidual>> residuals;
+    for (int k = 1; k + 1 < N; ++k) {
+      residuals.push_back(std::make_unique<DynamicsResidual>(dynamics, k, grid_, scale, layout_,
+                                                             static_cast<int>(c)));
+    }
+    residuals_.push_back(std::move(residuals));
+    Eigen::MatrixX2d measured(N, 2);
+    measured << input.crossing->yc_dd_mps2.head(N), input.crossing->theta_dd_radps2.head(N);
+    measured_.push_back(measured);
+    measurement_info_.push_back(input.measurement_covariance.diagonal().cwiseSqrt().cwiseInverse());
+    start_q0_.push_back(input.start.q.row(0).transpose());
+    start_q1_.push_back(input.start.q.row(1).transpose());
+    measurement_rows_ += 2 * (N - 2);
+  }
+  nz_ = 2 * n_ * num_crossings() + num_coefficients_;
+  rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
+}
+
+OutputErrorProblem::~OutputErrorProblem() = default;
+
+void OutputErrorProblem::set_theta(const Eigen::VectorXd& theta) {
+  CHECK_EQ(theta.size(), theta_.size()) << "set_theta: another layout";
+  theta_ = theta;
+  at_.reset();
+}
+
+std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
+    const Eigen::VectorXd& theta, bool sensitivity) const {
+  auto lin = std::make_unique<Linearization>();
+  Linearization& L = *lin;
+  L.theta = theta;
+  L.A = Eigen::MatrixXd::Zero(rows_, nz_);
+  L.b = Eigen::VectorXd::Zero(rows_);
+  const Eigen::Index coefficient0 = nz_ - num_coefficients_;
+  const int n = n_;
+  const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
+  const std::vector<double> zero_c(num_coefficients_, 0.0);
+
+  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0.
+  Eigen::Index row = 0;
+  L.J_previous.resize(num_crossings());
+  L.J_current.resize(num_crossings());
+  L.J_next.resize(num_crossings());
+  for (int c = 0; c < num_crossings(); ++c) {
+    const CrossingDynamics& dynamics = *dynamics_[c];
+    const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
+    const Eigen::Vector2d& w = measurement_info_[c];
+    Eigen::MatrixXd Phi[3] = {Eigen::MatrixXd::Zero(n, nz_), Eigen::MatrixXd::Zero(n, nz_),
+                              Eigen::MatrixXd::Zero(n, nz_)};
+    Eigen::VectorXd phi[3] = {zero_q, zero_q, zero_q};
+    Phi[0].middleCols(QIndex(c, 0), n).setIdentity();
+    Phi[1].middleCols(QIndex(c, 1), n).setIdentity();
+    RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
+    for (const auto& residual : residuals_[c]) {
+      const std::vector<int>& knots = residual->knots();
+      std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
+                                               theta.data()};
+      for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
+      Eigen::MatrixXd J_knots(n, knots.size());  // column i: d r / d c_knots[i]
+      std::vector<double*> jacobians = {J_blocks[0].data(), J_blocks[1].data(), J_blocks[2].data(),
+                                        nullptr};
+      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots.col(i).data());
+      Eigen::VectorXd r0(n);
+      CHECK(residual->Evaluate(parameters.data(), r0.data(), jacobians.data()));
+      // Phi_{k+1} = -J_next^-1 (J_previous Phi_{k-1} + J_current Phi_k + J_c), likewise phi.
+      Eigen::MatrixXd rhs = J_blocks[0] * Phi[0] + J_blocks[1] * Phi[1];
+      for (size_t i = 0; i < knots.size(); ++i) rhs.col(coefficient0 + knots[i]) += J_knots.col(i);
+      const Eigen::VectorXd rhs_phi = J_blocks[0] * phi[0] + J_blocks[1] * phi[1] + r0;
+      Eigen::PartialPivLU<Eigen::MatrixXd> lu{Eigen::MatrixXd(J_blocks[2])};
+      Phi[2] = -lu.solve(rhs);
+      phi[2] = -lu.solve(rhs_phi);
+      // The measured car-body accelerations are the second differences of q_{k-1}, q_k, q_{k+1}.
+      const int k = static_cast<int>(L.J_next[c].size()) + 1;
+      for (int d = 0; d < 2; ++d, ++row) {
+        L.A.row(row) = w(d) * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
+        L.b(row) = w(d) * (measured_[c](k, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+      }
+      L.J_previous[c].push_back(J_blocks[0]);
+      L.J_current[c].push_back(J_blocks[1]);
+      L.J_next[c].push_back(std::move(lu));
+      std::swap(Phi[0], Phi[1]);
+      std::swap(Phi[1], Phi[2]);
+      std::swap(phi[0], phi[1]);
+      std::swap(phi[1], phi[2]);
+    }
+  }
+  // The priors on z: roughness, gauge, the bridge at its start state.
+  const double inv_roughness = 1.0 / options_.roughness_sigma_m;
+  for (int i = 1; i + 1 < num_coefficients_; ++i, ++row) {
+    L.A(row, coefficient0 + i - 1) = inv_roughness;
+    L.A(row, coefficient0 + i) = -2.0 * inv_roughness;
+    L.A(row, coefficient0 + i + 1) = inv_roughness;
+  }
+  const double inv_gauge = 1.0 / options_.gauge_sigma_m;
+  const double mid = 0.5 * (num_coefficients_ - 1);
+  double s2 = 0.0;
+  for (int i = 0; i < num_coefficients_; ++i) s2 += (i - mid) * (i - mid);
+  for (int i = 0; i < num_coefficients_; ++i) {
+    L.A(row, coefficient0 + i) = inv_gauge / num_coefficients_;
+    L.A(row + 1, coefficient0 + i) = inv_gauge * num_coefficients_ * (i - mid) / s2;
+  }
+  L.b(row) = inv_gauge * gauge_mean_;
+  L.b(row + 1) = inv_gauge * num_coefficients_ * gauge_slope_;
+  row += 2;
+  const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
+  for (int c = 0; c < num_crossings(); ++c) {
+    for (int s = 0; s < 2; ++s) {
+      const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
+      for (int j = 2; j < n; ++j, ++row) {
+        L.A(row, QIndex(c, s) + j) = inv_bridge;
+        L.b(row) = inv_bridge * start(j);
+      }
+    }
+  }
+  CHECK_EQ(row, rows_);
+
+  L.qr.compute(L.A);
+  const Eigen::VectorXd diagonal = L.qr.matrixQR().diagonal().cwiseAbs();
+  if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
+  L.z = L.qr.solve(L.b);
+  L.residual = L.A * L.z - L.b;
+  double prior = 0.0;
+  for (const int i : free_) {
+    const double e = theta(i) / options_.prior_sigma(i % kNumModelParameters);
+    prior += e * e;
+  }
+  L.cost = 0.5 * (L.residual.squaredNorm() + prior);
+  if (!std::isfinite(L.cost)) return nullptr;
+  if (!sensitivity || free_.empty()) return lin;
+
+  // The states' sensitivity to the free parameters at fixed z, S_k = dq_k / dtheta, by the
+  // same recurrence driven by dr_k / dtheta at the solution; E = dresidual / dtheta.
+  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(rows_, p);
+  const Eigen::VectorXd coefficients = L.z.tail(num_coefficients_);
+  row = 0;
+  for (int c = 0; c < num_crossings(); ++c) {
+    const CrossingDynamics& dynamics = *dynamics_[c];
+    const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
+    const Eigen::Vector2d& w = measurement_info_[c];
+    Eigen::VectorXd q[3] = {L.z.segment(QIndex(c, 0), n), L.z.segment(QIndex(c, 1), n), zero_q};
+    Eigen::MatrixXd S[3] = {Eigen::MatrixXd::Zero(n, p), Eigen::MatrixXd::Zero(n, p),
+                            Eigen::MatrixXd::Zero(n, p)};
+    RowMajor J_theta(n, layout_.size());
+    for (size_t k = 0; k < residuals_[c].size(); ++k) {
+      const DynamicsResidual& residual = *residuals_[c][k];
+      const std::vector<int>& knots = residual.knots();
+      std::vector<const double*> parameters = {q[0].data(), q[1].data(), zero_q.data(),
+                                               theta.data()};
+      for (const int knot : knots) parameters.push_back(&coefficients(knot));
+      Eigen::VectorXd r(n);
+      CHECK(residual.Evaluate(parameters.data(), r.data(), nullptr));
+      q[2] = -L.J_next[c][k].solve(r);
+      parameters[2] = q[2].data();
+      std::vector<double*> jacobians(parameters.size(), nullptr);
+      jacobians[3] = J_theta.data();
+      CHECK(residual.Evaluate(parameters.data(), r.data(), jacobians.data()));
+      Eigen::MatrixXd rhs = L.J_previous[c][k] * S[0] + L.J_current[c][k] * S[1];
+      for (Eigen::Index j = 0; j < p; ++j) rhs.col(j) += J_theta.col(free_[j]);
+      S[2] = -L.J_next[c][k].solve(rhs);
+      for (int d = 0; d < 2; ++d, ++row)
+        E.row(row) = w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+      std::swap(q[0], q[1]);
+      std::swap(q[1], q[2]);
+      std::swap(S[0], S[1]);
+      std::swap(S[1], S[2]);
+    }
+  }
+  // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
+  Eigen::MatrixXd QtE = L.qr.householderQ().adjoint() * E;
+  L.coupling = L.qr.matrixQR().topLeftCorner(nz_, nz_).triangularView<Eigen::Upper>().solve(
+      QtE.topRows(nz_));
+  QtE.topRows(nz_).setZero();
+  L.reduced_jacobian = L.qr.householderQ() * QtE;
+  return lin;
+}
+
+Eigen::VectorXd OutputErrorProblem::coefficients() const {
+  CHECK(at_) << "the profile before a solve";
+  return at_->z.tail(num_coefficients_);
+}
+
+std::optional<double> OutputErrorProblem::CostAt(const Eigen::VectorXd& theta) {
+  std::unique_ptr<Linearization> lin = Linearize(theta, true);
+  if (!lin) return std::nullopt;
+  theta_ = theta;
+  at_ = std::move(lin);
+  return at_->cost;
+}
+
+OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& options, bool verbose) {
+  std::string why;
+  CHECK(options.IsValid(&why)) << why;
+  const auto start = std::chrono::steady_clock::now();
+  OutputErrorSummary summary;
+  if (!at_ || at_->theta != theta_) at_ = Linearize(theta_, true);
+  if (!at_) {
+    summary.message = "the inner least-squares problem is singular at the start";
+    summary.time_s = Seconds(start);
+    return summary;
+  }
+  summary.usable = true;
+  summary.initial_cost = at_->cost;
+  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
+  Eigen::VectorXd prior_information(p);
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
+    prior_information(j) = 1.0 / (sigma * sigma);
+  }
+  double lambda = 1e-4, nu = 2.0;
+  summary.termination = "NO_CONVERGENCE";
+  while (p > 0 && summary.iterations < options.max_iterations) {
+    ++summary.iterations;
+    Eigen::VectorXd theta_free(p);
+    for (Eigen::Index j = 0; j < p; ++j) theta_free(j) = theta_(free_[j]);
+    const Eigen::MatrixXd& D = at_->reduced_jacobian;
+    Eigen::MatrixXd H = D.transpose() * D;
+    H.diagonal() += prior_information;
+    const Eigen::VectorXd g =
+        D.transpose() * at_->residual + prior_information.cwiseProduct(theta_free);
+    Eigen::MatrixXd damped = H;
+    damped.diagonal() += lambda * H.diagonal();
+    const Eigen::VectorXd step = damped.ldlt().solve(-g);
+    const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
+    Eigen::VectorXd trial = theta_;
+    for (Eigen::Index j = 0; j < p; ++j) trial(free_[j]) += step(j);
+    std::unique_ptr<Linearization> next = Linearize(trial, false);
+    const double gain = next ? (at_->cost - next->cost) / predicted : -1.0;
+    VLOG(1) << "output-error step " << summary.iterations << ": cost " << at_->cost << " -> "
+            << (next ? next->cost : NAN) << ", gain " << gain << ", lambda " << lambda;
+    if (verbose) VLOG(2) << "step " << step.transpose();
+    if (!(gain > 1e-3)) {
+      lambda *= nu;
+      nu *= 2.0;
+      if (lambda > 1e12) {
+        summary.termination = "CONVERGENCE";
+        summary.message = "no decrease left along the damped steps";
+        break;
+      }
+      continue;
+    }
+    const double decrease = at_->cost - next->cost;
+    const double previous_cost = at_->cost;
+    at_ = Linearize(trial, true);
+    if (!at_) {  // solvable without the sensitivity but not with it cannot happen: same QR
+      summary.termination = "FAILURE";
+      summary.usable = false;
+      summary.message = "the inner problem failed after an accepted step";
+      break;
+    }
+    theta_ = trial;
+    lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+    nu = 2.0;
+    const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
+    if ((step.cwiseAbs().array() <= options.step_tolerance * posterior_std.array()).all() ||
+        decrease <= options.cost_tolerance * previous_cost) {
+      summary.termination = "CONVERGENCE";
+      summary.message = "the last step moved every parameter by less than " +
+                        std::to_string(options.step_tolerance) + " of its std";
+      break;
+    }
+  }
+  if (p == 0) {
+    summary.termination = "CONVERGENCE";
+    summary.message = "no free parameter: the inner problem is the solution";
+  }
+  summary.final_cost = at_ ? at_->cost : 0.0;
+  summary.time_s = Seconds(start);
+  return summary;
+}
+
+std::optional<Eigen::MatrixXd> OutputErrorProblem::ParameterCovariance() const {
+  if (!at_ || free_.empty()) return std::nullopt;
+  Eigen::MatrixXd H = at_->reduced_jacobian.transpose() * at_->reduced_jacobian;
+  for (size_t j = 0; j < free_.size(); ++j) {
+    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
+    H(j, j) += 1.0 / (sigma * sigma);
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  return llt.solve(Eigen::MatrixXd::Identity(H.rows(), H.cols()));
+}
+
+Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
+  CHECK(at_) << "ProfileStdAtKnots before a solve";
+  // The knot values as combinations of z: Values() of each unit coefficient vector.
+  const Eigen::Index coefficient0 = nz_ - num_coefficients_;
+  Eigen::MatrixXd knots_of_z = Eigen::MatrixXd::Zero(nz_, num_coefficients_);
+  for (int j = 0; j < num_coefficients_; ++j) {
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(num_coefficients_);
+    unit(j) = 1.0;
+    knots_of_z.row(coefficient0 + j) = grid_.Values(unit).transpose();
+  }
+  // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
+  const Eigen::MatrixXd G = at_->qr.matrixQR()
+                                .topLeftCorner(nz_, nz_)
+                                .triangularView<Eigen::Upper>()
+                                .transpose()
+                                .solve(knots_of_z);
+  Eigen::VectorXd variance = G.colwise().squaredNorm().transpose();
+  if (const auto C = ParameterCovariance()) {
+    const Eigen::MatrixXd Y = at_->coupling.transpose() * knots_of_z;  // free x knots
+    variance += (Y.transpose() * *C * Y).diagonal();
+  }
+  return variance.cwiseSqrt();
+}
+
+std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
+    const Eigen::VectorXd& residual) const {
+  std::vector<Eigen::MatrixX2d> out;
+  Eigen::Index row = 0;
+  for (int c = 0; c < num_crossings(); ++c) {
+    const Eigen::Index samples = static_cast<Eigen::Index>(residuals_[c].size());
+    Eigen::MatrixX2d r(samples, 2);
+    for (Eigen::Index k = 0; k < samples; ++k, row += 2) r.row(k) << residual(row), residual(row + 1);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<Eigen::MatrixX2d> OutputErrorProblem::WhitenedMeasurementResiduals() const {
+  CHECK(at_) << "residuals before a solve";
+  return MeasurementRows(at_->residual);
+}
+
+std::vector<std::vector<Eigen::MatrixX2d>> OutputErrorProblem::NullResiduals(int draws) const {
+  CHECK(at_) << "residuals before a solve";
+  std::mt19937_64 rng(20201);
+  std::normal_distribution<double> normal;
+  std::vector<std::vector<Eigen::MatrixX2d>> out;
+  for (int d = 0; d < draws; ++d) {
+    Eigen::VectorXd w(rows_);
+    for (Eigen::Index i = 0; i < rows_; ++i) w(i) = normal(rng);
+    // The least-squares residual of w: (I - Q1 Q1^T) w.
+    Eigen::VectorXd projected = at_->qr.householderQ().adjoint() * w;
+    projected.head(nz_).setZero();
+    out.push_back(MeasurementRows(at_->qr.householderQ() * projected));
+  }
+  return out;
+}
+
+}  // namespace railvbi
