@@ -282,13 +282,10 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   summary.termination = "NO_CONVERGENCE";
   while (p > 0 && summary.iterations < options.max_iterations) {
     ++summary.iterations;
-    Eigen::VectorXd theta_free(p);
-    for (Eigen::Index j = 0; j < p; ++j) theta_free(j) = theta_(free_[j]);
     const Eigen::MatrixXd& D = at_->reduced_jacobian;
     Eigen::MatrixXd H = D.transpose() * D;
     H.diagonal() += prior_information;
-    const Eigen::VectorXd g =
-        D.transpose() * at_->residual + prior_information.cwiseProduct(theta_free);
+    const Eigen::VectorXd g = ReducedGradient();
     Eigen::MatrixXd damped = H;
     damped.diagonal() += lambda * H.diagonal();
     const Eigen::VectorXd step = damped.ldlt().solve(-g);
@@ -338,6 +335,16 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   summary.final_cost = at_ ? at_->cost : 0.0;
   summary.time_s = Seconds(start);
   return summary;
+}
+
+Eigen::VectorXd OutputErrorProblem::ReducedGradient() const {
+  CHECK(at_) << "the gradient before a solve";
+  Eigen::VectorXd g = at_->reduced_jacobian.transpose() * at_->residual;
+  for (size_t j = 0; j < free_.size(); ++j) {
+    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
+    g(j) += theta_(free_[j]) / (sigma * sigma);
+  }
+  return g;
 }
 
 std::optional<Eigen::MatrixXd> OutputErrorProblem::ParameterCovariance() const {

@@ -86,14 +86,42 @@ void ReadEstimates(const Problem& problem, const Config& config, CalibrationOutc
   }
 }
 
-// The strong-constraint calibrator (OutputErrorProblem): one stage, no coarse one.
+// The crossings' inputs on a model of fewer modes: their starts projected onto its basis.
+std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs,
+                                        const VbiModel& model, const VbiModel& coarse) {
+  std::vector<CrossingInput> coarse_inputs = inputs;
+  for (CrossingInput& in : coarse_inputs)
+    in.start = ProjectStart(in.start, *model.bridge_basis(), *coarse.bridge_basis());
+  return coarse_inputs;
+}
+
+// The strong-constraint calibrator (OutputErrorProblem), from the coarse stage's theta when
+// calibration.coarse_modes_per_span asks for one: the high modes' phases, which a percent of E
+// turns by radians over a crossing, make the fine cost rippled in E; the coarse one is smooth.
 CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
                                         const std::vector<CrossingInput>& inputs,
                                         const SmootherOptions& options) {
-  OutputErrorProblem problem(model, inputs, options);
   OutputErrorOptions solve_options;
   solve_options.max_iterations = options.max_iterations;
-  const OutputErrorSummary s = problem.Calibrate(solve_options, /*verbose=*/true);
+  OutputErrorProblem problem(model, inputs, options);
+  std::string coarse_note;
+  double coarse_time_s = 0.0;
+  const int coarse_modes = config.calibration.coarse_modes_per_span;
+  if (coarse_modes > 0 && coarse_modes < config.estimator.modes_per_span) {
+    Config coarse_config = config;
+    coarse_config.estimator.modes_per_span = coarse_modes;
+    const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
+    OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), options);
+    const OutputErrorSummary s = coarse_problem.Calibrate(solve_options, /*verbose=*/true);
+    if (s.usable) problem.set_theta(coarse_problem.theta());
+    coarse_time_s = s.time_s;
+    coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
+                  " modes per span): " + std::to_string(s.iterations) + " steps, " +
+                  s.termination;
+  }
+  OutputErrorSummary s = problem.Calibrate(solve_options, /*verbose=*/true);
+  s.message += coarse_note;
+  s.time_s += coarse_time_s;
   CalibrationOutcome out;
   SolverReport& r = out.smoother.report;
   r.termination = s.termination;
@@ -166,10 +194,7 @@ CalibrationOutcome RunCalibration(const Config& config,
     Config coarse_config = config;
     coarse_config.estimator.modes_per_span = coarse_modes;
     const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
-    std::vector<CrossingInput> coarse_inputs = inputs;
-    for (CrossingInput& in : coarse_inputs) {
-      in.start = ProjectStart(in.start, *model.bridge_basis(), *coarse.bridge_basis());
-    }
+    const std::vector<CrossingInput> coarse_inputs = CoarseInputs(inputs, model, coarse);
     SmootherOptions coarse_options = options;
     coarse_options.profile_std = false;  // only its theta is used
     CrossingProblem coarse_problem(coarse, coarse_inputs, coarse_options);

@@ -1,5 +1,6 @@
 #include "railvbi/pipeline/calibrate_stage.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,6 +202,32 @@ TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
   EXPECT_TRUE(flagged);
   // With only k, mc and E free (the default) nothing is flagged.
   EXPECT_EQ(RunCalibration(DefaultJob(), {s.input}).report->verdict, "all determined");
+}
+
+// Issue 9's acceptance 4: the model-fit test of the output-error calibrator tells a model that
+// explains the data (the default job: full fidelity, estimator and truth) from one that cannot
+// (the paper's springs-only model on a full-fidelity truth, example 2, the parameters off).
+TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
+  Config c = DefaultJob();
+  c.calibration.formulation = "strong";
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.model_fit.has_value());
+  const ModelFit& fit = *out.smoother.report.model_fit;
+  EXPECT_EQ(fit.verdict, "consistent") << fit.reason;
+  for (const ChannelFit& channel : fit.channels) EXPECT_NEAR(channel.reduced_chi_square, 1.0, 0.15);
+}
+
+TEST(Calibration, ModelFitIsInconsistentForThePaperModelOnAFullTruth) {
+  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml",
+                        {"run.fidelity=full", "estimator.parameter_factors={k: 1.15, mc: 0.85, E: 1.2}",
+                         "calibration.formulation=strong"});
+  ASSERT_EQ(c.estimator.fidelity, Fidelity::kPaper);
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.model_fit.has_value());
+  EXPECT_EQ(out.smoother.report.model_fit->verdict, "inconsistent");
+  EXPECT_THAT(out.smoother.report.model_fit->reason, ::testing::HasSubstr("reduced chi-square"));
 }
 
 }  // namespace

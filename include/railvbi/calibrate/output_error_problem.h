@@ -78,6 +78,9 @@ class OutputErrorProblem {
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients()); }
   // The profile's standard deviation at every knot, marginal over the free parameters.
   Eigen::VectorXd ProfileStdAtKnots() const;
+  // The gradient of the cost in the free parameters at the solution, D^T r plus the prior's
+  // (exact for the projected cost: the part Kaufman's Jacobian drops is orthogonal to r).
+  Eigen::VectorXd ReducedGradient() const;
   // The covariance of FreeParameters(): the inverse of the reduced information with the prior.
   std::optional<Eigen::MatrixXd> ParameterCovariance() const;
   // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution.

@@ -1,0 +1,104 @@
+// The output-error calibrator: its projected gradient against finite differences of its cost,
+// and a calibration on a crossing of the truth simulator (a finer model than the estimator's).
+
+#include "railvbi/calibrate/output_error_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/estimator_model.h"
+#include "railvbi/pipeline/filter_stage.h"
+#include "railvbi/pipeline/simulation.h"
+#include "railvbi/pipeline/smoother_stage.h"
+
+namespace railvbi {
+namespace {
+
+// Example 2's two spans, two estimator modes per span (the truth four, at full fidelity and a ten
+// times finer step), 500 Hz, 2% noise: a small problem.
+Config SmallJob() {
+  return ParseConfig(
+      "bridge: {spans: 2, span_length_m: 32.0}\n"
+      "run: {speed_kmh: 280, fidelity: full, start_state: rest, time_step_s: 2.0e-4, "
+      "modes_per_span: 4}\n"
+      "measurement: {rate_hz: 500, noise_level: 0.02, seed: 3}\n"
+      "estimator: {modes_per_span: 2, fidelity: full}\n"
+      "track: {profile: spectrum, spectrum: german_low, seed: 5}\n"
+      "filter: {methods: [vbi]}\n",
+      "small job");
+}
+
+struct SmallProblem {
+  explicit SmallProblem(const Config& c) : config(c), sim(SimulateFromConfig(config)) {
+    P = Eigen::Vector2d(sim.noise[0].sigma * sim.noise[0].sigma,
+                        sim.noise[1].sigma * sim.noise[1].sigma)
+            .asDiagonal();
+    std::vector<std::string> notes;
+    const MethodEstimate filter = RunFilterMethods(config, sim.measured, P, &notes).front();
+    crossings = {{"", sim.measured, P, filter, true}};
+    inputs = CrossingInputs(config, crossings);  // points into `crossings`
+    options = SmootherOptionsFrom(config);
+    options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
+  }
+  Config config;
+  SimulatedCrossing sim;
+  Eigen::Matrix2d P;
+  std::vector<SmoothingCrossing> crossings;
+  std::vector<CrossingInput> inputs;
+  SmootherOptions options;
+};
+
+TEST(OutputErrorProblem, ProjectedGradientMatchesFiniteDifferencesOfTheCost) {
+  SmallProblem s(SmallJob());
+  OutputErrorProblem problem(MakeEstimatorModel(s.config, true), s.inputs, s.options);
+  Eigen::VectorXd theta = problem.theta();
+  theta(kSpringK) = 0.05;
+  theta(kBodyMassMc) = -0.03;
+  theta(kModulusE) = 0.04;
+  ASSERT_TRUE(problem.CostAt(theta).has_value());
+  const Eigen::VectorXd gradient = problem.ReducedGradient();
+  const int indices[3] = {kSpringK, kBodyMassMc, kModulusE};
+  for (int j = 0; j < 3; ++j) {
+    const double h = 1e-5;
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus(indices[j]) += h;
+    minus(indices[j]) -= h;
+    const double numeric = (*problem.CostAt(plus) - *problem.CostAt(minus)) / (2 * h);
+    EXPECT_NEAR(gradient(j), numeric, 1e-4 * std::abs(numeric) + 1e-6) << "parameter " << j;
+  }
+  // A negative control: the gradient is not the prior's alone.
+  EXPECT_GT(std::abs(gradient(0) - theta(kSpringK) / 0.0625), 10.0);
+}
+
+TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
+  Config config = SmallJob();
+  config.estimator.parameter_factors.k = 0.85;
+  config.estimator.parameter_factors.mc = 1.15;
+  config.estimator.parameter_factors.E = 0.9;
+  SmallProblem s(config);
+  OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
+  const OutputErrorSummary summary = problem.Calibrate();
+  ASSERT_EQ(summary.termination, "CONVERGENCE") << summary.message;
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+  const ParameterVector estimate = problem.CrossingTheta(0).array().exp();
+  // The estimator's values were the truth times the factors: estimate x factor is the ratio
+  // to the truth.
+  EXPECT_NEAR(estimate(kSpringK) * 0.85, 1.0, 0.05);
+  EXPECT_NEAR(estimate(kBodyMassMc) * 1.15, 1.0, 0.03);
+  const auto covariance = problem.ParameterCovariance();
+  ASSERT_TRUE(covariance.has_value());
+  std::printf("estimate / truth: k %.4f, mc %.4f, E %.4f; std %.4f %.4f %.4f; %d steps\n",
+              estimate(kSpringK) * 0.85, estimate(kBodyMassMc) * 1.15, estimate(kModulusE) * 0.9,
+              std::sqrt((*covariance)(0, 0)), std::sqrt((*covariance)(1, 1)),
+              std::sqrt((*covariance)(2, 2)), summary.iterations);
+  EXPECT_NEAR(estimate(kModulusE) * 0.9, 1.0, 0.05);
+  EXPECT_TRUE((covariance->diagonal().array() > 0.0).all());
+  const Eigen::VectorXd std_m = problem.ProfileStdAtKnots();
+  EXPECT_TRUE((std_m.array() > 0.0).all());
+}
+
+}  // namespace
+}  // namespace railvbi
