@@ -6,7 +6,8 @@
 # start is right (docs/filter.md, Start). The estimators' model starts from wrong parameters, as
 # the paper's sensitivity study has them (k 20% low, mc 15% high, E 20% high): the filter and the
 # smoother carry the error into the profile; the calibrator (run.stages) recovers k, mc and E
-# and the profile with them.
+# and the profile with them. The calibrator is the output-error (strong-constraint) one on 4
+# modes per span (docs/calibration.md, Formulation), with a model-fit test of its residuals.
 vehicle:
   body_mass_kg: 4.18e4
   body_pitch_inertia_kgm2: 2.08e6
@@ -47,3 +48,6 @@ estimator:
   modes_per_span: 8
   fidelity: full
   parameter_factors: {k: 0.8, mc: 1.15, E: 1.2}
+calibration:
+  formulation: strong
+  modes_per_span: 4

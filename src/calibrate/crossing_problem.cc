@@ -124,8 +124,7 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
 
   dynamics_.reserve(crossings.size());
   q_.resize(crossings.size());
-  measured_.resize(crossings.size());
-  measurement_info_.resize(crossings.size());
+
   for (size_t c = 0; c < crossings.size(); ++c) {
     dynamics_.push_back(std::make_unique<CrossingDynamics>(nominal, *crossings[c].crossing));
     AddCrossing(static_cast<int>(c), crossings[c]);
@@ -179,9 +178,6 @@ void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
   q = input.start.q.transpose();
   const Eigen::Vector2d measurement_info =
       input.measurement_covariance.diagonal().cwiseSqrt().cwiseInverse();
-  measured_[c].resize(N, 2);
-  measured_[c] << crossing.yc_dd_mps2.head(N), crossing.theta_dd_radps2.head(N);
-  measurement_info_[c] = measurement_info;
   for (int k = 1; k + 1 < N; ++k) {
     // Whitening of the force balance: dynamics_sigma times each row's mass.
     VbiMatrices nominal_k;
@@ -208,25 +204,6 @@ void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
           q.col(k).data());
     }
   }
-}
-
-std::vector<Eigen::MatrixX2d> CrossingProblem::WhitenedMeasurementResiduals() const {
-  std::vector<Eigen::MatrixX2d> residuals;
-  for (int c = 0; c < num_crossings(); ++c) {
-    const Eigen::MatrixXd& q = q_[c];
-    const Eigen::Index N = q.cols();
-    Eigen::MatrixX2d r(std::max<Eigen::Index>(N - 2, 0), 2);
-    for (Eigen::Index k = 1; k + 1 < N; ++k) {
-      const MeasurementResidual residual(measured_[c].row(k).transpose(), dynamics_[c]->dt_s(),
-                                         measurement_info_[c]);
-      const double* blocks[3] = {q.col(k - 1).data(), q.col(k).data(), q.col(k + 1).data()};
-      double e[2];
-      residual(blocks, e);
-      r.row(k - 1) << e[0], e[1];
-    }
-    residuals.push_back(std::move(r));
-  }
-  return residuals;
 }
 
 ceres::Solver::Summary CrossingProblem::Solve(bool verbose) {

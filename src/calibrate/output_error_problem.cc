@@ -290,10 +290,29 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     damped.diagonal() += lambda * H.diagonal();
     const Eigen::VectorXd step = damped.ldlt().solve(-g);
     const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
-    Eigen::VectorXd trial = theta_;
-    for (Eigen::Index j = 0; j < p; ++j) trial(free_[j]) += step(j);
+    const auto along = [&](double alpha) {
+      Eigen::VectorXd t = theta_;
+      for (Eigen::Index j = 0; j < p; ++j) t(free_[j]) += alpha * step(j);
+      return t;
+    };
+    Eigen::VectorXd trial = along(1.0);
     std::unique_ptr<Linearization> next = Linearize(trial, false);
     const double gain = next ? (at_->cost - next->cost) / predicted : -1.0;
+    // Kaufman's Jacobian leaves out a curvature term that the residuals' size (the noise's)
+    // makes felt: the full step can overshoot by a steady factor. The parabola through the cost
+    // at 0 (value and slope) and at the step gives the best fraction of it.
+    if (next && gain > 1e-3 && gain < 0.75) {
+      const double slope = g.dot(step), curvature = next->cost - at_->cost - slope;
+      const double alpha = curvature > 0.0 ? -slope / (2.0 * curvature) : 1.0;
+      if (alpha > 0.1 && alpha < 0.95) {
+        const Eigen::VectorXd shorter = along(alpha);
+        std::unique_ptr<Linearization> better = Linearize(shorter, false);
+        if (better && better->cost < next->cost) {
+          next = std::move(better);
+          trial = shorter;
+        }
+      }
+    }
     VLOG(1) << "output-error step " << summary.iterations << ": cost " << at_->cost << " -> "
             << (next ? next->cost : NAN) << ", gain " << gain << ", lambda " << lambda;
     if (verbose) VLOG(2) << "step " << step.transpose();
@@ -309,6 +328,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     }
     const double decrease = at_->cost - next->cost;
     const double previous_cost = at_->cost;
+    const Eigen::VectorXd theta_before = theta_;
     at_ = Linearize(trial, true);
     if (!at_) {  // solvable without the sensitivity but not with it cannot happen: same QR
       summary.termination = "FAILURE";
@@ -320,7 +340,8 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
     nu = 2.0;
     const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
-    if ((step.cwiseAbs().array() <= options.step_tolerance * posterior_std.array()).all() ||
+    const Eigen::VectorXd taken = (trial - theta_before)(free_);
+    if ((taken.cwiseAbs().array() <= options.step_tolerance * posterior_std.array()).all() ||
         decrease <= options.cost_tolerance * previous_cost) {
       summary.termination = "CONVERGENCE";
       summary.message = "the last step moved every parameter by less than " +

@@ -127,6 +127,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("max_iterations", &p.max_iterations);
   v.Value("huber_scale", &p.huber_scale);
   v.Value("formulation", &p.formulation);
+  v.Value("modes_per_span", &p.modes_per_span);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);
@@ -583,6 +584,15 @@ void Validate(const Config& c, ReadContext* context) {
   if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
     more << "calibration.formulation expected weak or strong, found '"
          << c.calibration.formulation << "'\n";
+  }
+  if (c.calibration.formulation == "strong" && c.calibration.huber_scale > 0.0) {
+    more << "calibration.huber_scale expected 0 with calibration.formulation strong (the "
+            "output-error calibrator has no robust loss yet; use formulation weak), found "
+         << c.calibration.huber_scale << "\n";
+  }
+  if (c.calibration.modes_per_span < 0) {
+    more << "calibration.modes_per_span must be >= 0 (0: the estimator's), found "
+         << c.calibration.modes_per_span << "\n";
   }
   if (c.calibration.coarse_modes_per_span < 0) {
     more << "calibration.coarse_modes_per_span must be >= 0 (0: no coarse stage), found "

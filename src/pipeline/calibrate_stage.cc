@@ -101,6 +101,8 @@ std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs
 CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
                                         const std::vector<CrossingInput>& inputs,
                                         const SmootherOptions& options) {
+  if (options.huber_scale > 0.0)
+    throw InputError("calibration.huber_scale: the strong formulation has no robust loss yet");
   OutputErrorOptions solve_options;
   solve_options.max_iterations = options.max_iterations;
   OutputErrorProblem problem(model, inputs, options);
@@ -172,8 +174,25 @@ CalibrationOutcome RunCalibration(const Config& config,
     options.prior_sigma(p) =
         config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
   }
-  const VbiModel model = MakeEstimatorModel(config, true);
-  const std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
+  const int modes = config.calibration.modes_per_span;
+  if (modes > 0 && modes != config.estimator.modes_per_span) {
+    // The calibrator's own model order: the filters' starts projected onto its basis.
+    Config own = config;
+    own.estimator.modes_per_span = modes;
+    own.calibration.modes_per_span = 0;
+    const VbiModel filters_model = MakeEstimatorModel(config, true);
+    const VbiModel model = MakeEstimatorModel(own, true);
+    return CalibrateOnModel(own, model,
+                            CoarseInputs(CrossingInputs(config, crossings), filters_model, model),
+                            options);
+  }
+  return CalibrateOnModel(config, MakeEstimatorModel(config, true),
+                          CrossingInputs(config, crossings), options);
+}
+
+CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
+                                    const std::vector<CrossingInput>& inputs,
+                                    const SmootherOptions& options) {
   if (config.calibration.formulation == "strong")
     return CalibrateOutputError(config, model, inputs, options);
   CalibrationOutcome out;

@@ -53,7 +53,6 @@ SmootherOutcome SolveAndReport(CrossingProblem* problem) {
   SmootherOutcome out;
   out.report = SolveProblem(problem);
   SolverReport& r = out.report;
-  r.model_fit = AssessModelFit(problem->WhitenedMeasurementResiduals());
 
   const int knots = problem->grid().num_knots();
   out.x_m.resize(knots);

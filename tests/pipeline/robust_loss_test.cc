@@ -144,6 +144,8 @@ TEST(RobustLoss, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
   c.estimator.parameter_factors.mc = 1.2;
   c.estimator.parameter_factors.E = 0.85;
   c.calibration.profile_std = false;
+  c.calibration.formulation = "weak";  // the output-error calibrator has no robust loss yet
+  c.calibration.modes_per_span = 0;
   const SmoothingCrossing input = WithFilter(c, job.spiked, job.P);
   const ParameterVector truth = TrueParameterValues(c);
   const auto worst_error = [&](double huber_scale, const char* name) {

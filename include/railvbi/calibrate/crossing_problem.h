@@ -135,9 +135,6 @@ class CrossingProblem {
   // ceres::Covariance computes (tested); nothing before Calibrate() or when it is singular.
   std::optional<Eigen::MatrixXd> ParameterCovariance() const;
   const Eigen::MatrixXd& states(int crossing = 0) const { return q_[crossing]; }  // n x samples
-  // The whitened measurement residuals at the current states, per crossing ((samples - 2) x 2:
-  // yc'', theta''), as the solve weighs them before any robust loss: for the model-fit test.
-  std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
 
  private:
   void AddCrossing(int c, const CrossingInput& input);
@@ -148,9 +145,6 @@ class CrossingProblem {
   std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
   ProfileGrid grid_;
   std::vector<Eigen::MatrixXd> q_;  // per crossing, column k: q_k
-  // Per crossing: the measured car-body channels (samples x 2) and their square-root information.
-  std::vector<Eigen::MatrixX2d> measured_;
-  std::vector<Eigen::Vector2d> measurement_info_;
   Eigen::VectorXd coefficients_;
   ThetaLayout layout_;
   Eigen::VectorXd theta_;  // layout_.size(); Ceres holds its address: never resized

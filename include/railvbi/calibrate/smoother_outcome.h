@@ -19,7 +19,9 @@ struct SolverReport {
   std::string linear_solver;  // the one Ceres used
   int num_parameters = 0, num_residuals = 0;
   std::string message;  // Ceres' own words
-  std::optional<ModelFit> model_fit;  // the residuals' test at the solution
+  // The residuals' test at the solution: the strong formulation's only. The weak one's states
+  // absorb part of the noise and of any misfit, so its residuals cannot be tested.
+  std::optional<ModelFit> model_fit;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

@@ -96,6 +96,9 @@ struct CalibrationConfig {
   // or "strong" (output error: the states are the model's exact response from each crossing's
   // first two samples; docs/calibration.md).
   std::string formulation = "weak";
+  // > 0: the calibrator's model has this many modes per span instead of estimator.modes_per_span
+  // (the filter and the smoother keep theirs): the high modes' phases ripple the cost in E.
+  int modes_per_span = 0;
   // `calibrate` first solves with this many modes per span (0: skip), then with the
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).

@@ -8,6 +8,7 @@
 
 #include "railvbi/calibrate/calibration_outcome.h"
 #include "railvbi/estimate/method_estimate.h"
+#include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/io/config.h"
 #include "railvbi/io/output_folder.h"
 #include "railvbi/pipeline/smoothing_inputs.h"
@@ -24,8 +25,14 @@ ParameterVector TrueParameterValues(const Config& config);
 // The batch smoother with calibration.parameters free (MODEL.md 9) over one or several
 // crossings (one profile, shared parameters), started from the filters: first with
 // calibration.coarse_modes_per_span modes, then from there with the estimator's.
+// With calibration.modes_per_span the calibrator uses that many modes per span instead of the
+// estimator's (the filters' starts projected onto them).
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings);
+// The same on a given model and inputs (its modes per span are config.estimator's).
+CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
+                                    const std::vector<CrossingInput>& inputs,
+                                    const SmootherOptions& options);
 
 // Writes the calibrator's folder (profile.csv, solver.json, run.yaml, parameters.json and, when
 // the covariance was computed, plots/parameters.svg) and commits it. `truth`: the true
