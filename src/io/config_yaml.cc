@@ -124,6 +124,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("grid_spacing_m", &p.grid_spacing_m);
   v.Value("dynamics_sigma", &p.dynamics_sigma);
   v.Value("roughness_sigma_m", &p.roughness_sigma_m);
+  v.Value("initial_bridge_sigma_m", &p.initial_bridge_sigma_m);
   v.Value("max_iterations", &p.max_iterations);
   v.Value("huber_scale", &p.huber_scale);
   v.Value("formulation", &p.formulation);
@@ -534,7 +535,8 @@ void Validate(const Config& c, ReadContext* context) {
   for (const auto& [name, value] : std::vector<std::pair<const char*, double>>{
            {"grid_spacing_m", c.calibration.grid_spacing_m},
            {"dynamics_sigma", c.calibration.dynamics_sigma},
-           {"roughness_sigma_m", c.calibration.roughness_sigma_m}}) {
+           {"roughness_sigma_m", c.calibration.roughness_sigma_m},
+           {"initial_bridge_sigma_m", c.calibration.initial_bridge_sigma_m}}) {
     if (!(value > 0.0)) more << "calibration." << name << " must be > 0, found " << value << "\n";
   }
   const std::vector<std::string> parameter_names = {"k", "mc", "E", "c", "zeta", "mb", "Jc"};

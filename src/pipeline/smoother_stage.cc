@@ -14,6 +14,7 @@ SmootherOptions SmootherOptionsFrom(const Config& config) {
   options.grid_spacing_m = config.calibration.grid_spacing_m;
   options.dynamics_sigma = config.calibration.dynamics_sigma;
   options.roughness_sigma_m = config.calibration.roughness_sigma_m;
+  options.initial_bridge_sigma_m = config.calibration.initial_bridge_sigma_m;
   options.max_iterations = config.calibration.max_iterations;
   options.huber_scale = config.calibration.huber_scale;
   options.profile_std = config.calibration.profile_std;

@@ -88,6 +88,10 @@ struct CalibrationConfig {
   double grid_spacing_m = 0.25;     // the profile's knot spacing
   double dynamics_sigma = 1e-3;     // trust in the force balance (m/s^2 per degree of freedom)
   double roughness_sigma_m = 5e-5;  // expected second difference of the profile's coefficients
+  // How far the bridge's modal coordinates may be from the start (the filter's: at rest) at
+  // the first two samples, as the train enters. Loose (1e-4 m, the old value), every mode keeps
+  // a free vibration that fits the noise and ripples the cost in E (docs/calibration.md).
+  double initial_bridge_sigma_m = 1e-7;
   int max_iterations = 50;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
