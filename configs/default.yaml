@@ -7,7 +7,9 @@
 # the paper's sensitivity study has them (k 20% low, mc 15% high, E 20% high): the filter and the
 # smoother carry the error into the profile; the calibrator (run.stages) recovers k, mc and E
 # and the profile with them. The calibrator is the output-error (strong-constraint) one on 4
-# modes per span (docs/calibration.md, Formulation), with a model-fit test of its residuals.
+# modes per span (docs/calibration.md, Formulation), with a model-fit test of its residuals, and
+# a profile prior ten times looser than the spectrum's (5e-4: the default 5e-5 biased mc low by
+# 0.9 std at 5% noise; docs/validation.md).
 vehicle:
   body_mass_kg: 4.18e4
   body_pitch_inertia_kgm2: 2.08e6
@@ -51,3 +53,4 @@ estimator:
 calibration:
   formulation: strong
   modes_per_span: 4
+  roughness_sigma_m: 5.0e-4

@@ -306,7 +306,7 @@ std::vector<Figure> CoverageFigures(const ResultTable& table, std::vector<std::s
     panel.title = title;
     panel.x_label = "(estimate - truth) / std (the end bins hold all beyond ±5)";
     panel.y_label = "density";
-    panel.x_spans = {{"95% interval", -1.96, 1.96, XSpan::Style::kLines}};
+    panel.x_spans = {{"95% interval", -1.96, 1.96, XSpan::Style::kShaded}};
     PlotSeries histogram;
     histogram.label = s.parameter;
     histogram.colour = PaletteColour(0);
