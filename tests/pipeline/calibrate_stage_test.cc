@@ -187,8 +187,17 @@ TEST(Calibration, PerCrossingBodyMassFollowsEachCrossingsLoad) {
 // Acceptance 7: with k, mc, E, c, zeta and mb free the report says that E and mb are not
 // separately determined (the bridge's frequencies go with E / mb, and the car body hardly
 // feels anything else of the bridge's mass).
+// Issue 4's acceptance 7, on the set-up it was measured on (the weak calibrator on 8 modes, the
+// bridge's start held only to 1e-4 m): E and mb flagged. Holding the bridge at rest as the train
+// enters (issue 9, the default since) gives the data more of E and of mb: the default job's
+// calibrator reports them at correlation 0.93, under the 0.95 that flags a pair (MODEL.md's
+// Fisher figure is 0.98; issue 9's note).
 TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
   Config c = DefaultJob();
+  c.calibration.formulation = "weak";
+  c.calibration.modes_per_span = 0;
+  c.calibration.roughness_sigma_m = 5e-5;
+  c.calibration.initial_bridge_sigma_m = 1e-4;
   c.calibration.parameters = {"k", "mc", "E", "c", "zeta", "mb"};
   const Simulated s = Simulate(c);
   const CalibrationOutcome out = RunCalibration(c, {s.input});
@@ -200,7 +209,15 @@ TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
     if (w.find("E and mb are not separately determined") != std::string::npos) flagged = true;
   }
   EXPECT_TRUE(flagged);
-  // With only k, mc and E free (the default) nothing is flagged.
+  // The default job's calibrator: still strongly correlated, reported, not flagged.
+  Config d = DefaultJob();
+  d.calibration.parameters = c.calibration.parameters;
+  const CalibrationOutcome now = RunCalibration(d, {s.input});
+  ASSERT_TRUE(now.report.has_value());
+  EXPECT_GT(now.report->correlation(2, 5), 0.85);  // E, mb
+  // With only k, mc and E free (the default) nothing is flagged, by either calibrator.
+  c.calibration.parameters = {"k", "mc", "E"};
+  EXPECT_EQ(RunCalibration(c, {s.input}).report->verdict, "all determined");
   EXPECT_EQ(RunCalibration(DefaultJob(), {s.input}).report->verdict, "all determined");
 }
 
