@@ -13,6 +13,7 @@
 #include <string>
 
 #include "../scratch_dir.h"
+#include "run_railvbi.h"
 #include "railvbi/io/experiment_files.h"
 
 namespace {
@@ -21,20 +22,8 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
-
-Result RunRailvbi(const std::string& arguments) {
-  const std::string command = std::string(RAILVBI_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using railvbi::testing_support::Result;
+using railvbi::testing_support::RunRailvbi;
 
 // A crossing of a short single span, small models: a fraction of a second per case.
 constexpr const char* kFastBase =

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../scratch_dir.h"
+#include "run_railvbi.h"
 
 namespace {
 
@@ -18,20 +19,8 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunRailvbi(const std::string& arguments) {
-  const std::string command = std::string(RAILVBI_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using railvbi::testing_support::Result;
+using railvbi::testing_support::RunRailvbi;
 
 std::string Shipped(const std::string& name) {
   return std::string(RAILVBI_SOURCE_DIR) + "/configs/" + name;
