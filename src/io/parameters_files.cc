@@ -94,8 +94,8 @@ std::string ParameterTable(const CalibrationOutcome& o,
   if (const auto& fit = o.smoother.report.model_fit) {
     text += "model fit: " + fit->verdict;
     for (const ChannelFit& c : fit->channels) {
-      std::snprintf(line, sizeof line, "%s %s reduced chi-square %.3f, Ljung-Box p %.2g",
-                    &c == &fit->channels.front() ? " (" : ";", c.channel.c_str(),
+      std::snprintf(line, sizeof line, "%s%s reduced chi-square %.3f, Ljung-Box p %.2g",
+                    &c == &fit->channels.front() ? " (" : "; ", c.channel.c_str(),
                     c.reduced_chi_square, c.ljung_box_p);
       text += line;
     }
