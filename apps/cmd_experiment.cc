@@ -45,8 +45,8 @@ void WriteAtomically(const fs::path& path, const std::string& text) {
 std::pair<int, int> ParseShard(const std::string& text) {
   int shard = 0, count = 0;
   char rest = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &shard, &count, &rest) != 2 || count < 1 ||
-      shard < 1 || shard > count) {
+  if (std::sscanf(text.c_str(), "%d/%d%c", &shard, &count, &rest) != 2 || count < 1 || shard < 1 ||
+      shard > count) {
     throw InputError("flag --shard: expected i/n with 1 <= i <= n (e.g. 2/8), found '" + text +
                      "'");
   }
@@ -105,8 +105,9 @@ int RunSweep() {
   for (const SweepCase& c : all) case_yaml[c.name] = ConfigToYaml(ResolveCase(sweep, c));
   const auto [shard, num_shards] = FLAGS_shard.empty() ? std::pair{1, 1} : ParseShard(FLAGS_shard);
   const std::vector<SweepCase> mine = ShardCases(all, shard, num_shards);
-  const int parallel = FLAGS_jobs > 0 ? FLAGS_jobs
-                                      : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int parallel = FLAGS_jobs > 0
+                           ? FLAGS_jobs
+                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const fs::path out(FLAGS_out);
   if (fs::exists(out) && !fs::is_directory(out))
     throw InputError("--out " + FLAGS_out + ": expected a folder, found a file");
@@ -134,8 +135,8 @@ int RunSweep() {
   }
   progress.Stage("run " + std::to_string(jobs.size()) + " of " + std::to_string(mine.size()) +
                  " cases" + (num_shards > 1 ? " (shard " + FLAGS_shard + ")" : "") + ", " +
-                 std::to_string(reused) + " kept from an earlier run, " +
-                 std::to_string(parallel) + " at a time");
+                 std::to_string(reused) + " kept from an earlier run, " + std::to_string(parallel) +
+                 " at a time");
   std::fprintf(stderr, "[experiment] %zu cases to run, %d at a time\n", jobs.size(), parallel);
   int done = 0, failed = 0;
   double busy_s = 0.0;  // the finished cases' wall time
@@ -152,16 +153,16 @@ int RunSweep() {
     busy_s += outcome.wall_s;
     const double eta = busy_s / done * static_cast<double>(jobs.size() - done) / parallel;
     std::fprintf(stderr, "[experiment] %s %s in %.1f s: %d/%zu done, %d failed, ETA %s\n",
-                 queued[i]->name.c_str(), record.ok ? "finished" : "FAILED", outcome.wall_s,
-                 done, jobs.size(), failed, Duration(eta).c_str());
+                 queued[i]->name.c_str(), record.ok ? "finished" : "FAILED", outcome.wall_s, done,
+                 jobs.size(), failed, Duration(eta).c_str());
   });
   progress.Stage("collect the results into " + FLAGS_out);
   const int failures = WriteResults(
       sweep, mine, [&out](const SweepCase& c) { return (out / "cases" / c.name).string(); },
       FLAGS_out);
   progress.Done();
-  std::printf("%zu cases, %d failed: %s/{results.csv, results.md, plots/}\n", mine.size(),
-              failures, FLAGS_out.c_str());
+  std::printf("%zu cases, %d failed: %s/{results.csv, results.md, plots/}\n", mine.size(), failures,
+              FLAGS_out.c_str());
   return failures > 0 ? kExitFailed : kExitOk;
 }
 
@@ -201,13 +202,15 @@ int MergeShards(const std::vector<std::string>& dirs) {
       *sweep, cases,
       [&](const SweepCase& c) {
         const auto it = where.find(c.name);
-        return it != where.end() ? it->second : (fs::path(dirs.front()) / "cases" / c.name).string();
+        return it != where.end() ? it->second
+                                 : (fs::path(dirs.front()) / "cases" / c.name).string();
       },
       FLAGS_out);
   progress.Done();
-  std::printf("%zu cases from %zu shards, %d failed or missing: %s/{results.csv, results.md, "
-              "plots/}\n",
-              cases.size(), dirs.size(), failures, FLAGS_out.c_str());
+  std::printf(
+      "%zu cases from %zu shards, %d failed or missing: %s/{results.csv, results.md, "
+      "plots/}\n",
+      cases.size(), dirs.size(), failures, FLAGS_out.c_str());
   return failures > 0 ? kExitFailed : kExitOk;
 }
 
@@ -215,8 +218,8 @@ int RunExperimentCommand(const RepeatedFlags& repeated) {
   if (!FLAGS_table.empty()) {
     const fs::path dir(FLAGS_table);
     const Sweep sweep = ParseSweep(ReadText(dir / kSweepFile), (dir / kSweepFile).string(), "");
-    std::printf("%s", ResultsMarkdown(sweep, ReadResultTableCsv((dir / "results.csv").string()))
-                          .c_str());
+    std::printf("%s",
+                ResultsMarkdown(sweep, ReadResultTableCsv((dir / "results.csv").string())).c_str());
     return kExitOk;
   }
   if (FLAGS_out.empty())

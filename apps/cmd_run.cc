@@ -72,8 +72,8 @@ int RunPipeline(const RepeatedFlags& repeated) {
   // The outputs are written either way: solver.json says why a solve did not converge.
   for (const auto& [name, report] :
        {std::pair{"smoother", result.smoother ? &result.smoother->report : nullptr},
-        std::pair{"calibrate", result.calibration ? &result.calibration->smoother.report
-                                                  : nullptr}}) {
+        std::pair{"calibrate",
+                  result.calibration ? &result.calibration->smoother.report : nullptr}}) {
     if (report != nullptr && !report->converged) {
       std::fprintf(stderr, "railvbi run: the %s did not converge (%s: %s)\n", name,
                    report->termination.c_str(), report->message.c_str());

@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 void BM_ExperimentSweep8(benchmark::State& state) {
-  const fs::path dir = fs::temp_directory_path() / ("railvbi_bench_sweep_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("railvbi_bench_sweep_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "sweep.yaml")
       << "base: " << RAILVBI_SOURCE_DIR << "/configs/default.yaml\n"
@@ -31,6 +32,11 @@ void BM_ExperimentSweep8(benchmark::State& state) {
   fs::remove_all(dir);
   state.counters["cases"] = 8;
 }
-BENCHMARK(BM_ExperimentSweep8)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_ExperimentSweep8)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

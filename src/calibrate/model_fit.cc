@@ -127,9 +127,10 @@ ModelFit AssessModelFit(const std::vector<Eigen::MatrixX2d>& residuals,
     const double chi_square_p =
         ChiSquareSurvival(c.reduced_chi_square * c.degrees_of_freedom, c.degrees_of_freedom);
     if (c.reduced_chi_square > options.max_reduced_chi_square || chi_square_p < options.min_p) {
-      std::snprintf(text, sizeof text,
-                    "%s: reduced chi-square %.3g (%.0f degrees of freedom, p %.2g) above the noise's",
-                    c.channel.c_str(), c.reduced_chi_square, c.degrees_of_freedom, chi_square_p);
+      std::snprintf(
+          text, sizeof text,
+          "%s: reduced chi-square %.3g (%.0f degrees of freedom, p %.2g) above the noise's",
+          c.channel.c_str(), c.reduced_chi_square, c.degrees_of_freedom, chi_square_p);
     } else if (c.ljung_box_p < options.min_p) {
       std::snprintf(text, sizeof text, "%s: residuals not white (Ljung-Box p %.2g < %.2g)",
                     c.channel.c_str(), c.ljung_box_p, options.min_p);
@@ -138,7 +139,9 @@ ModelFit AssessModelFit(const std::vector<Eigen::MatrixX2d>& residuals,
     }
     fit.reason += (fit.reason.empty() ? "" : "; ") + std::string(text);
   }
-  fit.verdict = fit.channels.empty() ? "unknown" : fit.reason.empty() ? "consistent" : "inconsistent";
+  fit.verdict = fit.channels.empty() ? "unknown"
+                : fit.reason.empty() ? "consistent"
+                                     : "inconsistent";
   return fit;
 }
 

@@ -144,7 +144,8 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       const int k = static_cast<int>(L.J_next[c].size()) + 1;
       for (int d = 0; d < 2; ++d, ++row) {
         L.A.row(row) = w(d) * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
-        L.b(row) = w(d) * (measured_[c](k, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+        L.b(row) =
+            w(d) * (measured_[c](k, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
       }
       L.J_previous[c].push_back(J_blocks[0]);
       L.J_current[c].push_back(J_blocks[1]);
@@ -391,11 +392,9 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
     knots_of_z.row(coefficient0 + j) = grid_.Values(unit).transpose();
   }
   // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
-  const Eigen::MatrixXd G = at_->qr.matrixQR()
-                                .topLeftCorner(nz_, nz_)
-                                .triangularView<Eigen::Upper>()
-                                .transpose()
-                                .solve(knots_of_z);
+  const Eigen::MatrixXd G =
+      at_->qr.matrixQR().topLeftCorner(nz_, nz_).triangularView<Eigen::Upper>().transpose().solve(
+          knots_of_z);
   Eigen::VectorXd variance = G.colwise().squaredNorm().transpose();
   if (const auto C = ParameterCovariance()) {
     const Eigen::MatrixXd Y = at_->coupling.transpose() * knots_of_z;  // free x knots
@@ -411,7 +410,8 @@ std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
   for (int c = 0; c < num_crossings(); ++c) {
     const Eigen::Index samples = static_cast<Eigen::Index>(residuals_[c].size());
     Eigen::MatrixX2d r(samples, 2);
-    for (Eigen::Index k = 0; k < samples; ++k, row += 2) r.row(k) << residual(row), residual(row + 1);
+    for (Eigen::Index k = 0; k < samples; ++k, row += 2)
+      r.row(k) << residual(row), residual(row + 1);
     out.push_back(std::move(r));
   }
   return out;

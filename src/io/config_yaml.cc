@@ -509,8 +509,8 @@ void Validate(const Config& c, ReadContext* context) {
            << "' (did you mean '" << NearestName(s, stages) << "'?)\n";
     }
   }
-  const bool has_vbi = std::find(c.filter.methods.begin(), c.filter.methods.end(), "vbi") !=
-                       c.filter.methods.end();
+  const bool has_vbi =
+      std::find(c.filter.methods.begin(), c.filter.methods.end(), "vbi") != c.filter.methods.end();
   if ((c.run.HasStage("smoother") || c.run.HasStage("calibrate")) &&
       (!c.run.HasStage("filter") || !has_vbi)) {
     more << "run.stages lists smoother or calibrate, which start from the paper's filter: "
@@ -584,8 +584,8 @@ void Validate(const Config& c, ReadContext* context) {
          << c.calibration.huber_scale << "\n";
   }
   if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
-    more << "calibration.formulation expected weak or strong, found '"
-         << c.calibration.formulation << "'\n";
+    more << "calibration.formulation expected weak or strong, found '" << c.calibration.formulation
+         << "'\n";
   }
   if (c.calibration.formulation == "strong" && c.calibration.huber_scale > 0.0) {
     more << "calibration.huber_scale expected 0 with calibration.formulation strong (the "
@@ -697,18 +697,18 @@ std::string ConfigToYaml(const Config& config, const YAML::Node& provenance) {
 std::vector<std::string> ConfigKeyPaths() {
   std::vector<std::string> paths;
   // Walks the written default config, so that the list is the writer's (and so the reader's).
-  std::function<void(const YAML::Node&, const std::string&)> walk =
-      [&](const YAML::Node& node, const std::string& prefix) {
-        for (const auto& entry : node) {
-          const std::string path =
-              prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
-          if (entry.second.IsMap()) {
-            walk(entry.second, path);
-          } else {
-            paths.push_back(path);
-          }
-        }
-      };
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node,
+                                                                        const std::string& prefix) {
+    for (const auto& entry : node) {
+      const std::string path =
+          prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
+      if (entry.second.IsMap()) {
+        walk(entry.second, path);
+      } else {
+        paths.push_back(path);
+      }
+    }
+  };
   walk(YAML::Load(ConfigToYaml(Config())), "");
   return paths;
 }

@@ -100,7 +100,8 @@ std::string ParameterTable(const CalibrationOutcome& o,
       text += line;
     }
     text += fit->channels.empty() ? "\n" : ")\n";
-    if (!fit->reason.empty()) text += "  inconsistent: " + fit->reason + " (docs/calibration.md, Model adequacy)\n";
+    if (!fit->reason.empty())
+      text += "  inconsistent: " + fit->reason + " (docs/calibration.md, Model adequacy)\n";
   }
   return text;
 }

@@ -1,3 +1,5 @@
+#include "railvbi/io/sweep.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
 #include "railvbi/io/config_yaml.h"
-#include "railvbi/io/sweep.h"
 
 namespace railvbi {
 namespace {
@@ -50,8 +51,9 @@ class SweepReader {
     for (const auto& entry : root) {
       const std::string key = entry.first.Scalar();
       if (std::find(kSweepKeys.begin(), kSweepKeys.end(), key) == kSweepKeys.end()) {
-        Problem(entry.first, key, "unknown key; did you mean '" + NearestName(key, kSweepKeys) +
-                                      "'? (a config key belongs under set, axes or zip)");
+        Problem(entry.first, key,
+                "unknown key; did you mean '" + NearestName(key, kSweepKeys) +
+                    "'? (a config key belongs under set, axes or zip)");
       }
     }
     ReadBase(root, &sweep);
@@ -157,8 +159,9 @@ class SweepReader {
     for (const YAML::Node& m : methods) {
       const std::string name = m.IsScalar() ? m.Scalar() : "";
       if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
-        Problem(m, "methods", "expected one of " + MethodList() + ", found " + Kind(m) +
-                                  " (did you mean '" + NearestName(name, valid) + "'?)");
+        Problem(m, "methods",
+                "expected one of " + MethodList() + ", found " + Kind(m) + " (did you mean '" +
+                    NearestName(name, valid) + "'?)");
       } else if (std::find(sweep->methods.begin(), sweep->methods.end(), name) !=
                  sweep->methods.end()) {
         Problem(m, "methods", "'" + name + "' is listed twice");
@@ -193,8 +196,8 @@ class SweepReader {
 
   void ReadZip(const YAML::Node& zip, Sweep* sweep) {
     if (!zip.IsSequence()) {
-      Problem(zip, "zip", "expected a list of groups ({key: [values], key: [values]}), found " +
-                              Kind(zip));
+      Problem(zip, "zip",
+              "expected a list of groups ({key: [values], key: [values]}), found " + Kind(zip));
       return;
     }
     for (const YAML::Node& group : zip) {
@@ -263,8 +266,8 @@ class SweepReader {
 }  // namespace
 
 const std::vector<std::string>& SweepMethodNames() {
-  static const std::vector<std::string> names = {"filter",   "filter_no_vbi", "inertial",
-                                                 "axlebox",  "smoother",      "calibrate"};
+  static const std::vector<std::string> names = {"filter",  "filter_no_vbi", "inertial",
+                                                 "axlebox", "smoother",      "calibrate"};
   return names;
 }
 

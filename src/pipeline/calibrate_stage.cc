@@ -118,8 +118,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     if (s.usable) problem.set_theta(coarse_problem.theta());
     coarse_time_s = s.time_s;
     coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
-                  " modes per span): " + std::to_string(s.iterations) + " steps, " +
-                  s.termination;
+                  " modes per span): " + std::to_string(s.iterations) + " steps, " + s.termination;
   }
   OutputErrorSummary s = problem.Calibrate(solve_options, /*verbose=*/true);
   s.message += coarse_note;
@@ -182,9 +181,8 @@ CalibrationOutcome RunCalibration(const Config& config,
     own.calibration.modes_per_span = 0;
     const VbiModel filters_model = MakeEstimatorModel(config, true);
     const VbiModel model = MakeEstimatorModel(own, true);
-    return CalibrateOnModel(own, model,
-                            CoarseInputs(CrossingInputs(config, crossings), filters_model, model),
-                            options);
+    return CalibrateOnModel(
+        own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
   }
   return CalibrateOnModel(config, MakeEstimatorModel(config, true),
                           CrossingInputs(config, crossings), options);

@@ -44,7 +44,8 @@ std::string Format(double value, const char* format = "%.4g") {
 // The sweep's grid keys (axes and zip groups; not the drawn keys, which differ per repetition).
 std::vector<std::string> GridKeys(const Sweep& sweep) {
   std::vector<std::string> keys;
-  for (const SweepAxis& axis : sweep.axes) keys.insert(keys.end(), axis.keys.begin(), axis.keys.end());
+  for (const SweepAxis& axis : sweep.axes)
+    keys.insert(keys.end(), axis.keys.begin(), axis.keys.end());
   return keys;
 }
 
@@ -329,9 +330,9 @@ std::vector<Figure> CoverageFigures(const ResultTable& table, std::vector<std::s
 }  // namespace
 
 const std::vector<std::string>& SummaryMetrics() {
-  static const std::vector<std::string> metrics = {
-      "rms_error_mm_detrended", "max_abs_error_mm", "rms_error_mm", "peak_error_pct",
-      "peak_error_pct_bandlimited"};
+  static const std::vector<std::string> metrics = {"rms_error_mm_detrended", "max_abs_error_mm",
+                                                   "rms_error_mm", "peak_error_pct",
+                                                   "peak_error_pct_bandlimited"};
   return metrics;
 }
 
@@ -361,8 +362,8 @@ std::vector<CoverageSummary> SummarizeCoverage(const ResultTable& table,
     if (s.cases == 0) continue;
     std::sort(abs_error.begin(), abs_error.end());
     const size_t n = abs_error.size();
-    s.median_abs_error_pct = 100.0 * (n % 2 ? abs_error[n / 2]
-                                            : 0.5 * (abs_error[n / 2 - 1] + abs_error[n / 2]));
+    s.median_abs_error_pct =
+        100.0 * (n % 2 ? abs_error[n / 2] : 0.5 * (abs_error[n / 2 - 1] + abs_error[n / 2]));
     s.mean_z = Mean(z);
     const double mean_error = Mean(error);
     double zz = 0.0, ee = 0.0;
@@ -432,7 +433,8 @@ std::string ResultsMarkdown(const Sweep& sweep, const ResultTable& table) {
   }
   const std::vector<std::string> calibrated = CalibratedNames(table);
   size_t most = 0;  // the most calibrate rows at one grid point
-  for (const GridPoint& p : points) most = std::max(most, RowsOf(table, p.rows, "calibrate").size());
+  for (const GridPoint& p : points)
+    most = std::max(most, RowsOf(table, p.rows, "calibrate").size());
   if (!calibrated.empty() && most == 1) {
     // One case per grid point: its errors, in percent and in reported stds.
     std::vector<std::string> columns;
@@ -462,13 +464,14 @@ std::string ResultsMarkdown(const Sweep& sweep, const ResultTable& table) {
         header({"parameter", "cases", "median abs error %", "spread %", "mean z", "sd z",
                 "68% held", "95% held", "beyond 4σ", "worst case (z)"});
     for (const GridPoint& p : points) {
-      for (const CoverageSummary& s : SummarizeCoverage(table, RowsOf(table, p.rows, "calibrate"))) {
+      for (const CoverageSummary& s :
+           SummarizeCoverage(table, RowsOf(table, p.rows, "calibrate"))) {
         md += point_cells(p) + " " + s.parameter + " | " + std::to_string(s.cases) + " | " +
               Format(s.median_abs_error_pct, "%.3f") + " | " + Format(s.spread_pct, "%.3f") +
               " | " + Format(s.mean_z, "%+.2f") + " | " + Format(s.std_z, "%.2f") + " | " +
               Format(100.0 * s.coverage68, "%.0f%%") + " | " +
-              Format(100.0 * s.coverage95, "%.0f%%") + " | " + std::to_string(s.beyond4) +
-              " | " + s.worst_case + " (" + Format(s.worst_z, "%+.2f") + ") |\n";
+              Format(100.0 * s.coverage95, "%.0f%%") + " | " + std::to_string(s.beyond4) + " | " +
+              s.worst_case + " (" + Format(s.worst_z, "%+.2f") + ") |\n";
       }
     }
   }

@@ -42,7 +42,9 @@ bool Contains(const std::vector<std::string>& list, const std::string& item) {
 // What each sweep method asks of a case: the filter's method names and run.stages.
 std::vector<std::string> MethodOverrides(const std::vector<std::string>& methods) {
   const std::vector<std::pair<std::string, std::string>> filter_methods = {
-      {"filter", "vbi"}, {"filter_no_vbi", "no_vbi"}, {"inertial", "inertial"},
+      {"filter", "vbi"},
+      {"filter_no_vbi", "no_vbi"},
+      {"inertial", "inertial"},
       {"axlebox", "axlebox"}};
   const bool solves = Contains(methods, "smoother") || Contains(methods, "calibrate");
   std::string filter, stages = "filter";
@@ -78,8 +80,7 @@ std::vector<SweepCase> ExpandSweep(const Sweep& sweep) {
           c.values.emplace_back(sweep.axes[a].keys[k], sweep.axes[a].values[at[a]][k]);
       }
       for (const UniformDraw& draw : sweep.uniform) {
-        const std::uint64_t bits =
-            DeriveSeed(sweep.seed, KeyHash(draw.key), r) >> 11;
+        const std::uint64_t bits = DeriveSeed(sweep.seed, KeyHash(draw.key), r) >> 11;
         const double u = static_cast<double>(bits) / static_cast<double>(1ull << 53);
         c.values.emplace_back(draw.key, DoubleText(draw.min + (draw.max - draw.min) * u));
       }

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "../scratch_dir.h"
-#include "run_railvbi.h"
 #include "railvbi/io/experiment_files.h"
+#include "run_railvbi.h"
 
 namespace {
 
@@ -66,17 +66,18 @@ class ExperimentCli : public ::testing::Test {
 
 TEST_F(ExperimentCli, UnknownKeysAreRejectedBeforeAnyCaseRuns) {
   const fs::path out = dir_ / "out";
-  const Result r = Experiment(
-      Sweep("s.yaml", "methods: [filter]\naxes:\n  run.speed_kmh: [250]\n  track.wavelenght_m: "
-                      "[10]\n"),
-      out);
+  const Result r =
+      Experiment(Sweep("s.yaml",
+                       "methods: [filter]\naxes:\n  run.speed_kmh: [250]\n  track.wavelenght_m: "
+                       "[10]\n"),
+                 out);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("s.yaml:5:3"), HasSubstr("axes.track.wavelenght_m"),
                               HasSubstr("'track.wavelength_m'")));
   EXPECT_FALSE(fs::exists(out));
   // A value no case can run with is found before any case runs too.
-  const Result bad = Experiment(
-      Sweep("v.yaml", "methods: [filter]\naxes:\n  run.speed_kmh: [250, fast]\n"), out);
+  const Result bad =
+      Experiment(Sweep("v.yaml", "methods: [filter]\naxes:\n  run.speed_kmh: [250, fast]\n"), out);
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_THAT(bad.output, AllOf(HasSubstr("case-0002"), HasSubstr("run.speed_kmh")));
   EXPECT_FALSE(fs::exists(out));
@@ -85,18 +86,18 @@ TEST_F(ExperimentCli, UnknownKeysAreRejectedBeforeAnyCaseRuns) {
 TEST_F(ExperimentCli, RunsEveryCaseThenKeepsFinishedOnesAndRerunsAChangedOne) {
   const fs::path out = dir_ / "out";
   const std::string sweep =
-      Sweep("s.yaml", "methods: [filter, calibrate]\naxes:\n  run.speed_kmh: [250, 300]\n"
-                      "zip:\n  - {measurement.noise_level: [0.02, 0.05], measurement.seed: [3, "
-                      "4]}\n");
+      Sweep("s.yaml",
+            "methods: [filter, calibrate]\naxes:\n  run.speed_kmh: [250, 300]\n"
+            "zip:\n  - {measurement.noise_level: [0.02, 0.05], measurement.seed: [3, "
+            "4]}\n");
   const Result first = Experiment(sweep, out);
   ASSERT_EQ(first.exit_code, 0) << first.output;
   EXPECT_THAT(first.output, AllOf(HasSubstr("4/4 done, 0 failed"), HasSubstr("ETA")));
   const railvbi::ResultTable t = railvbi::ReadResultTableCsv((out / "results.csv").string());
   ASSERT_EQ(t.rows.size(), 8u);  // 4 cases x 2 methods
-  for (const char* column :
-       {"case", "run.speed_kmh", "measurement.noise_level", "measurement.seed", "repeat",
-        "method", "rms_error_mm_detrended", "k_estimate", "k_std", "k_true", "E_estimate",
-        "error", "wall_s"}) {
+  for (const char* column : {"case", "run.speed_kmh", "measurement.noise_level", "measurement.seed",
+                             "repeat", "method", "rms_error_mm_detrended", "k_estimate", "k_std",
+                             "k_true", "E_estimate", "error", "wall_s"}) {
     EXPECT_GE(t.Column(column), 0) << column;
   }
   EXPECT_EQ(t.rows[7][t.Column("case")], "case-0004");
@@ -123,9 +124,10 @@ TEST_F(ExperimentCli, RunsEveryCaseThenKeepsFinishedOnesAndRerunsAChangedOne) {
 
   // 300 -> 320 km/h changes cases 3 and 4 only.
   const std::string changed =
-      Sweep("s.yaml", "methods: [filter, calibrate]\naxes:\n  run.speed_kmh: [250, 320]\n"
-                      "zip:\n  - {measurement.noise_level: [0.02, 0.05], measurement.seed: [3, "
-                      "4]}\n");
+      Sweep("s.yaml",
+            "methods: [filter, calibrate]\naxes:\n  run.speed_kmh: [250, 320]\n"
+            "zip:\n  - {measurement.noise_level: [0.02, 0.05], measurement.seed: [3, "
+            "4]}\n");
   const Result third = Experiment(changed, out);
   ASSERT_EQ(third.exit_code, 0) << third.output;
   EXPECT_THAT(third.output, HasSubstr("run 2 of 4 cases, 2 kept"));
@@ -138,11 +140,12 @@ TEST_F(ExperimentCli, RunsEveryCaseThenKeepsFinishedOnesAndRerunsAChangedOne) {
 TEST_F(ExperimentCli, AFailingCaseIsRecordedAndTheOthersFinish) {
   const fs::path out = dir_ / "out";
   // The profile file is read when the case runs: valid config, failing run.
-  const Result r = Experiment(
-      Sweep("s.yaml", "methods: [filter]\naxes:\n  track.profile: [spectrum, file, sinusoid]\n"
-                      "set: {track.file: " +
-                          (dir_ / "missing.csv").string() + "}\n"),
-      out);
+  const Result r =
+      Experiment(Sweep("s.yaml",
+                       "methods: [filter]\naxes:\n  track.profile: [spectrum, file, sinusoid]\n"
+                       "set: {track.file: " +
+                           (dir_ / "missing.csv").string() + "}\n"),
+                 out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("case-0002 FAILED"), HasSubstr("3/3 done, 1 failed")));
   const railvbi::ResultTable t = railvbi::ReadResultTableCsv((out / "results.csv").string());
@@ -158,8 +161,9 @@ TEST_F(ExperimentCli, AFailingCaseIsRecordedAndTheOthersFinish) {
 }
 
 TEST_F(ExperimentCli, ShardsCoverEveryCaseOnceAndMergeLikeOneRun) {
-  const std::string sweep = Sweep(
-      "s.yaml", "methods: [filter, smoother]\nrepeat: 2\naxes:\n  run.speed_kmh: [250, 280, 300]\n");
+  const std::string sweep =
+      Sweep("s.yaml",
+            "methods: [filter, smoother]\nrepeat: 2\naxes:\n  run.speed_kmh: [250, 280, 300]\n");
   const Result whole = Experiment(sweep, dir_ / "whole");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   std::multiset<std::string> seen;
@@ -176,8 +180,8 @@ TEST_F(ExperimentCli, ShardsCoverEveryCaseOnceAndMergeLikeOneRun) {
   }
   ASSERT_EQ(seen.size(), 6u);
   for (const std::string& c : seen) EXPECT_EQ(seen.count(c), 1u) << c;
-  const Result merged = RunRailvbi("experiment --merge" + merge + " --out " +
-                                   (dir_ / "merged").string());
+  const Result merged =
+      RunRailvbi("experiment --merge" + merge + " --out " + (dir_ / "merged").string());
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   const railvbi::ResultTable a = WithoutWall(dir_ / "whole" / "results.csv");
   const railvbi::ResultTable b = WithoutWall(dir_ / "merged" / "results.csv");
@@ -188,8 +192,8 @@ TEST_F(ExperimentCli, ShardsCoverEveryCaseOnceAndMergeLikeOneRun) {
   const Result table = RunRailvbi("experiment --table " + (dir_ / "merged").string());
   ASSERT_EQ(table.exit_code, 0) << table.output;
   EXPECT_THAT(table.output, AllOf(HasSubstr("## rms_error_mm_detrended"), HasSubstr("| 280 |")));
-  const Result bad = RunRailvbi("experiment --config " + sweep + " --out " +
-                                (dir_ / "x").string() + " --shard 5/4");
+  const Result bad = RunRailvbi("experiment --config " + sweep + " --out " + (dir_ / "x").string() +
+                                " --shard 5/4");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("--shard"));
 }

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../default_job.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/simulation.h"
 #include "railvbi/track/make_profile.h"
-#include "../default_job.h"
 
 namespace railvbi {
 namespace {

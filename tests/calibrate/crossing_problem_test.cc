@@ -8,11 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "../default_job.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/run_pipeline.h"
 #include "railvbi/pipeline/smoother_start.h"
-#include "../default_job.h"
 
 namespace railvbi {
 namespace {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../default_job.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/simulation.h"
-#include "../default_job.h"
 
 namespace railvbi {
 namespace {

@@ -71,20 +71,20 @@ TEST_F(ExperimentFiles, CaseRecordRoundTripsAndACutRecordIsNone) {
 }
 
 TEST_F(ExperimentFiles, ReadsMetricsAndParametersAsTheCommandsWriteThem) {
-  const auto metrics = ReadMethodMetrics(Write(
-      "metrics.json",
-      "{\n  \"evaluated_range_m\": [16, 64],\n  \"truth\": {\"d1_std_mm\": 1.2},\n"
-      "  \"filter\": {\"peak_error_pct\": 2.5, \"correlation\": null},\n"
-      "  \"calibrate\": {\"peak_error_pct\": 0.1}\n}\n"));
+  const auto metrics = ReadMethodMetrics(
+      Write("metrics.json",
+            "{\n  \"evaluated_range_m\": [16, 64],\n  \"truth\": {\"d1_std_mm\": 1.2},\n"
+            "  \"filter\": {\"peak_error_pct\": 2.5, \"correlation\": null},\n"
+            "  \"calibrate\": {\"peak_error_pct\": 0.1}\n}\n"));
   ASSERT_EQ(metrics.size(), 2u);  // the truth is not a method
   EXPECT_EQ(metrics[0].first, "filter");
   ASSERT_EQ(metrics[0].second.size(), 2u);
   EXPECT_EQ(metrics[0].second[0], (std::pair<std::string, std::string>("peak_error_pct", "2.5")));
   EXPECT_EQ(metrics[0].second[1].second, "");  // null: undefined
-  const ParameterFields p = ReadParameterFields(Write(
-      "parameters.json",
-      "{\"parameters\": [{\"name\": \"k\", \"estimate\": 1.18e+06, \"std\": 9000, \"true\": "
-      "1.18e6}], \"identifiability\": {\"verdict\": \"all determined\"}}\n"));
+  const ParameterFields p = ReadParameterFields(
+      Write("parameters.json",
+            "{\"parameters\": [{\"name\": \"k\", \"estimate\": 1.18e+06, \"std\": 9000, \"true\": "
+            "1.18e6}], \"identifiability\": {\"verdict\": \"all determined\"}}\n"));
   ASSERT_EQ(p.parameters.size(), 1u);
   EXPECT_EQ(p.parameters[0].first, "k");
   EXPECT_EQ(p.parameters[0].second[0].second, "1.18e+06");

@@ -74,9 +74,9 @@ TEST(Sweep, WritesBackToTheSameSweep) {
 TEST(Sweep, UnknownKeysNameTheNearestValidOne) {
   EXPECT_THAT(ErrorOf("base: c.yaml\nmethods: [filter]\naxis: {run.speed_kmh: [1]}\n"),
               AllOf(HasSubstr("s.yaml:3:1"), HasSubstr("axis"), HasSubstr("'axes'")));
-  EXPECT_THAT(ErrorOf("base: c.yaml\nmethods: [filter]\naxes:\n  run.sped_kmh: [150]\n"),
-              AllOf(HasSubstr("s.yaml:4:3"), HasSubstr("axes.run.sped_kmh"),
-                    HasSubstr("'run.speed_kmh'")));
+  EXPECT_THAT(
+      ErrorOf("base: c.yaml\nmethods: [filter]\naxes:\n  run.sped_kmh: [150]\n"),
+      AllOf(HasSubstr("s.yaml:4:3"), HasSubstr("axes.run.sped_kmh"), HasSubstr("'run.speed_kmh'")));
   EXPECT_THAT(ErrorOf("base: c.yaml\nmethods: [filter]\nset: {estimator.parameter_factor.k: 1}\n"),
               HasSubstr("'estimator.parameter_factors.k'"));
   EXPECT_THAT(ErrorOf("base: c.yaml\nmethods: [filter, smoothr]\n"),

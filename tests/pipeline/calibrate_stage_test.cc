@@ -236,9 +236,10 @@ TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
 }
 
 TEST(Calibration, ModelFitIsInconsistentForThePaperModelOnAFullTruth) {
-  Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml",
-                        {"run.fidelity=full", "estimator.parameter_factors={k: 1.15, mc: 0.85, E: 1.2}",
-                         "calibration.formulation=strong"});
+  Config c =
+      LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml",
+                 {"run.fidelity=full", "estimator.parameter_factors={k: 1.15, mc: 0.85, E: 1.2}",
+                  "calibration.formulation=strong"});
   ASSERT_EQ(c.estimator.fidelity, Fidelity::kPaper);
   const Simulated s = Simulate(c);
   const CalibrationOutcome out = RunCalibration(c, {s.input});

@@ -16,8 +16,8 @@ using ::testing::HasSubstr;
 // truth of 100), at two grid points of run.speed_kmh.
 ResultTable TableWithZ(const std::vector<double>& z) {
   ResultTable t;
-  t.columns = {"case", "run.speed_kmh", "repeat", "method", "rms_error_mm_detrended",
-               "k_estimate", "k_std", "k_true", "error", "wall_s"};
+  t.columns = {"case",       "run.speed_kmh", "repeat", "method", "rms_error_mm_detrended",
+               "k_estimate", "k_std",         "k_true", "error",  "wall_s"};
   for (size_t i = 0; i < z.size(); ++i) {
     t.rows.push_back({"case-" + std::to_string(i + 1), i % 2 ? "250" : "200",
                       std::to_string(i / 2 + 1), "calibrate", i % 2 ? "0.02" : "0.04",
@@ -47,7 +47,7 @@ TEST(ExperimentSummary, CoverageCountsTheIntervalsThatHoldTheTruth) {
   for (const double v : z) ss += (v - mean) * (v - mean);
   EXPECT_NEAR(s[0].std_z, std::sqrt(ss / 9.0), 1e-9);
   EXPECT_NEAR(s[0].spread_pct, std::sqrt(ss / 9.0), 1e-9);  // std is 1% of the truth
-  EXPECT_NEAR(s[0].median_abs_error_pct, 1.2, 1e-9);         // |z| sorted: ... 0.9, 1.5 ...
+  EXPECT_NEAR(s[0].median_abs_error_pct, 1.2, 1e-9);        // |z| sorted: ... 0.9, 1.5 ...
 }
 
 TEST(ExperimentSummary, ResultsMarkdownHasAGridRowPerPointAndTheCoverage) {

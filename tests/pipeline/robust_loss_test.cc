@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "../default_job.h"
 #include "railvbi/evaluate/profile_metrics.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/calibrate_stage.h"
@@ -20,7 +21,6 @@
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
 #include "railvbi/pipeline/smoother_stage.h"
-#include "../default_job.h"
 
 namespace railvbi {
 namespace {

@@ -23,9 +23,9 @@ Sweep Parse(const std::string& text) {
 }
 
 TEST(SweepCases, CartesianProductWithTheFirstAxisSlowestAndRepeatsInnermost) {
-  const Sweep sweep =
-      Parse("methods: [filter]\nrepeat: 2\naxes:\n  run.speed_kmh: [150, 200, 250]\n"
-            "  measurement.noise_level: [0.01, 0.05]\n");
+  const Sweep sweep = Parse(
+      "methods: [filter]\nrepeat: 2\naxes:\n  run.speed_kmh: [150, 200, 250]\n"
+      "  measurement.noise_level: [0.01, 0.05]\n");
   const std::vector<SweepCase> cases = ExpandSweep(sweep);
   ASSERT_EQ(cases.size(), 12u);
   EXPECT_EQ(cases[0].name, "case-0001");
@@ -58,7 +58,8 @@ TEST(SweepCases, ZipGroupsAdvanceTogether) {
 }
 
 TEST(SweepCases, ShardsPartitionTheCases) {
-  const Sweep sweep = Parse("methods: [filter]\nrepeat: 3\naxes: {run.speed_kmh: [1, 2, 3, 4, 5]}\n");
+  const Sweep sweep =
+      Parse("methods: [filter]\nrepeat: 3\naxes: {run.speed_kmh: [1, 2, 3, 4, 5]}\n");
   const std::vector<SweepCase> cases = ExpandSweep(sweep);
   for (int n = 1; n <= 7; ++n) {
     std::multiset<int> seen;
@@ -107,8 +108,8 @@ TEST(SweepCases, RepetitionsDeriveTheirSeedsAndDrawsTheSameAtEveryGridPoint) {
   EXPECT_EQ(noise_seeds.size(), 20u);
   EXPECT_EQ(draws.size(), 20u);
   // Another sweep seed, other repetitions.
-  const Sweep other = Parse(
-      "methods: [filter]\nrepeat: 20\nseed: 5\naxes: {run.speed_kmh: [150, 200]}\n");
+  const Sweep other =
+      Parse("methods: [filter]\nrepeat: 20\nseed: 5\naxes: {run.speed_kmh: [150, 200]}\n");
   EXPECT_NE(ResolveCase(other, ExpandSweep(other)[0]).track.seed,
             ResolveCase(sweep, cases[0]).track.seed);
 }

@@ -30,7 +30,7 @@ struct Sweep {
   // Any of filter, filter_no_vbi, inertial, axlebox (the filter's methods), smoother, calibrate.
   std::vector<std::string> methods;
   int repeat = 1;
-  std::uint64_t seed = 0;  // mixed into the repetitions' derived seeds and draws
+  std::uint64_t seed = 0;       // mixed into the repetitions' derived seeds and draws
   std::vector<SweepAxis> axes;  // the `axes` entries in file order, then the `zip` groups
   std::vector<std::pair<std::string, std::string>> set;  // key -> YAML text, for every case
   std::vector<UniformDraw> uniform;

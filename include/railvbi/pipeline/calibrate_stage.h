@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "railvbi/calibrate/calibration_outcome.h"
-#include "railvbi/estimate/method_estimate.h"
 #include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
 #include "railvbi/io/output_folder.h"
 #include "railvbi/pipeline/smoothing_inputs.h"

@@ -18,13 +18,13 @@ const std::vector<std::string>& SummaryMetrics();
 // truth) / std per case.
 struct CoverageSummary {
   std::string parameter;
-  int cases = 0;                           // with an estimate, a std > 0 and a truth
-  double median_abs_error_pct = 0.0;       // |estimate / truth - 1|
-  double spread_pct = 0.0;                 // std of estimate / truth - 1
-  double mean_z = 0.0, std_z = 0.0;        // bias and spread in stds
+  int cases = 0;                              // with an estimate, a std > 0 and a truth
+  double median_abs_error_pct = 0.0;          // |estimate / truth - 1|
+  double spread_pct = 0.0;                    // std of estimate / truth - 1
+  double mean_z = 0.0, std_z = 0.0;           // bias and spread in stds
   double coverage68 = 0.0, coverage95 = 0.0;  // fraction with |z| <= 1, <= 1.96
-  int beyond4 = 0;                         // |z| > 4
-  std::string worst_case;                  // the case of the largest |z|
+  int beyond4 = 0;                            // |z| > 4
+  std::string worst_case;                     // the case of the largest |z|
   double worst_z = 0.0;
 };
 
