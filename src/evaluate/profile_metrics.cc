@@ -1,8 +1,12 @@
 #include "railvbi/evaluate/profile_metrics.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/interpolation.h"
@@ -199,6 +203,38 @@ ProfileMetrics EvaluateProfile(const ProfileSeries& estimate, const ProfileSerie
   return Evaluate({&estimate}, {"the estimate"}, truth, x0_m, x1_m, options).front();
 }
 
+namespace {
+
+// The coverage of an estimate's stds at its own points in [x0, x1] (ProfileMetrics).
+std::pair<double, double> StdCoverage(const ProfileSeries& estimate, const ProfileSeries& truth,
+                                      double x0_m, double x1_m) {
+  const double nan = ProfileFigures::kNaN;
+  if (estimate.R_std_m.size() != estimate.x_m.size() || estimate.x_m.size() == 0) return {nan, nan};
+  std::vector<Eigen::Index> inside;
+  for (Eigen::Index i = 0; i < estimate.x_m.size(); ++i) {
+    if (estimate.x_m(i) >= x0_m && estimate.x_m(i) <= x1_m && estimate.R_std_m(i) > 0.0)
+      inside.push_back(i);
+  }
+  if (inside.size() < 3) return {nan, nan};
+  const Eigen::Index n = static_cast<Eigen::Index>(inside.size());
+  Eigen::VectorXd x(n), error(n), std_m(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    x(j) = estimate.x_m(inside[j]);
+    error(j) = estimate.R_m(inside[j]);
+    std_m(j) = estimate.R_std_m(inside[j]);
+  }
+  error -= InterpolateLinear(truth.x_m, truth.R_m, x, OutsideRange::kHoldEnds);
+  // The best-fit line of the error removed (least squares over the points).
+  Eigen::MatrixX2d A(n, 2);
+  A.col(0).setOnes();
+  A.col(1) = x.array() - x.mean();
+  error -= A * A.colPivHouseholderQr().solve(error);
+  const Eigen::ArrayXd z = (error.array() / std_m.array()).abs();
+  return {(z <= 1.0).cast<double>().mean(), (z <= 1.96).cast<double>().mean()};
+}
+
+}  // namespace
+
 std::vector<ProfileMetrics> EvaluateProfiles(const std::vector<NamedProfile>& estimates,
                                              const ProfileSeries& truth, double x0_m, double x1_m,
                                              const ProfileMetricsOptions& options) {
@@ -208,7 +244,12 @@ std::vector<ProfileMetrics> EvaluateProfiles(const std::vector<NamedProfile>& es
     series.push_back(&e.profile);
     names.push_back("the " + e.method + " estimate");
   }
-  return Evaluate(series, names, truth, x0_m, x1_m, options);
+  std::vector<ProfileMetrics> metrics = Evaluate(series, names, truth, x0_m, x1_m, options);
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    std::tie(metrics[i].std_coverage68, metrics[i].std_coverage95) =
+        StdCoverage(estimates[i].profile, truth, x0_m, x1_m);
+  }
+  return metrics;
 }
 
 }  // namespace railvbi

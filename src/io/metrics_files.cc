@@ -58,7 +58,9 @@ std::string MetricsJson(const MethodMetrics& metrics) {
       }
     }
     out << ", \"truth_d1_std_mm\": " << JsonNumber(m.truth_d1_std_mm)
-        << ", \"truth_d2_std_mm\": " << JsonNumber(m.truth_d2_std_mm) << "}";
+        << ", \"truth_d2_std_mm\": " << JsonNumber(m.truth_d2_std_mm)
+        << ", \"std_coverage68\": " << JsonNumber(m.std_coverage68)
+        << ", \"std_coverage95\": " << JsonNumber(m.std_coverage95) << "}";
   }
   out << "\n}\n";
   return out.str();

@@ -45,11 +45,13 @@ PipelineResult RunPipeline(const Config& config,
   for (const MethodEstimate& e : result.estimates) {
     profiles.push_back({e.method, {e.x_front_m, e.R_f_m}});
   }
-  if (result.smoother)
-    profiles.push_back({"smoother", {result.smoother->x_m, result.smoother->R_m}});
-  if (result.calibration) {
+  if (result.smoother) {
     profiles.push_back(
-        {"calibrate", {result.calibration->smoother.x_m, result.calibration->smoother.R_m}});
+        {"smoother", {result.smoother->x_m, result.smoother->R_m, result.smoother->R_std_m}});
+  }
+  if (result.calibration) {
+    const SmootherOutcome& c = result.calibration->smoother;
+    profiles.push_back({"calibrate", {c.x_m, c.R_m, c.R_std_m}});
   }
   result.report = CompareWithTruth(config, {c.profile_x_m, c.profile_R_m}, &c.measured, profiles);
   return result;

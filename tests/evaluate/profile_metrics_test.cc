@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,6 +80,30 @@ void ExpectExact(const ProfileFigures& f) {
   EXPECT_NEAR(f.max_abs_error_mm, 0.0, 1e-8);
   EXPECT_NEAR(f.rms_error_mm, 0.0, 1e-8);
   EXPECT_NEAR(f.correlation, 1.0, 1e-12);
+}
+
+// An estimate that is the truth plus a line (the gauge) plus white noise of a known sigma: stds
+// equal to that sigma hold it about 68% and 95% of the time, stds of half of it about 38% and
+// 68%; no stds, no coverage.
+TEST(ProfileMetrics, StdCoverageCountsTheIntervalsThatHoldTheTruth) {
+  const int n = 4001;
+  ProfileSeries truth{Eigen::VectorXd::LinSpaced(n, 0.0, 100.0), Eigen::VectorXd(n)};
+  for (int i = 0; i < n; ++i) truth.R_m(i) = 1e-3 * std::sin(2.0 * kPi * truth.x_m(i) / 17.0);
+  const double sigma = 2e-5;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, sigma);
+  ProfileSeries estimate = truth;
+  for (int i = 0; i < n; ++i) estimate.R_m(i) += 3e-4 + 1e-6 * truth.x_m(i) + normal(rng);
+  estimate.R_std_m = Eigen::VectorXd::Constant(n, sigma);
+  ProfileSeries overconfident = estimate;
+  overconfident.R_std_m *= 0.5;
+  const std::vector<ProfileMetrics> m = EvaluateProfiles(
+      {{"right", estimate}, {"half", overconfident}, {"none", truth}}, truth, 10.0, 90.0);
+  EXPECT_NEAR(m[0].std_coverage68, 0.683, 0.03);
+  EXPECT_NEAR(m[0].std_coverage95, 0.950, 0.015);
+  EXPECT_NEAR(m[1].std_coverage68, 0.383, 0.03);
+  EXPECT_NEAR(m[1].std_coverage95, 0.675, 0.03);
+  EXPECT_TRUE(std::isnan(m[2].std_coverage95));
 }
 
 TEST(ProfileMetrics, TheSameProfileOnAnIrregularGridHasNoError) {

@@ -33,6 +33,7 @@ struct ProfileMetricsOptions {
 struct ProfileSeries {
   Eigen::VectorXd x_m;
   Eigen::VectorXd R_m;
+  Eigen::VectorXd R_std_m{};  // the estimate's standard deviations at x_m; empty when none
 };
 
 // One method's identified profile, by its metrics name (filter, filter_no_vbi, ...).
@@ -64,6 +65,11 @@ struct ProfileMetrics : ProfileFigures {
   double grid_spacing_m = ProfileFigures::kNaN;  // the common grid's spacing actually used
   ProfileFigures detrended;
   ProfileFigures bandlimited;
+  // With the estimate's R_std_m: the share of its points in the range whose interval (+-1 and
+  // +-1.96 std) holds the truth, the error detrended first (the stds leave out the gauge: the
+  // mean and slope accelerations cannot see). NaN without stds.
+  double std_coverage68 = ProfileFigures::kNaN;
+  double std_coverage95 = ProfileFigures::kNaN;
 };
 
 // Compares an estimated profile with the truth over the evaluated range [x0_m, x1_m].
