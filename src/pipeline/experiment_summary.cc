@@ -330,9 +330,9 @@ std::vector<Figure> CoverageFigures(const ResultTable& table, std::vector<std::s
 }  // namespace
 
 const std::vector<std::string>& SummaryMetrics() {
-  static const std::vector<std::string> metrics = {"rms_error_mm_detrended", "max_abs_error_mm",
-                                                   "rms_error_mm", "peak_error_pct",
-                                                   "peak_error_pct_bandlimited"};
+  static const std::vector<std::string> metrics = {
+      "rms_error_mm_detrended", "max_abs_error_mm",           "rms_error_mm",
+      "peak_error_pct",         "peak_error_pct_bandlimited", "std_coverage95"};
   return metrics;
 }
 
