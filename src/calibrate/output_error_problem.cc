@@ -198,14 +198,22 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   }
   L.cost = 0.5 * (L.residual.squaredNorm() + prior);
   if (!std::isfinite(L.cost)) return nullptr;
-  if (!sensitivity || free_.empty()) return lin;
+  if (sensitivity) AddSensitivity(&L);
+  return lin;
+}
 
+void OutputErrorProblem::AddSensitivity(Linearization* lin) const {
+  Linearization& L = *lin;
+  if (free_.empty() || L.reduced_jacobian.size() > 0) return;
+  const int n = n_;
+  const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd& theta = L.theta;
   // The states' sensitivity to the free parameters at fixed z, S_k = dq_k / dtheta, by the
   // same recurrence driven by dr_k / dtheta at the solution; E = dresidual / dtheta.
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(rows_, p);
   const Eigen::VectorXd coefficients = L.z.tail(num_coefficients_);
-  row = 0;
+  Eigen::Index row = 0;
   for (int c = 0; c < num_crossings(); ++c) {
     const CrossingDynamics& dynamics = *dynamics_[c];
     const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
@@ -244,7 +252,6 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       QtE.topRows(nz_));
   QtE.topRows(nz_).setZero();
   L.reduced_jacobian = L.qr.householderQ() * QtE;
-  return lin;
 }
 
 Eigen::VectorXd OutputErrorProblem::coefficients() const {
@@ -330,13 +337,8 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     const double decrease = at_->cost - next->cost;
     const double previous_cost = at_->cost;
     const Eigen::VectorXd theta_before = theta_;
-    at_ = Linearize(trial, true);
-    if (!at_) {  // solvable without the sensitivity but not with it cannot happen: same QR
-      summary.termination = "FAILURE";
-      summary.usable = false;
-      summary.message = "the inner problem failed after an accepted step";
-      break;
-    }
+    AddSensitivity(next.get());  // the accepted point's: its forward pass and QR are done
+    at_ = std::move(next);
     theta_ = trial;
     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
     nu = 2.0;

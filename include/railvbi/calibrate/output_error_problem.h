@@ -98,6 +98,8 @@ class OutputErrorProblem {
   // Solves the inner problem at `theta`; with `sensitivity` also the reduced Jacobian of the
   // free parameters. Nothing when the inner problem is singular.
   std::unique_ptr<Linearization> Linearize(const Eigen::VectorXd& theta, bool sensitivity) const;
+  // The reduced Jacobian of the free parameters at a solved linearization (once).
+  void AddSensitivity(Linearization* lin) const;
   Eigen::VectorXd coefficients() const;
   Eigen::Index QIndex(int crossing, int sample) const { return 2 * n_ * crossing + n_ * sample; }
 
