@@ -639,19 +639,22 @@ void Resolve(Config* c) {
 
 }  // namespace
 
-Config ParseConfig(const std::string& yaml_text, const std::string& source_name,
-                   const std::vector<std::string>& overrides) {
-  ReadContext context;
-  context.source = source_name;
-  YAML::Node root;
+YAML::Node ParseYaml(const std::string& yaml_text, const std::string& source_name) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << source_name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
         << ": not valid YAML: " << e.msg;
     throw InputError(msg.str());
   }
+}
+
+Config ParseConfig(const std::string& yaml_text, const std::string& source_name,
+                   const std::vector<std::string>& overrides) {
+  ReadContext context;
+  context.source = source_name;
+  YAML::Node root = ParseYaml(yaml_text, source_name);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
     throw InputError(source_name + ": expected a map of sections (vehicle, bridge, ...), found " +

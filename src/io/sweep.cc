@@ -33,15 +33,7 @@ class SweepReader {
       : source_(std::move(source)), directory_(std::move(directory)) {}
 
   Sweep Read(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      std::ostringstream msg;
-      msg << source_ << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
-          << ": not valid YAML: " << e.msg;
-      throw InputError(msg.str());
-    }
+    const YAML::Node root = ParseYaml(text, source_);
     if (!root.IsMap()) {
       throw InputError(source_ + ": expected a map with base, methods, axes, ..., found " +
                        (root.IsNull() ? std::string("nothing") : std::string("no map")));

@@ -150,44 +150,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   return out;
 }
 
-}  // namespace
-
-ParameterVector EstimatorParameterValues(const Config& config) {
-  return Values(EstimatorVehicle(config), EstimatorBridge(config));
-}
-
-ParameterVector TrueParameterValues(const Config& config) {
-  return Values(config.vehicle, config.bridge);
-}
-
-CalibrationOutcome RunCalibration(const Config& config,
-                                  const std::vector<SmoothingCrossing>& crossings) {
-  SmootherOptions options = SmootherOptionsFrom(config);
-  for (const std::string& name : config.calibration.parameters) {
-    options.calibrated.push_back(ParameterNamed(name));
-  }
-  for (const std::string& name : config.calibration.per_crossing) {
-    options.per_crossing.push_back(ParameterNamed(name));
-  }
-  for (int p = 0; p < kNumModelParameters; ++p) {
-    options.prior_sigma(p) =
-        config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
-  }
-  const int modes = config.calibration.modes_per_span;
-  if (modes > 0 && modes != config.estimator.modes_per_span) {
-    // The calibrator's own model order: the filters' starts projected onto its basis.
-    Config own = config;
-    own.estimator.modes_per_span = modes;
-    own.calibration.modes_per_span = 0;
-    const VbiModel filters_model = MakeEstimatorModel(config, true);
-    const VbiModel model = MakeEstimatorModel(own, true);
-    return CalibrateOnModel(
-        own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
-  }
-  return CalibrateOnModel(config, MakeEstimatorModel(config, true),
-                          CrossingInputs(config, crossings), options);
-}
-
+// Calibrates on `model` (its modes per span are config.estimator's) from `inputs`.
 CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
                                     const std::vector<CrossingInput>& inputs,
                                     const SmootherOptions& options) {
@@ -230,6 +193,44 @@ CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
   ReadEstimates(problem, config, &out);
   if (!options.calibrated.empty()) ReportParameters(problem, options, &out);
   return out;
+}
+
+}  // namespace
+
+ParameterVector EstimatorParameterValues(const Config& config) {
+  return Values(EstimatorVehicle(config), EstimatorBridge(config));
+}
+
+ParameterVector TrueParameterValues(const Config& config) {
+  return Values(config.vehicle, config.bridge);
+}
+
+CalibrationOutcome RunCalibration(const Config& config,
+                                  const std::vector<SmoothingCrossing>& crossings) {
+  SmootherOptions options = SmootherOptionsFrom(config);
+  for (const std::string& name : config.calibration.parameters) {
+    options.calibrated.push_back(ParameterNamed(name));
+  }
+  for (const std::string& name : config.calibration.per_crossing) {
+    options.per_crossing.push_back(ParameterNamed(name));
+  }
+  for (int p = 0; p < kNumModelParameters; ++p) {
+    options.prior_sigma(p) =
+        config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
+  }
+  const int modes = config.calibration.modes_per_span;
+  if (modes > 0 && modes != config.estimator.modes_per_span) {
+    // The calibrator's own model order: the filters' starts projected onto its basis.
+    Config own = config;
+    own.estimator.modes_per_span = modes;
+    own.calibration.modes_per_span = 0;
+    const VbiModel filters_model = MakeEstimatorModel(config, true);
+    const VbiModel model = MakeEstimatorModel(own, true);
+    return CalibrateOnModel(
+        own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
+  }
+  return CalibrateOnModel(config, MakeEstimatorModel(config, true),
+                          CrossingInputs(config, crossings), options);
 }
 
 void WriteCalibrationOutputs(const CalibrationOutcome& outcome,

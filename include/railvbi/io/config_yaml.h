@@ -25,6 +25,9 @@ Config ParseConfig(const std::string& yaml_text, const std::string& source_name,
 // the `provenance` section. The result is itself a valid config.
 std::string ConfigToYaml(const Config& config, const YAML::Node& provenance = YAML::Node());
 
+// YAML text as a node; throws InputError "source:line:col: not valid YAML: ..." when it is not.
+YAML::Node ParseYaml(const std::string& yaml_text, const std::string& source_name);
+
 // Every key path a config may hold ("run.speed_kmh", "estimator.parameter_factors.k", ...), in
 // the order run.yaml writes them: for checking the keys of a sweep before any case runs.
 std::vector<std::string> ConfigKeyPaths();

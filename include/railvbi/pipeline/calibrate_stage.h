@@ -29,10 +29,6 @@ ParameterVector TrueParameterValues(const Config& config);
 // estimator's (the filters' starts projected onto them).
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings);
-// The same on a given model and inputs (its modes per span are config.estimator's).
-CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
-                                    const std::vector<CrossingInput>& inputs,
-                                    const SmootherOptions& options);
 
 // Writes the calibrator's folder (profile.csv, solver.json, run.yaml, parameters.json and, when
 // the covariance was computed, plots/parameters.svg) and commits it. `truth`: the true
