@@ -172,8 +172,8 @@ std::vector<Figure> MetricFigures(const Sweep& sweep, const ResultTable& table,
       PlotPanel panel;
       panel.x_label = AxisLabel(key, axis);
       panel.y_label = metric;
-      panel.log_y = true;
       const int key_column = table.Column(key);
+      double low = std::numeric_limits<double>::infinity(), high = 0.0;
       for (size_t m = 0; m < methods.size(); ++m) {
         std::vector<double> x, y;
         for (size_t i = 0; i < axis.values.size(); ++i) {
@@ -183,11 +183,19 @@ std::vector<Figure> MetricFigures(const Sweep& sweep, const ResultTable& table,
           }
           x.push_back(axis.x[i]);
           y.push_back(Mean(ColumnValues(table, metric, RowsOf(table, rows, methods[m]))));
+          if (std::isfinite(y.back())) low = std::min(low, y.back()), high = std::max(high, y.back());
         }
+        // A method without this figure (a filter has no stds to cover) gets no line.
+        if (std::none_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); })) continue;
         panel.series.push_back(StyledSeries(styles[m], ToVector(x), ToVector(y)));
       }
+      if (panel.series.empty()) continue;
+      // Logarithmic where the methods differ by decades (the baselines' millimetres beside the
+      // smoother's hundredths), linear where they do not (a coverage near 1).
+      panel.log_y = low > 0.0 && high > 10.0 * low;
       figure.panels.push_back(panel);
     }
+    if (figure.panels.empty()) continue;
     names->push_back("plots/" + metric + ".svg");
     figures.push_back(figure);
   }
