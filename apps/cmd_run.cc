@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "command.h"
 #include "flags.h"
@@ -28,20 +31,33 @@ int RunPipeline(const RepeatedFlags& repeated) {
   Progress progress("run");
   progress.Stage("read config " + ConfigPath());
   const Config config = LoadConfig(ConfigPath(), repeated.set);
-  // Every folder is checked before any work, so a refused --out costs nothing.
-  OutputFolder simulation_folder(FLAGS_out, SimulationFileNames(), FLAGS_force);
-  const auto filter_folders = MakeFilterOutputFolders(FLAGS_out, FLAGS_force);
-  OutputFolder smoother_folder((std::filesystem::path(FLAGS_out) / "smoother").string(),
-                               SmootherFileNames(), FLAGS_force);
-  OutputFolder calibrate_folder((std::filesystem::path(FLAGS_out) / "calibrate").string(),
+  // Every folder is checked before any work, so a refused --out costs nothing. The first
+  // crossing's files are where a single crossing's are; the others' in crossing-K/.
+  namespace fs = std::filesystem;
+  const size_t num_crossings = std::max<size_t>(1, config.run.speeds_kmh.size());
+  std::vector<std::unique_ptr<OutputFolder>> simulation_folders;
+  std::vector<std::vector<std::unique_ptr<OutputFolder>>> filter_folders;
+  for (size_t i = 0; i < num_crossings; ++i) {
+    const std::string dir =
+        i == 0 ? FLAGS_out : (fs::path(FLAGS_out) / ("crossing-" + std::to_string(i + 1))).string();
+    simulation_folders.push_back(
+        std::make_unique<OutputFolder>(dir, SimulationFileNames(), FLAGS_force));
+    filter_folders.push_back(MakeFilterOutputFolders(dir, FLAGS_force));
+  }
+  OutputFolder smoother_folder((fs::path(FLAGS_out) / "smoother").string(), SmootherFileNames(),
+                               FLAGS_force);
+  OutputFolder calibrate_folder((fs::path(FLAGS_out) / "calibrate").string(),
                                 CalibrationFileNames(), FLAGS_force);
   OutputFolder compare_folder(FLAGS_out, CompareFileNames(), FLAGS_force);
 
   const PipelineResult result =
       RunPipeline(config, [&progress](const std::string& what) { progress.Stage(what); });
   progress.Stage("write " + FLAGS_out);
-  WriteSimulationFiles(config, result.crossing, &simulation_folder);
-  WriteFilterOutputs(result.estimates, ConfigToYaml(config), filter_folders);
+  for (size_t i = 0; i < result.crossings.size(); ++i) {
+    const CrossingRun& crossing = result.crossings[i];
+    WriteSimulationFiles(crossing.config, crossing.simulated, simulation_folders[i].get());
+    WriteFilterOutputs(crossing.estimates, ConfigToYaml(crossing.config), filter_folders[i]);
+  }
   if (result.smoother) {
     WriteSmootherOutputs(*result.smoother, ConfigToYaml(config), &smoother_folder);
     smoother_folder.Commit();
@@ -93,7 +109,9 @@ const Command& RunCommand() {
       "  Without --config: configs/default.yaml. Runs run.stages (default: filter, smoother,\n"
       "  calibrate) on a simulated crossing, writes into DIR what simulate, filter, smooth,\n"
       "  calibrate and compare write, and prints the error table of every method and the\n"
-      "  calibrated parameters. Exit 1 when the smoother or the calibrator does not converge.",
+      "  calibrated parameters. With run.speeds_kmh, one crossing per speed (the first in DIR,\n"
+      "  the others in DIR/crossing-K/), smoothed and calibrated jointly. Exit 1 when the\n"
+      "  smoother or the calibrator does not converge.",
       {"out", "force", "config_optional"},
       true,
       false,

@@ -76,6 +76,7 @@ void VisitRun(V& v, RunOptions& p) {
   v.Value("speed_kmh", &p.speed_kmh);
   v.Value("acceleration_mps2", &p.acceleration_mps2);
   v.Value("speed_table", &p.speed_table);
+  v.Value("speeds_kmh", &p.speeds_kmh);
   v.Value("start_x_m", &p.start_x_m);
   v.Enum("fidelity", &p.fidelity, kFidelityNames);
   v.Enum("start_state", &p.start_state, kStartStateNames);
@@ -468,6 +469,12 @@ void Validate(const Config& c, ReadContext* context) {
   std::ostringstream more;
   if (c.run.speed_table.empty() && !(c.run.speed_kmh > 0.0)) {
     more << "run.speed_kmh must be > 0, found " << c.run.speed_kmh << "\n";
+  }
+  for (const double v : c.run.speeds_kmh) {
+    if (!(v > 0.0)) more << "run.speeds_kmh expected speeds > 0, found " << v << "\n";
+  }
+  if (!c.run.speeds_kmh.empty() && !c.run.speed_table.empty()) {
+    more << "run.speeds_kmh and run.speed_table: expected one of them, found both\n";
   }
   if (!(c.run.time_step_s > 0.0))
     more << "run.time_step_s must be > 0, found " << c.run.time_step_s << "\n";

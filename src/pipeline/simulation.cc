@@ -64,4 +64,17 @@ SimulatedCrossing SimulateFromConfig(const Config& config) {
   return out;
 }
 
+std::vector<Config> CrossingConfigs(const Config& config) {
+  if (config.run.speeds_kmh.empty()) return {config};
+  std::vector<Config> configs;
+  for (size_t i = 0; i < config.run.speeds_kmh.size(); ++i) {
+    Config one = config;
+    one.run.speed_kmh = config.run.speeds_kmh[i];
+    one.run.speeds_kmh.clear();
+    one.measurement.seed = config.measurement.seed + i;
+    configs.push_back(one);
+  }
+  return configs;
+}
+
 }  // namespace railvbi

@@ -261,6 +261,58 @@ TEST_F(RailvbiCli, RunPrintsTheTableAndWritesEverything) {
   EXPECT_FALSE(fs::exists(out / "axlebox"));
 }
 
+// The rows of the parameter table (k, mc, E) in a command's output.
+std::string ParameterRows(const std::string& output) {
+  std::istringstream lines(output);
+  std::string line, rows;
+  while (std::getline(lines, line)) {
+    for (const char* name : {"k ", "mc ", "E "}) {
+      if (line.rfind(name, 0) == 0) rows += line + "\n";
+    }
+  }
+  return rows;
+}
+
+// run.speeds_kmh: one crossing per speed, each with its own noise seed, the first where a
+// single crossing's files are and the others in crossing-K/, calibrated jointly: the same
+// estimates as `calibrate` on the files it wrote.
+TEST_F(RailvbiCli, RunWithSeveralSpeedsCalibratesTheCrossingsJointly) {
+  const fs::path out = dir_ / "two";
+  const std::string settings =
+      " --set 'run.speeds_kmh=[200, 250]' --set 'run.stages=[filter, calibrate]'"
+      " --set 'filter.methods=[vbi]' --set measurement.seed=7";
+  const Result run = RunRailvbi("run --config " + Shipped("default.yaml") + " --out " +
+                                out.string() + settings);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, AllOf(HasSubstr("simulate the crossing 2 of 2 (250 km/h)"),
+                                HasSubstr("2 crossings")));
+  for (const char* file : {"measurements.csv", "filter/profile.csv", "crossing-2/measurements.csv",
+                           "crossing-2/run.yaml", "crossing-2/filter/profile.csv",
+                           "calibrate/parameters.json"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  EXPECT_FALSE(fs::exists(out / "crossing-1"));
+  EXPECT_FALSE(fs::exists(out / "crossing-3"));
+  const std::string first = ReadFile(out / "run.yaml");
+  const std::string second = ReadFile(out / "crossing-2" / "run.yaml");
+  EXPECT_THAT(first, AllOf(HasSubstr("speed_kmh: 200"), HasSubstr("seed: 7")));
+  EXPECT_THAT(second, AllOf(HasSubstr("speed_kmh: 250"), HasSubstr("seed: 8")));
+  EXPECT_THAT(second, HasSubstr("speeds_kmh: []"));  // a crossing of its own
+
+  const Result calibrate = RunRailvbi(
+      "calibrate --config " + Shipped("default.yaml") + " --measurements " + out.string() +
+      " --measurements " + (out / "crossing-2").string() + " --out " + (dir_ / "again").string());
+  ASSERT_EQ(calibrate.exit_code, 0) << calibrate.output;
+  EXPECT_FALSE(ParameterRows(run.output).empty()) << run.output;
+  EXPECT_EQ(ParameterRows(calibrate.output), ParameterRows(run.output));
+
+  const Result bad = RunRailvbi("run --config " + Shipped("default.yaml") + " --out " +
+                                (dir_ / "bad").string() + " --set 'run.speeds_kmh=[200, -1]'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, AllOf(HasSubstr("run.speeds_kmh"), HasSubstr("found -1")));
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   const std::string dir = (dir_ / "s").string();
   const std::string config = Shipped("paper/example1.yaml") + " --set run.speed_kmh=250";

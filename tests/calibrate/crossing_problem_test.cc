@@ -33,10 +33,11 @@ TEST(CrossingProblem, SmootherBeatsTheFilterOnExample2) {
   c.calibration.run_smoother = false;  // solved here, by hand
   const PipelineResult filtered = RunPipeline(c);
   const VbiModel model = MakeEstimatorModel(c, true);
-  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossing);
-  CrossingProblem problem(
-      model, filtered.crossing.measured, P, SmootherOptions(),
-      StartFromFilter(filtered.estimates[0], model.num_dofs(), c.vehicle.axle_spacing_m()));
+  const Eigen::Matrix2d P = RecordedCovariance(filtered.crossings.front().simulated);
+  CrossingProblem problem(model, filtered.crossings.front().simulated.measured, P,
+                          SmootherOptions(),
+                          StartFromFilter(filtered.crossings.front().estimates[0], model.num_dofs(),
+                                          c.vehicle.axle_spacing_m()));
   const ceres::Solver::Summary summary = problem.Solve();
   EXPECT_EQ(summary.termination_type, ceres::CONVERGENCE) << summary.BriefReport();
   EXPECT_EQ(summary.linear_solver_type_used, ceres::SPARSE_NORMAL_CHOLESKY);
@@ -46,7 +47,9 @@ TEST(CrossingProblem, SmootherBeatsTheFilterOnExample2) {
   const auto [x0, x1] = EvaluatedRange(c);
   const ProfileMetrics smoother =
       EvaluateProfile({knot_x, problem.ProfileAtKnots()},
-                      {filtered.crossing.profile_x_m, filtered.crossing.profile_R_m}, x0, x1);
+                      {filtered.crossings.front().simulated.profile_x_m,
+                       filtered.crossings.front().simulated.profile_R_m},
+                      x0, x1);
   const ProfileMetrics& filter = filtered.report.metrics.front().second;
   std::printf(
       "detrended rms: filter %.4f mm, smoother %.4f mm; max abs %.4f / %.4f mm (%d "
@@ -133,8 +136,8 @@ struct FilteredExample2 {
       : config(Example2()),
         filtered(RunPipeline(config)),
         model(MakeEstimatorModel(config, true)),
-        P(RecordedCovariance(filtered.crossing)),
-        start(StartFromFilter(filtered.estimates[0], model.num_dofs(),
+        P(RecordedCovariance(filtered.crossings.front().simulated)),
+        start(StartFromFilter(filtered.crossings.front().estimates[0], model.num_dofs(),
                               config.vehicle.axle_spacing_m())) {}
   static Config Example2() {
     Config c = LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml");
@@ -155,7 +158,8 @@ struct FilteredExample2 {
 TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
   const FilteredExample2 e;
 
-  CrossingProblem smoother(e.model, e.filtered.crossing.measured, e.P, SmootherOptions(), e.start);
+  CrossingProblem smoother(e.model, e.filtered.crossings.front().simulated.measured, e.P,
+                           SmootherOptions(), e.start);
   ASSERT_EQ(smoother.Solve().termination_type, ceres::CONVERGENCE);
   const int n = smoother.grid().num_knots();
   const std::vector<int> knots = {5, n / 4, n / 2, 3 * n / 4, n - 6};
@@ -169,7 +173,8 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
 
   SmootherOptions options;
   options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
-  CrossingProblem calibrator(e.model, e.filtered.crossing.measured, e.P, options, e.start);
+  CrossingProblem calibrator(e.model, e.filtered.crossings.front().simulated.measured, e.P, options,
+                             e.start);
   ASSERT_TRUE(calibrator.Calibrate().converged);
   const Eigen::VectorXd marginal = *calibrator.ProfileStdAtKnots();
   const Eigen::VectorXd ceres_marginal = CeresKnotStd(&calibrator, knots);
@@ -199,7 +204,8 @@ TEST(CrossingProblem, PerCrossingParameterCovarianceIsCeresCovarianceInLayoutOrd
   options.calibrated = {kModulusE, kBodyMassMc, kSpringK};
   options.per_crossing = {kBodyMassMc};
   options.profile_std = false;
-  CrossingProblem calibrator(e.model, e.filtered.crossing.measured, e.P, options, e.start);
+  CrossingProblem calibrator(e.model, e.filtered.crossings.front().simulated.measured, e.P, options,
+                             e.start);
   EXPECT_FALSE(calibrator.ParameterCovariance().has_value());  // nothing before Calibrate()
   ASSERT_TRUE(calibrator.Calibrate().converged);
   const std::vector<CalibratedParameter> free = calibrator.FreeParameters();

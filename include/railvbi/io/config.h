@@ -23,6 +23,10 @@ struct RunOptions {
   // Optional [t_s, speed_kmh] rows (linear in between, last speed held); replaces speed_kmh
   // and acceleration_mps2 when given.
   std::vector<std::array<double, 2>> speed_table;
+  // `run` only: several crossings of the same track, one at each of these speeds (each with
+  // acceleration_mps2 and its own noise seed, measurement.seed + its index), filtered one by
+  // one and smoothed and calibrated jointly; replaces speed_kmh. Empty: one crossing.
+  std::vector<double> speeds_kmh;
   double start_x_m = 0.0;  // front axle position at t = 0
   Fidelity fidelity = Fidelity::kFull;
   StartState start_state = StartState::kStatic;

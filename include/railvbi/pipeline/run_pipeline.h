@@ -15,21 +15,29 @@
 
 namespace railvbi {
 
+// One crossing that `run` simulated, and the filter methods' estimates on it.
+struct CrossingRun {
+  Config config;  // this crossing's (CrossingConfigs)
+  SimulatedCrossing simulated;
+  std::vector<MethodEstimate> estimates;
+};
+
 // Everything `run` computes for one config.
 struct PipelineResult {
-  SimulatedCrossing crossing;
-  std::vector<MethodEstimate> estimates;
-  std::optional<SmootherOutcome> smoother;        // run.stages' smoother
-  std::optional<CalibrationOutcome> calibration;  // run.stages' calibrate
+  std::vector<CrossingRun> crossings;             // one per run.speeds_kmh, or one
+  std::optional<SmootherOutcome> smoother;        // run.stages' smoother, over every crossing
+  std::optional<CalibrationOutcome> calibration;  // run.stages' calibrate, over every crossing
+  // The first crossing's filter methods and the joint smoother and calibrator (one profile)
+  // against the truth.
   ComparisonReport report;
   std::vector<std::string> notes;  // methods skipped, and why
 };
 
-// Simulates the crossing of `config`, runs the stages of run.stages on it (the filter methods
-// with the recorded noise covariance; the batch smoother and the calibrator, both started from
-// the paper's filter, on the estimator's model and its parameters), and scores every profile
-// against the truth. `stage` (may be empty) is told the name of each stage as it starts, for
-// progress lines.
+// Simulates the crossings of `config` (CrossingConfigs), runs the stages of run.stages (the
+// filter methods on each crossing with its recorded noise covariance; the batch smoother and
+// the calibrator, started from the paper's filter on each, jointly over every crossing, on the
+// estimator's model and its parameters), and scores every profile against the truth. `stage`
+// (may be empty) is told the name of each stage as it starts, for progress lines.
 PipelineResult RunPipeline(const Config& config,
                            const std::function<void(const std::string&)>& stage = {});
 
