@@ -9,7 +9,8 @@
 # and the profile with them. The calibrator is the output-error (strong-constraint) one on 4
 # modes per span (docs/calibration.md, Formulation), with a model-fit test of its residuals, and
 # a profile prior ten times looser than the spectrum's (5e-4: the default 5e-5 biased mc low by
-# 0.9 std at 5% noise; docs/validation.md).
+# 0.9 std at 5% noise; docs/validation.md), and two recurrence steps per sample (on the samples
+# alone its O(dt^2) error biased E by +0.05%, 0.4 std at 1% noise; docs/calibration.md).
 vehicle:
   body_mass_kg: 4.18e4
   body_pitch_inertia_kgm2: 2.08e6
@@ -53,4 +54,5 @@ estimator:
 calibration:
   formulation: strong
   modes_per_span: 4
+  substeps: 2
   roughness_sigma_m: 5.0e-4

@@ -36,6 +36,7 @@ bool SmootherOptions::IsValid(std::string* why) const {
   }
   if (!(huber_scale >= 0.0))
     problems << "calibration.huber_scale must be >= 0, found " << huber_scale << "\n";
+  if (substeps < 1) problems << "calibration.substeps must be >= 1, found " << substeps << "\n";
   for (size_t i = 0; i < calibrated.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (calibrated[i] == calibrated[j]) {
@@ -115,6 +116,10 @@ CrossingProblem::CrossingProblem(const VbiModel& nominal,
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
       theta_(Eigen::VectorXd::Zero(layout_.size())) {
+  if (options.substeps != 1) {
+    throw InputError("calibration.substeps: expected 1 for the weak formulation, found " +
+                     std::to_string(options.substeps));
+  }
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_ = std::make_unique<ceres::Problem>(problem_options);

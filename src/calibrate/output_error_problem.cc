@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "railvbi/calibrate/refined_kinematics.h"
 #include "railvbi/core/input_error.h"
 
 namespace railvbi {
@@ -57,21 +58,24 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
       theta_(Eigen::VectorXd::Zero(layout_.size())) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
+  substeps_ = options.substeps;
   std::tie(gauge_mean_, gauge_slope_) = GaugeTargets(StartCoefficients(grid_, crossings));
   for (size_t c = 0; c < crossings.size(); ++c) {
     const CrossingInput& input = crossings[c];
-    dynamics_.push_back(std::make_unique<CrossingDynamics>(nominal, *input.crossing));
-    const CrossingDynamics& dynamics = *dynamics_.back();
-    const int N = dynamics.num_samples();
-    n_ = dynamics.num_dofs();
+    const int N = input.crossing->num_samples();
     if (N < 10) throw InputError("calibrator: a crossing of fewer than 10 samples");
+    dynamics_.push_back(std::make_unique<CrossingDynamics>(
+        nominal, RefinedKinematics(*input.crossing, substeps_)));
+    const CrossingDynamics& dynamics = *dynamics_.back();
+    const int steps = dynamics.num_samples();
+    n_ = dynamics.num_dofs();
     // The recurrence's rows scaled by their masses, so its Jacobians are of order one.
     VbiMatrices nominal_0;
     dynamics.terms(0).Combine(VbiTerms::Multipliers::Ones(), &nominal_0);
     const Eigen::VectorXd scale = nominal_0.M.diagonal().cwiseInverse();
     std::vector<std::unique_ptr<DynamicsResidual>> residuals;
-    for (int k = 1; k + 1 < N; ++k) {
-      residuals.push_back(std::make_unique<DynamicsResidual>(dynamics, k, grid_, scale, layout_,
+    for (int j = 1; j + 1 < steps; ++j) {
+      residuals.push_back(std::make_unique<DynamicsResidual>(dynamics, j, grid_, scale, layout_,
                                                              static_cast<int>(c)));
     }
     residuals_.push_back(std::move(residuals));
@@ -80,7 +84,9 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     measured_.push_back(measured);
     measurement_info_.push_back(input.measurement_covariance.diagonal().cwiseSqrt().cwiseInverse());
     start_q0_.push_back(input.start.q.row(0).transpose());
-    start_q1_.push_back(input.start.q.row(1).transpose());
+    // The start's second state one step (not one sample) after the first.
+    start_q1_.push_back(start_q0_.back() +
+                        (input.start.q.row(1).transpose() - start_q0_.back()) / substeps_);
     measurement_rows_ += 2 * (N - 2);
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
@@ -140,12 +146,15 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       Eigen::PartialPivLU<Eigen::MatrixXd> lu{Eigen::MatrixXd(J_blocks[2])};
       Phi[2] = -lu.solve(rhs);
       phi[2] = -lu.solve(rhs_phi);
-      // The measured car-body accelerations are the second differences of q_{k-1}, q_k, q_{k+1}.
-      const int k = static_cast<int>(L.J_next[c].size()) + 1;
-      for (int d = 0; d < 2; ++d, ++row) {
-        L.A.row(row) = w(d) * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
-        L.b(row) =
-            w(d) * (measured_[c](k, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+      // The car-body accelerations measured at sample k are the second differences of the
+      // states at steps j - 1, j, j + 1, for j = k * substeps.
+      const int j = static_cast<int>(L.J_next[c].size()) + 1;
+      if (j % substeps_ == 0) {
+        for (int d = 0; d < 2; ++d, ++row) {
+          L.A.row(row) = w(d) * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
+          L.b(row) = w(d) * (measured_[c](j / substeps_, d) -
+                             inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+        }
       }
       L.J_previous[c].push_back(J_blocks[0]);
       L.J_current[c].push_back(J_blocks[1]);
@@ -238,8 +247,10 @@ void OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       Eigen::MatrixXd rhs = L.J_previous[c][k] * S[0] + L.J_current[c][k] * S[1];
       for (Eigen::Index j = 0; j < p; ++j) rhs.col(j) += J_theta.col(free_[j]);
       S[2] = -L.J_next[c][k].solve(rhs);
-      for (int d = 0; d < 2; ++d, ++row)
-        E.row(row) = w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+      if ((k + 1) % substeps_ == 0) {  // step j = k + 1 is a measured sample's
+        for (int d = 0; d < 2; ++d, ++row)
+          E.row(row) = w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+      }
       std::swap(q[0], q[1]);
       std::swap(q[1], q[2]);
       std::swap(S[0], S[1]);
@@ -410,7 +421,7 @@ std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
   std::vector<Eigen::MatrixX2d> out;
   Eigen::Index row = 0;
   for (int c = 0; c < num_crossings(); ++c) {
-    const Eigen::Index samples = static_cast<Eigen::Index>(residuals_[c].size());
+    const Eigen::Index samples = measured_[c].rows() - 2;
     Eigen::MatrixX2d r(samples, 2);
     for (Eigen::Index k = 0; k < samples; ++k, row += 2)
       r.row(k) << residual(row), residual(row + 1);

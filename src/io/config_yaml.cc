@@ -130,6 +130,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("huber_scale", &p.huber_scale);
   v.Value("formulation", &p.formulation);
   v.Value("modes_per_span", &p.modes_per_span);
+  v.Value("substeps", &p.substeps);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);
@@ -593,6 +594,9 @@ void Validate(const Config& c, ReadContext* context) {
   if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
     more << "calibration.formulation expected weak or strong, found '" << c.calibration.formulation
          << "'\n";
+  }
+  if (c.calibration.substeps < 1 || c.calibration.substeps > 16) {
+    more << "calibration.substeps expected 1 to 16, found " << c.calibration.substeps << "\n";
   }
   if (c.calibration.formulation == "strong" && c.calibration.huber_scale > 0.0) {
     more << "calibration.huber_scale expected 0 with calibration.formulation strong (the "

@@ -100,7 +100,9 @@ std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs
 // turns by radians over a crossing, make the fine cost rippled in E; the coarse one is smooth.
 CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
                                         const std::vector<CrossingInput>& inputs,
-                                        const SmootherOptions& options) {
+                                        const SmootherOptions& smoother_options) {
+  SmootherOptions options = smoother_options;
+  options.substeps = config.calibration.substeps;
   if (options.huber_scale > 0.0)
     throw InputError("calibration.huber_scale: the strong formulation has no robust loss yet");
   OutputErrorOptions solve_options;

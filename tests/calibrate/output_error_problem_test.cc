@@ -51,8 +51,13 @@ struct SmallProblem {
   SmootherOptions options;
 };
 
-TEST(OutputErrorProblem, ProjectedGradientMatchesFiniteDifferencesOfTheCost) {
+// The projected gradient against central differences of the cost, with the recurrence on the
+// samples and on two steps per sample interval (the sensitivity recursion's measured steps).
+class ProjectedGradient : public ::testing::TestWithParam<int> {};
+
+TEST_P(ProjectedGradient, MatchesFiniteDifferencesOfTheCost) {
   SmallProblem s(SmallJob());
+  s.options.substeps = GetParam();
   OutputErrorProblem problem(MakeEstimatorModel(s.config, true), s.inputs, s.options);
   Eigen::VectorXd theta = problem.theta();
   theta(kSpringK) = 0.05;
@@ -71,6 +76,39 @@ TEST(OutputErrorProblem, ProjectedGradientMatchesFiniteDifferencesOfTheCost) {
   }
   // A negative control: the gradient is not the prior's alone.
   EXPECT_GT(std::abs(gradient(0) - theta(kSpringK) / 0.0625), 10.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Substeps, ProjectedGradient, ::testing::Values(1, 2));
+
+// The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's
+// own modes (no truncation), a loose profile prior (5e-3: the default's 5e-5 alone leaves a
+// cost of 160 here) and noise-free measurements whitened by a 2% noise level, the cost left is
+// mostly the discretization's: 4.2 on the 500 Hz samples, 1.46 with two steps per interval,
+// 0.72 with four (the rest: the profile's 0.25 m spline and its prior; the truth's own step is
+// ten times finer).
+TEST(OutputErrorProblem, SubstepsShrinkTheDiscretizationError) {
+  Config config = SmallJob();
+  config.run.modes_per_span = config.estimator.modes_per_span;
+  SmallProblem noisy(config);  // its noise level whitens the residuals
+  config.measurement.noise_level = 0.0;
+  const SimulatedCrossing clean = SimulateFromConfig(config);
+  for (SmoothingCrossing& c : noisy.crossings) c.crossing = clean.measured;
+  const std::vector<CrossingInput> inputs = CrossingInputs(config, noisy.crossings);
+  double cost[3];
+  const int substeps[3] = {1, 2, 4};
+  for (int i = 0; i < 3; ++i) {
+    SmootherOptions options = noisy.options;
+    options.substeps = substeps[i];
+    options.roughness_sigma_m = 5e-3;
+    OutputErrorProblem problem(MakeEstimatorModel(config, true), inputs, options);
+    const std::optional<double> at_truth = problem.CostAt(problem.theta());
+    ASSERT_TRUE(at_truth.has_value());
+    cost[i] = *at_truth;
+    std::printf("substeps %d: cost %.4g at the true parameters, noise-free\n", substeps[i],
+                cost[i]);
+  }
+  EXPECT_LT(cost[1], 0.4 * cost[0]);
+  EXPECT_LT(cost[2], 0.6 * cost[1]);
 }
 
 TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {

@@ -41,6 +41,10 @@ struct SmootherOptions {
   double huber_scale = 0.0;  // > 0: Huber loss on the whitened measurement residuals
   int max_iterations = 50;
   bool profile_std = true;  // the calibrator computes the profile's variances
+  // The output-error calibrator's recurrence steps per measurement interval: its Newmark
+  // recurrence errs by O(dt^2), which biased E by +0.05% at 1 kHz (docs/calibration.md). The
+  // weak formulation (CrossingProblem) supports only 1.
+  int substeps = 1;
 
   bool IsValid(std::string* why) const;
 };

@@ -41,7 +41,8 @@ struct OutputErrorOptions {
 
 // The calibrator in output-error (strong-constraint) form (docs/calibration.md). The states are
 // not unknowns: every crossing's states are the model's exact response (the Newmark recurrence
-// of CrossingDynamics solved forward, r_k = 0) from its first two samples' states, so for given
+// of CrossingDynamics solved forward, r_k = 0, at SmootherOptions::substeps steps per sample
+// interval) from its first two steps' states, so for given
 // parameters theta the car-body accelerations are an affine function of z = (each crossing's
 // q_0 and q_1, the profile's B-spline coefficients). The inner problem, min over z of the
 // whitened measurement residuals and the priors on z (roughness, gauge, the bridge at its start
@@ -109,12 +110,14 @@ class OutputErrorProblem {
   Eigen::VectorXd theta_;
   std::vector<int> free_;  // indices of the free entries of theta
   std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
-  std::vector<std::vector<std::unique_ptr<DynamicsResidual>>> residuals_;  // per crossing, k
+  // Per crossing, step j = 1 .. (its steps - 2); measured sample k is step k * substeps.
+  std::vector<std::vector<std::unique_ptr<DynamicsResidual>>> residuals_;
   std::vector<Eigen::MatrixX2d> measured_;
   std::vector<Eigen::Vector2d> measurement_info_;
   std::vector<Eigen::VectorXd> start_q0_, start_q1_;  // the bridge's start states
   double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
   int n_ = 0;
+  int substeps_ = 1;
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)

@@ -107,6 +107,11 @@ struct CalibrationConfig {
   // > 0: the calibrator's model has this many modes per span instead of estimator.modes_per_span
   // (the filter and the smoother keep theirs): the high modes' phases ripple the cost in E.
   int modes_per_span = 0;
+  // The strong formulation's recurrence steps per measurement interval (the weak one and the
+  // smoother ignore it): the
+  // Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
+  // 0.4 std at 1%); 2 leaves a quarter of it at twice the recurrence's time.
+  int substeps = 1;
   // `calibrate` first solves with this many modes per span (0: skip), then with the
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).
