@@ -292,19 +292,12 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   summary.usable = true;
   summary.initial_cost = at_->cost;
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
-  Eigen::VectorXd prior_information(p);
-  for (Eigen::Index j = 0; j < p; ++j) {
-    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
-    prior_information(j) = 1.0 / (sigma * sigma);
-  }
   double lambda = 1e-4, nu = 2.0;
   summary.termination = "NO_CONVERGENCE";
   while (p > 0 && summary.iterations < options.max_iterations) {
     ++summary.iterations;
-    const Eigen::MatrixXd& D = at_->reduced_jacobian;
-    Eigen::MatrixXd H = D.transpose() * D;
-    H.diagonal() += prior_information;
-    const Eigen::VectorXd g = ReducedGradient();
+    const Eigen::MatrixXd H = InformationAt(*at_);
+    const Eigen::VectorXd g = GradientAt(*at_);
     Eigen::MatrixXd damped = H;
     damped.diagonal() += lambda * H.diagonal();
     const Eigen::VectorXd step = damped.ldlt().solve(-g);
@@ -372,26 +365,68 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   return summary;
 }
 
-Eigen::VectorXd OutputErrorProblem::ReducedGradient() const {
-  CHECK(at_) << "the gradient before a solve";
-  Eigen::VectorXd g = at_->reduced_jacobian.transpose() * at_->residual;
+Eigen::VectorXd OutputErrorProblem::GradientAt(const Linearization& L) const {
+  Eigen::VectorXd g = L.reduced_jacobian.transpose() * L.residual;
   for (size_t j = 0; j < free_.size(); ++j) {
     const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
-    g(j) += theta_(free_[j]) / (sigma * sigma);
+    g(j) += L.theta(free_[j]) / (sigma * sigma);
   }
   return g;
 }
 
-std::optional<Eigen::MatrixXd> OutputErrorProblem::ParameterCovariance() const {
-  if (!at_ || free_.empty()) return std::nullopt;
-  Eigen::MatrixXd H = at_->reduced_jacobian.transpose() * at_->reduced_jacobian;
+Eigen::MatrixXd OutputErrorProblem::InformationAt(const Linearization& L) const {
+  Eigen::MatrixXd H = L.reduced_jacobian.transpose() * L.reduced_jacobian;
   for (size_t j = 0; j < free_.size(); ++j) {
     const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
     H(j, j) += 1.0 / (sigma * sigma);
   }
+  return H;
+}
+
+double OutputErrorProblem::cost() const {
+  CHECK(at_) << "the cost before a solve";
+  return at_->cost;
+}
+
+Eigen::VectorXd OutputErrorProblem::ReducedGradient() const {
+  CHECK(at_) << "the gradient before a solve";
+  return GradientAt(*at_);
+}
+
+std::optional<Eigen::MatrixXd> OutputErrorProblem::ParameterCovariance() const {
+  if (!at_ || free_.empty()) return std::nullopt;
+  const Eigen::MatrixXd H = InformationAt(*at_);
   const Eigen::LLT<Eigen::MatrixXd> llt(H);
   if (llt.info() != Eigen::Success) return std::nullopt;
   return llt.solve(Eigen::MatrixXd::Identity(H.rows(), H.cols()));
+}
+
+std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) const {
+  CHECK(at_) << "ProfiledCost before a solve";
+  const auto covariance = ParameterCovariance();
+  if (!covariance) return std::nullopt;
+  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
+  CHECK(j >= 0 && j < p) << "ProfiledCost: no free parameter " << j;
+  // Start the others where the covariance predicts their conditional minimum.
+  Eigen::VectorXd theta = theta_;
+  for (Eigen::Index i = 0; i < p; ++i)
+    theta(free_[i]) += (*covariance)(i, j) / (*covariance)(j, j) * offset;
+  std::vector<Eigen::Index> others;
+  for (Eigen::Index i = 0; i < p; ++i)
+    if (i != j) others.push_back(i);
+  double estimate = 0.0;
+  for (int iteration = 0; iteration < 6; ++iteration) {
+    const std::unique_ptr<Linearization> L = Linearize(theta, true);
+    if (!L) return std::nullopt;
+    const Eigen::VectorXd g = GradientAt(*L)(others);
+    const Eigen::MatrixXd H = InformationAt(*L)(others, others);
+    const Eigen::VectorXd step = H.ldlt().solve(-g);
+    const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
+    estimate = L->cost - std::max(predicted, 0.0);
+    if (predicted < 1e-3) break;
+    for (size_t i = 0; i < others.size(); ++i) theta(free_[others[i]]) += step(i);
+  }
+  return estimate;
 }
 
 Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {

@@ -7,6 +7,14 @@
 #include <cstdio>
 
 namespace railvbi {
+namespace {
+
+std::string Verdict(const std::vector<std::string>& warnings) {
+  return warnings.empty() ? "all determined"
+                          : std::to_string(warnings.size()) + " problem(s): see warnings";
+}
+
+}  // namespace
 
 ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& calibrated,
                                     const Eigen::VectorXd& theta, const Eigen::MatrixXd& covariance,
@@ -58,9 +66,25 @@ ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& cali
     }
     r.directions.push_back(d);
   }
-  r.verdict = r.warnings.empty() ? "all determined"
-                                 : std::to_string(r.warnings.size()) + " problem(s): see warnings";
+  r.verdict = Verdict(r.warnings);
   return r;
+}
+
+void AddLikelihoodIntervals(std::vector<LikelihoodInterval> intervals, ParameterReport* report) {
+  CHECK_EQ(intervals.size(), report->calibrated.size());
+  for (size_t i = 0; i < intervals.size(); ++i) {
+    const LikelihoodInterval& in = intervals[i];
+    if (!in.another_minimum) continue;
+    char line[160];
+    std::snprintf(line, sizeof(line),
+                  "%s: the profile likelihood has more than one minimum (the scan met a lower or "
+                  "falling cost at %+.3g%% of the estimate)",
+                  report->calibrated[i].Name().c_str(),
+                  100.0 * (std::exp(in.another_minimum_offset) - 1.0));
+    report->warnings.push_back(line);
+  }
+  report->intervals = std::move(intervals);
+  report->verdict = Verdict(report->warnings);
 }
 
 }  // namespace railvbi

@@ -18,6 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTruthHalfWidth = 0.32;
 constexpr double kNominalHalfWidth = 0.22;
 constexpr double kCapHalfWidth = 0.08;
+constexpr double kProfileOffset = 0.14;  // the profile-likelihood bar's, right of the column
 
 const RgbColour kNominalColour{110, 110, 110};
 
@@ -48,6 +49,11 @@ void Check(const CalibratedParameters& p) {
   CheckValues(p, "estimate_std", p.estimate_std, "a finite, non-negative", non_negative);
   CheckValues(p, "nominal", p.nominal, "a finite, positive", positive);
   if (p.truth) CheckValues(p, "truth", *p.truth, "a finite, positive", positive);
+  if (!p.interval95.empty() && p.interval95.size() != p.names.size()) {
+    throw InputError("parameter figure: expected one interval95 per name (" +
+                     std::to_string(p.names.size()) + "), found " +
+                     std::to_string(p.interval95.size()));
+  }
 }
 
 std::string Format(const char* format, double a, double b = 0.0) {
@@ -183,6 +189,17 @@ Figure ParameterFigure(const CalibratedParameters& p) {
     ratios.series.push_back(bar.Series("", LineStyle::kSolid, ColumnColour(i), 2.0));
     ratios.series.push_back(Point(p.names[i] + " = " + Format("%.4f ± %.4f (2σ)", ratio, two_sigma),
                                   x, ratio, ColumnColour(i)));
+    if (i < p.interval95.size() && std::isfinite(p.interval95[i][0]) &&
+        std::isfinite(p.interval95[i][1])) {
+      const double lo = p.interval95[i][0] / reference[i], hi = p.interval95[i][1] / reference[i];
+      Pieces profile;
+      const double px = x + kProfileOffset;
+      profile.Add(px, lo, px, hi);
+      profile.Add(px - 0.5 * kCapHalfWidth, lo, px + 0.5 * kCapHalfWidth, lo);
+      profile.Add(px - 0.5 * kCapHalfWidth, hi, px + 0.5 * kCapHalfWidth, hi);
+      ratios.series.push_back(profile.Series(i == 0 ? "profile likelihood 95%" : "",
+                                             LineStyle::kDashed, ColumnColour(i), 1.5));
+    }
   }
 
   Figure figure{Title(p), {ratios}, 1000, 400};

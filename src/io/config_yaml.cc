@@ -131,6 +131,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("formulation", &p.formulation);
   v.Value("modes_per_span", &p.modes_per_span);
   v.Value("substeps", &p.substeps);
+  v.Value("profile_intervals", &p.profile_intervals);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);

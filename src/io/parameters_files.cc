@@ -1,5 +1,6 @@
 #include "railvbi/io/parameters_files.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -30,6 +31,14 @@ std::string ParametersJson(const CalibrationOutcome& o,
           << ", \"estimate\": " << JsonNumber(estimate)
           << ", \"std\": " << JsonNumber(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
       if (truth) out << ", \"true\": " << JsonNumber((*truth)(p));
+      if (!r.intervals.empty()) {
+        const LikelihoodInterval& in = r.intervals[i];
+        out << ", \"lower68\": " << JsonNumber(estimate * std::exp(in.lower68))
+            << ", \"upper68\": " << JsonNumber(estimate * std::exp(in.upper68))
+            << ", \"lower95\": " << JsonNumber(estimate * std::exp(in.lower95))
+            << ", \"upper95\": " << JsonNumber(estimate * std::exp(in.upper95))
+            << ", \"profile_minima\": " << (in.another_minimum ? "\"more than one\"" : "\"one\"");
+      }
       out << "}";
     }
     out << "\n  ],\n  \"correlation\": [";
@@ -88,6 +97,19 @@ std::string ParameterTable(const CalibrationOutcome& o,
       text += line;
     }
     text += "\n";
+  }
+  if (!r.intervals.empty()) {
+    text += "profile-likelihood intervals (where the cost rises by 0.5 and 1.92):\n";
+    for (size_t i = 0; i < r.calibrated.size(); ++i) {
+      const double estimate = o.Estimate(r.calibrated[i]);
+      const LikelihoodInterval& in = r.intervals[i];
+      std::snprintf(line, sizeof line, "%-9s 68%% [%.5g, %.5g]  95%% [%.5g, %.5g]%s\n",
+                    r.calibrated[i].Name().c_str(), estimate * std::exp(in.lower68),
+                    estimate * std::exp(in.upper68), estimate * std::exp(in.lower95),
+                    estimate * std::exp(in.upper95),
+                    in.another_minimum ? "  (more than one minimum)" : "");
+      text += line;
+    }
   }
   for (const std::string& w : r.warnings) text += "warning: " + w + "\n";
   text += "identifiability: " + r.verdict + "\n";

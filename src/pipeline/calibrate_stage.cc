@@ -1,10 +1,13 @@
 #include "railvbi/pipeline/calibrate_stage.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <future>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
@@ -52,6 +55,10 @@ CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterRepo
     data.estimate_std.push_back(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
     data.nominal.push_back(o.nominal(p));
     if (truth) data.truth->push_back((*truth)(p));
+    if (!r.intervals.empty()) {
+      const LikelihoodInterval& in = r.intervals[i];
+      data.interval95.push_back({estimate * std::exp(in.lower95), estimate * std::exp(in.upper95)});
+    }
   }
   return data;
 }
@@ -84,6 +91,36 @@ void ReadEstimates(const Problem& problem, const Config& config, CalibrationOutc
       out->crossing_estimate.push_back(out->nominal.array() *
                                        problem.CrossingTheta(c).array().exp());
   }
+}
+
+// Each free parameter's profile-likelihood intervals: its two one-sided scans, all 2 x free of
+// them spread over the hardware's threads (each point re-minimizes the others from the
+// solution, which it only reads).
+std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& problem,
+                                                    const Eigen::VectorXd& theta_std) {
+  const int scans = 2 * static_cast<int>(theta_std.size());
+  const double at_solution = problem.cost();
+  std::vector<LikelihoodInterval> sides(scans);
+  std::atomic<int> next{0};
+  const auto work = [&] {
+    for (int s = next++; s < scans; s = next++) {
+      const int j = s / 2;
+      const auto rise = [&](double offset) -> std::optional<double> {
+        const std::optional<double> cost = problem.ProfiledCost(j, offset);
+        if (!cost) return std::nullopt;
+        return *cost - at_solution;
+      };
+      sides[s] = ScanProfileLikelihood(rise, theta_std(j), {}, s % 2 == 0 ? +1 : -1);
+    }
+  };
+  const int threads =
+      std::max(1, std::min(static_cast<int>(std::thread::hardware_concurrency()), scans));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+  for (std::thread& t : pool) t.join();
+  std::vector<LikelihoodInterval> intervals;
+  for (int j = 0; 2 * j < scans; ++j) intervals.push_back(MergeSides(sides[2 * j], sides[2 * j + 1]));
+  return intervals;
 }
 
 // The crossings' inputs on a model of fewer modes: their starts projected onto its basis.
@@ -147,6 +184,8 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   out.smoother.R_std_m = problem.ProfileStdAtKnots();
   ReadEstimates(problem, config, &out);
   ReportParameters(problem, options, &out);
+  if (config.calibration.profile_intervals && out.report)
+    AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std), &*out.report);
   r.covariance_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -233,6 +233,26 @@ TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
   const ModelFit& fit = *out.smoother.report.model_fit;
   EXPECT_EQ(fit.verdict, "consistent") << fit.reason;
   for (const ChannelFit& channel : fit.channels) EXPECT_NEAR(channel.reduced_chi_square, 1.0, 0.15);
+  // Issue 9's item 3 on the same run: each parameter's profile-likelihood intervals bracket its
+  // estimate, nested, one minimum; the default job's cost is near quadratic after the bridge's
+  // start prior (docs/calibration.md), so they are near the Gauss-Newton +-1 and 1.96 std.
+  ASSERT_TRUE(out.report.has_value());
+  ASSERT_EQ(out.report->intervals.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    const LikelihoodInterval& in = out.report->intervals[i];
+    const double std = out.report->theta_std(static_cast<Eigen::Index>(i));
+    SCOPED_TRACE(out.report->calibrated[i].Name());
+    std::printf("%s: 68%% [%+.3f, %+.3f] std, 95%% [%+.3f, %+.3f] std (%d evaluations)\n",
+                out.report->calibrated[i].Name().c_str(), in.lower68 / std, in.upper68 / std,
+                in.lower95 / std, in.upper95 / std, in.evaluations);
+    EXPECT_FALSE(in.another_minimum);
+    EXPECT_LT(in.lower95, in.lower68);
+    EXPECT_LT(in.upper68, in.upper95);
+    EXPECT_NEAR(in.lower68 / std, -1.0, 0.25);
+    EXPECT_NEAR(in.upper68 / std, 1.0, 0.25);
+    EXPECT_NEAR(in.lower95 / std, -1.96, 0.5);
+    EXPECT_NEAR(in.upper95 / std, 1.96, 0.5);
+  }
 }
 
 TEST(Calibration, ModelFitIsInconsistentForThePaperModelOnAFullTruth) {

@@ -84,6 +84,14 @@ class OutputErrorProblem {
   Eigen::VectorXd ReducedGradient() const;
   // The covariance of FreeParameters(): the inverse of the reduced information with the prior.
   std::optional<Eigen::MatrixXd> ParameterCovariance() const;
+  // The profile likelihood's building block: the cost minimized over the other free parameters
+  // (and z) with free parameter j held at the solution's value + `offset` (a log-multiplier),
+  // by Gauss-Newton steps from the covariance's prediction of the others until the predicted
+  // decrease is below 1e-3 (which is then subtracted). Reads the solution without changing it,
+  // so calls may run concurrently. Nothing when the inner problem cannot be solved.
+  std::optional<double> ProfiledCost(int j, double offset) const;
+  // The cost at the solution (the profile's reference).
+  double cost() const;
   // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution.
   std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
   // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
@@ -94,6 +102,10 @@ class OutputErrorProblem {
 
  private:
   struct Linearization;
+  // The gradient (D^T r plus the prior's) and the information (D^T D plus the prior's) of the
+  // free parameters at a linearization with its sensitivity.
+  Eigen::VectorXd GradientAt(const Linearization& L) const;
+  Eigen::MatrixXd InformationAt(const Linearization& L) const;
   // The measurement rows of a residual vector, per crossing.
   std::vector<Eigen::MatrixX2d> MeasurementRows(const Eigen::VectorXd& residual) const;
   // Solves the inner problem at `theta`; with `sensitivity` also the reduced Jacobian of the

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/profile_likelihood.h"
 #include "railvbi/calibrate/theta_layout.h"
 
 namespace railvbi {
@@ -26,7 +27,14 @@ struct ParameterReport {
   std::vector<IdentifiabilityDirection> directions;  // largest std first
   std::vector<std::string> warnings;                 // one line per problem
   std::string verdict;                               // "all determined" or a summary
+  // Per calibrated parameter its profile-likelihood intervals in theta (offsets from theta);
+  // empty when not computed (AddLikelihoodIntervals).
+  std::vector<LikelihoodInterval> intervals;
 };
+
+// Adds the profile-likelihood intervals to a report, with a warning for each parameter whose
+// scan found more than one minimum (the verdict then says so).
+void AddLikelihoodIntervals(std::vector<LikelihoodInterval> intervals, ParameterReport* report);
 
 // From the calibrated scalars' log-multipliers, their covariance and their prior's sigmas (in
 // the order of `calibrated`). A direction counts as not determined when its posterior std

@@ -1,6 +1,7 @@
 #ifndef RAILVBI_EVALUATE_PARAMETER_FIGURE_H_
 #define RAILVBI_EVALUATE_PARAMETER_FIGURE_H_
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,12 +18,16 @@ struct CalibratedParameters {
   std::vector<double> estimate_std;            // standard deviation of the estimate (same unit)
   std::vector<double> nominal;                 // the prior's centre, where the calibration started
   std::optional<std::vector<double>> truth{};  // known for simulated data
+  // Optional per parameter the profile-likelihood 95% interval [lower, upper] (same unit; a
+  // NaN bound is not drawn): a second bar beside the 2-sigma one, where the cost is skewed.
+  std::vector<std::array<double, 2>> interval95{};
 };
 
 // The figure of how good a calibration is, one column per parameter (column i at x = i + 1,
 // named on the x axis): the estimate divided by the truth (by the nominal when the truth is
 // unknown) with a 2-sigma error bar, the legend giving each as "k = 0.9949 ± 0.0161 (2σ)",
-// the nominal and the truth marked by short horizontal lines. With a truth a second panel
+// the nominal and the truth marked by short horizontal lines, and the profile-likelihood 95%
+// interval (when given) as a thinner dashed bar just right of it. With a truth a second panel
 // shows (estimate - truth) / std against the +-2 sigma lines, since the bars can be small
 // beside the nominal's offset. The title gives the parameter furthest from its truth, in
 // percent and in sigmas (without a truth: the largest 2 sigma relative to its estimate).

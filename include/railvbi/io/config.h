@@ -112,6 +112,10 @@ struct CalibrationConfig {
   // Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
   // 0.4 std at 1%); 2 leaves a quarter of it at twice the recurrence's time.
   int substeps = 1;
+  // The strong formulation's profile-likelihood intervals of each parameter (lower68 ..
+  // upper95 in parameters.json; two one-sided scans per parameter, each point re-minimizing the
+  // others: about 1 s on the default job).
+  bool profile_intervals = true;
   // `calibrate` first solves with this many modes per span (0: skip), then with the
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).
