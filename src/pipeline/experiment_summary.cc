@@ -344,6 +344,25 @@ const std::vector<std::string>& SummaryMetrics() {
   return metrics;
 }
 
+// The fraction of `rows` with both bounds <p>_lower<level>, <p>_upper<level> whose truth they
+// hold (NaN without the columns or any such row).
+double IntervalCoverage(const ResultTable& table, const std::string& name, const std::string& level,
+                        const std::vector<size_t>& rows) {
+  if (table.Column(name + "_lower" + level) < 0 || table.Column(name + "_upper" + level) < 0)
+    return kNaN;
+  const auto lower = ColumnValues(table, name + "_lower" + level, rows);
+  const auto upper = ColumnValues(table, name + "_upper" + level, rows);
+  const auto truth = ColumnValues(table, name + "_true", rows);
+  int cases = 0, held = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (!std::isfinite(lower[k]) || !std::isfinite(upper[k]) || !std::isfinite(truth[k]))
+      continue;
+    ++cases;
+    if (lower[k] <= truth[k] && truth[k] <= upper[k]) ++held;
+  }
+  return cases > 0 ? static_cast<double>(held) / cases : kNaN;
+}
+
 std::vector<CoverageSummary> SummarizeCoverage(const ResultTable& table,
                                                const std::vector<size_t>& rows) {
   std::vector<CoverageSummary> out;
@@ -386,6 +405,8 @@ std::vector<CoverageSummary> SummarizeCoverage(const ResultTable& table,
     s.spread_pct = z.size() > 1 ? 100.0 * std::sqrt(ee / (z.size() - 1)) : kNaN;
     s.coverage68 /= s.cases;
     s.coverage95 /= s.cases;
+    s.profile_coverage68 = IntervalCoverage(table, name, "68", rows);
+    s.profile_coverage95 = IntervalCoverage(table, name, "95", rows);
     out.push_back(s);
   }
   return out;
@@ -468,9 +489,11 @@ std::string ResultsMarkdown(const Sweep& sweep, const ResultTable& table) {
     md +=
         "\n## Calibrated parameters: error and the honesty of the reported std\n\n"
         "z = (estimate - truth) / std; an honest std gives mean z near 0, sd z near 1 and "
-        "coverages near 68% and 95%.\n\n" +
+        "coverages near 68% and 95%. The last column: how often the profile-likelihood "
+        "intervals (lower68..upper68, lower95..upper95 of parameters.json) held the truth.\n\n" +
         header({"parameter", "cases", "median abs error %", "spread %", "mean z", "sd z",
-                "68% held", "95% held", "beyond 4σ", "worst case (z)"});
+                "68% held", "95% held", "beyond 4σ", "worst case (z)",
+                "profile 68% / 95% held"});
     for (const GridPoint& p : points) {
       for (const CoverageSummary& s :
            SummarizeCoverage(table, RowsOf(table, p.rows, "calibrate"))) {
@@ -479,7 +502,12 @@ std::string ResultsMarkdown(const Sweep& sweep, const ResultTable& table) {
               " | " + Format(s.mean_z, "%+.2f") + " | " + Format(s.std_z, "%.2f") + " | " +
               Format(100.0 * s.coverage68, "%.0f%%") + " | " +
               Format(100.0 * s.coverage95, "%.0f%%") + " | " + std::to_string(s.beyond4) + " | " +
-              s.worst_case + " (" + Format(s.worst_z, "%+.2f") + ") |\n";
+              s.worst_case + " (" + Format(s.worst_z, "%+.2f") + ") | " +
+              (std::isnan(s.profile_coverage68)
+                   ? std::string("-")
+                   : Format(100.0 * s.profile_coverage68, "%.0f%%") + " / " +
+                         Format(100.0 * s.profile_coverage95, "%.0f%%")) +
+              " |\n";
       }
     }
   }

@@ -26,10 +26,14 @@ struct CoverageSummary {
   int beyond4 = 0;                            // |z| > 4
   std::string worst_case;                     // the case of the largest |z|
   double worst_z = 0.0;
+  // The profile-likelihood intervals' (columns <p>_lower68 .. <p>_upper95): the fraction of
+  // the cases with both bounds whose truth they hold; NaN without such columns or cases.
+  double profile_coverage68 = 0.0, profile_coverage95 = 0.0;
 };
 
-// The coverage of every calibrated parameter (columns <p>_estimate, <p>_std, <p>_true) over
-// the calibrate rows of `rows` (indices into the table).
+// The coverage of every calibrated parameter (columns <p>_estimate, <p>_std, <p>_true, and the
+// profile-likelihood bounds when there) over the calibrate rows of `rows` (indices into the
+// table).
 std::vector<CoverageSummary> SummarizeCoverage(const ResultTable& table,
                                                const std::vector<size_t>& rows);
 
