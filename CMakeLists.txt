@@ -26,7 +26,8 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 file(GLOB_RECURSE RAILVBI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
 add_library(railvbi STATIC ${RAILVBI_SOURCES})
 target_include_directories(railvbi PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_include_directories(railvbi PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# PUBLIC: calibrate/cholmod_least_squares.h names CHOLMOD's types.
+target_include_directories(railvbi PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(railvbi PUBLIC Eigen3::Eigen glog::glog yaml-cpp Ceres::ceres
                       PRIVATE PkgConfig::PLPLOT ${CHOLMOD_LIBRARY})
 

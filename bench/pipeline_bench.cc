@@ -66,8 +66,9 @@ BENCHMARK(BM_SmootherExample2)->Unit(benchmark::kSecond)->Iterations(1);
 // Issue 4's acceptance 11: the calibrator on example-2 crossings at 1 kHz with 8 estimator
 // modes per span (the default job with k 0.8, mc 1.2, E 0.85 in the estimator), from the
 // filter's start to the parameters with their covariance and the profile with its standard
-// deviations: coarse stage, fine stage and covariances. Argument: the number of crossings
-// (speeds spread over 150-250 km/h, each with its own noise). The peak resident memory is the
+// deviations: coarse stage, fine stage, covariances and (second argument 1) the
+// profile-likelihood intervals. First argument: the number of crossings (speeds spread over
+// 150-250 km/h, each with its own noise). The peak resident memory is the
 // process's: run one argument per process (--benchmark_filter=.../3$) for its own figure.
 void BM_CalibrateExample2(benchmark::State& state) {
   Config config = Load("default.yaml");
@@ -75,6 +76,7 @@ void BM_CalibrateExample2(benchmark::State& state) {
   config.estimator.parameter_factors.mc = 1.2;
   config.estimator.parameter_factors.E = 0.85;
   config.filter.methods = {"vbi"};
+  config.calibration.profile_intervals = state.range(1) != 0;
   const int crossings = static_cast<int>(state.range(0));
   std::vector<SmoothingCrossing> inputs;
   int samples = 0;
@@ -94,7 +96,7 @@ void BM_CalibrateExample2(benchmark::State& state) {
     outcome = RunCalibration(config, inputs);
     benchmark::DoNotOptimize(outcome);
   }
-  // The solver's own clocks: both variable-projection stages, and the covariances.
+  // The solver's own clocks: both stages, and the covariances with the intervals.
   state.counters["solve_s"] = outcome.smoother.report.solve_time_s;
   state.counters["covariance_s"] = outcome.smoother.report.covariance_time_s;
   rusage usage;
@@ -103,9 +105,11 @@ void BM_CalibrateExample2(benchmark::State& state) {
   state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
 }
 BENCHMARK(BM_CalibrateExample2)
-    ->Arg(1)
-    ->Arg(3)
-    ->Arg(10)
+    ->ArgNames({"crossings", "intervals"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({3, 1})
+    ->Args({10, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

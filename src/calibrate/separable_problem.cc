@@ -12,13 +12,15 @@ namespace railvbi {
 namespace {
 
 constexpr int kTheta = -1, kConstant = -2;
-// Residual blocks are evaluated by this many threads (the machines here have two cores).
-constexpr int kThreads = 2;
 
 }  // namespace
 
-SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
-    : problem_(problem), theta_(theta) {
+SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta, int num_threads)
+    : problem_(problem),
+      theta_(theta),
+      num_threads_(num_threads > 0
+                       ? num_threads
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
   std::vector<double*> all;
   problem->GetParameterBlocks(&all);
   std::map<const double*, int>& offset = inner_offset_;
@@ -134,7 +136,8 @@ SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta)
     }
   }
   normal_.finalize();
-  normal_share_.assign(normal_.nonZeros(), 0.0);  // touched here, not in the first Linearize()
+  // Touched here, not in the first Linearize().
+  normal_shares_.assign(num_threads_ - 1, std::vector<double>(normal_.nonZeros(), 0.0));
   for (Block& b : blocks_) {
     int column = 0;
     for (size_t p = 0; p < b.parameters.size(); ++p) {
@@ -237,7 +240,7 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
   if (derivatives == Derivatives::kJacobianAndNormal) {
     normal = normal_.valuePtr();
     std::fill_n(normal, normal_.nonZeros(), 0.0);
-    normal_share_.assign(normal_.nonZeros(), 0.0);
+    for (std::vector<double>& share : normal_shares_) std::fill(share.begin(), share.end(), 0.0);
   }
 
   const auto evaluate = [&](size_t first, size_t last, double* cost, double* normal_values) {
@@ -297,20 +300,25 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
       }
     }
   };
-  double costs[kThreads] = {0.0};
+  // Each thread a contiguous range of blocks (their rows of r, J_theta and J_z^T are its own)
+  // and its own share of the normal matrix: the first the matrix itself, the others summed in.
+  std::vector<double> costs(num_threads_, 0.0);
   std::vector<std::thread> threads;
-  const size_t chunk = (blocks_.size() + kThreads - 1) / kThreads;
-  for (int t = 0; t < kThreads; ++t) {
+  const size_t chunk = (blocks_.size() + num_threads_ - 1) / num_threads_;
+  for (int t = 0; t < num_threads_; ++t) {
     const size_t first = std::min(blocks_.size(), t * chunk);
     const size_t last = std::min(blocks_.size(), first + chunk);
-    double* normal_values = normal == nullptr ? nullptr : t == 0 ? normal : normal_share_.data();
+    double* normal_values = normal == nullptr ? nullptr
+                            : t == 0          ? normal
+                                              : normal_shares_[t - 1].data();
     threads.emplace_back(evaluate, first, last, &costs[t], normal_values);
   }
   for (std::thread& t : threads) t.join();
   if (normal != nullptr) {
-    static_assert(kThreads == 2, "the normal matrix is summed from two shares");
-    Eigen::Map<Eigen::VectorXd>(normal, normal_.nonZeros()) +=
-        Eigen::Map<const Eigen::VectorXd>(normal_share_.data(), normal_.nonZeros());
+    for (const std::vector<double>& share : normal_shares_) {
+      Eigen::Map<Eigen::VectorXd>(normal, normal_.nonZeros()) +=
+          Eigen::Map<const Eigen::VectorXd>(share.data(), normal_.nonZeros());
+    }
   }
   double cost = 0.0;
   for (double c : costs) cost += c;

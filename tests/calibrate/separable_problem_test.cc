@@ -107,5 +107,85 @@ TEST_F(SeparableProblemTest, NormalMatrixFollowsTheParameters) {
   EXPECT_TRUE(Eigen::MatrixXd(separable.jacobian_t()).isApprox(dense_J_z_t, 1e-14));
 }
 
+// The thread count only splits the work: 1, 2, 3 and 5 threads (more than blocks) give the
+// same residuals, J_theta, J_z^T, normal matrix and cost.
+TEST_F(SeparableProblemTest, ThreadCountDoesNotChangeTheLinearization) {
+  using Derivatives = SeparableProblem::Derivatives;
+  SeparableProblem one(&problem_, theta_.data(), 1);
+  ASSERT_EQ(one.num_threads(), 1);
+  Eigen::VectorXd r1;
+  Eigen::MatrixXd J1;
+  const double cost1 = one.Linearize(&r1, &J1, Derivatives::kJacobianAndNormal);
+  for (int threads : {2, 3, 5}) {
+    SeparableProblem many(&problem_, theta_.data(), threads);
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    for (int call = 0; call < 2; ++call) {  // the shares are cleared between calls
+      EXPECT_NEAR(many.Linearize(&r, &J, Derivatives::kJacobianAndNormal), cost1, 1e-14 * cost1);
+      EXPECT_TRUE(r.isApprox(r1, 1e-15)) << threads;
+      EXPECT_TRUE(J.isApprox(J1, 1e-15)) << threads;
+      EXPECT_TRUE(Eigen::MatrixXd(many.normal()).isApprox(Eigen::MatrixXd(one.normal()), 1e-14))
+          << threads << " threads, call " << call;
+      EXPECT_TRUE(
+          Eigen::MatrixXd(many.jacobian_t()).isApprox(Eigen::MatrixXd(one.jacobian_t()), 1e-15));
+    }
+  }
+  EXPECT_GE(SeparableProblem(&problem_, theta_.data()).num_threads(), 1);  // the hardware's
+}
+
+// Against Ceres' own evaluation of the same problem (without the robust loss, whose Ceres
+// corrector differs from the reweighting here by design): the cost, the residuals and the
+// Jacobian, with J_z in the problem's block order and J_theta after it.
+TEST(SeparableProblem, MatchesCeresProblemEvaluate) {
+  Eigen::Matrix<double, 1, 1> a, e;
+  Eigen::Vector2d b, d, theta;
+  Eigen::Vector3d c;
+  a << 0.5;
+  b << 1.0, -2.0;
+  c << 0.1, 0.2, 0.3;
+  d << 2.0, 3.0;
+  e << 7.0;
+  theta << 1.5, -0.5;
+  ceres::Problem problem;
+  using Cost = ceres::AutoDiffCostFunction<MixingResidual, 3, 1, 2, 3, 2>;
+  problem.AddResidualBlock(new Cost(new MixingResidual(1)), nullptr, a.data(), b.data(), c.data(),
+                           theta.data());
+  problem.AddResidualBlock(new Cost(new MixingResidual(2)), nullptr, e.data(), d.data(), c.data(),
+                           theta.data());
+  problem.AddResidualBlock(new Cost(new MixingResidual(3)), nullptr, a.data(), d.data(), c.data(),
+                           theta.data());
+  problem.SetParameterBlockConstant(e.data());
+  SeparableProblem separable(&problem, theta.data());
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J_theta;
+  const double cost =
+      separable.Linearize(&r, &J_theta, SeparableProblem::Derivatives::kJacobianAndNormal);
+
+  ceres::Problem::EvaluateOptions options;
+  std::vector<double*> blocks;
+  problem.GetParameterBlocks(&blocks);
+  for (double* block : blocks) {
+    if (block != theta.data() && !problem.IsParameterBlockConstant(block))
+      options.parameter_blocks.push_back(block);
+  }
+  options.parameter_blocks.push_back(theta.data());
+  double ceres_cost = 0.0;
+  std::vector<double> ceres_residuals;
+  ceres::CRSMatrix crs;
+  ASSERT_TRUE(problem.Evaluate(options, &ceres_cost, &ceres_residuals, nullptr, &crs));
+  EXPECT_NEAR(cost, ceres_cost, 1e-14 * ceres_cost);
+  ASSERT_EQ(r.size(), static_cast<Eigen::Index>(ceres_residuals.size()));
+  for (Eigen::Index i = 0; i < r.size(); ++i) EXPECT_NEAR(r(i), ceres_residuals[i], 1e-14);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) jacobian(row, crs.cols[k]) = crs.values[k];
+  }
+  const int nz = separable.num_inner();
+  ASSERT_EQ(crs.num_cols, nz + 2);
+  EXPECT_TRUE(Eigen::MatrixXd(separable.jacobian_t()).transpose().isApprox(jacobian.leftCols(nz),
+                                                                            1e-14));
+  EXPECT_TRUE(J_theta.isApprox(jacobian.rightCols(2), 1e-14));
+}
+
 }  // namespace
 }  // namespace railvbi

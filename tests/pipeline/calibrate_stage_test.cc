@@ -28,9 +28,13 @@ Simulated Simulate(const Config& config) {
   Simulated s;
   s.sim = SimulateFromConfig(config);
   const auto& noise = s.sim.noise;
-  const Eigen::Matrix2d P =
-      Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
-          .asDiagonal();
+  // As `run` takes it: the recorded covariance, floored for a noise-free crossing.
+  const Eigen::Matrix2d P = FilterMeasurementCovariance(
+      config,
+      Eigen::Matrix2d(
+          Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
+              .asDiagonal()),
+      "the simulated crossing");
   Config filter_config = config;
   filter_config.filter.methods = {"vbi"};
   std::vector<std::string> notes;
@@ -220,6 +224,28 @@ TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
   EXPECT_EQ(RunCalibration(c, {s.input}).report->verdict, "all determined");
   EXPECT_EQ(RunCalibration(DefaultJob(), {s.input}).report->verdict, "all determined");
 }
+
+// Issue 9's acceptance 3: clean data does not break the calibrator. The default job from its
+// wrong start (k 0.8, mc 1.15, E 1.2) with no noise (the covariance floored at 1e-12, the
+// whitened residuals then model error alone) and with 0.5% noise: converged, each parameter
+// within 1% (measured over 10 random starts each: within 0.25%; docs/validation.md).
+class CleanData : public ::testing::TestWithParam<double> {};
+
+TEST_P(CleanData, CalibrateConvergesWithinOnePercent) {
+  Config c = DefaultJob();
+  c.measurement.noise_level = GetParam();
+  c.calibration.profile_intervals = false;  // not what this checks
+  const Simulated s = Simulate(c);
+  const CalibrationOutcome out = RunCalibration(c, {s.input});
+  ASSERT_TRUE(out.smoother.report.converged) << out.smoother.report.message;
+  for (const ModelParameter p : {kSpringK, kBodyMassMc, kModulusE}) {
+    std::printf("noise %.3f: %s %.5f of the truth\n", GetParam(), ModelParameterName(p),
+                Ratio(c, out, p));
+    EXPECT_NEAR(Ratio(c, out, p), 1.0, 0.01) << ModelParameterName(p);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NoiseLevels, CleanData, ::testing::Values(0.0, 0.005));
 
 // Issue 9's acceptance 4: the model-fit test of the output-error calibrator tells a model that
 // explains the data (the default job: full fidelity, estimator and truth) from one that cannot

@@ -19,7 +19,10 @@ class SeparableProblem {
  public:
   using SparseMatrix = Eigen::SparseMatrix<double>;
 
-  SeparableProblem(ceres::Problem* problem, double* theta);
+  // Linearize() evaluates the residual blocks on `num_threads` threads (<= 0: the hardware's).
+  SeparableProblem(ceres::Problem* problem, double* theta, int num_threads = 0);
+
+  int num_threads() const { return num_threads_; }
 
   int num_inner() const { return num_inner_; }
   int num_theta() const { return num_theta_; }
@@ -83,9 +86,10 @@ class SeparableProblem {
   bool linear_in_z_ = true;
   SparseMatrix jacobian_t_;  // J_z^T
   SparseMatrix normal_;      // J_z^T J_z's lower triangle
-  // The second thread's share of the normal matrix, summed into it after (kept between calls:
+  int num_threads_;
+  // The other threads' shares of the normal matrix, summed into it after (kept between calls:
   // fresh memory costs page faults that cost as much as the sums).
-  std::vector<double> normal_share_;
+  std::vector<std::vector<double>> normal_shares_;
 };
 
 }  // namespace railvbi
