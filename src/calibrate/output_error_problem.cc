@@ -17,6 +17,11 @@ namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// ProfiledCost stops re-minimizing when a Gauss-Newton step would lower the cost by less than
+// this, and subtracts that predicted decrease: the estimate's error is a fraction of it, far
+// below the profile likelihood's thresholds (0.5 and 1.92).
+constexpr double kProfiledCostTolerance = 2e-2;
+
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -423,7 +428,7 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
     const Eigen::VectorXd step = H.ldlt().solve(-g);
     const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
     estimate = L->cost - std::max(predicted, 0.0);
-    if (predicted < 1e-3) break;
+    if (predicted < kProfiledCostTolerance) break;
     for (size_t i = 0; i < others.size(); ++i) theta(free_[others[i]]) += step(i);
   }
   return estimate;

@@ -152,7 +152,10 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     Config coarse_config = config;
     coarse_config.estimator.modes_per_span = coarse_modes;
     const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
-    OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), options);
+    // On the samples alone: it only starts the fine stage, whose substeps remove its bias.
+    SmootherOptions coarse_options = options;
+    coarse_options.substeps = 1;
+    OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), coarse_options);
     const OutputErrorSummary s = coarse_problem.Calibrate(solve_options, /*verbose=*/true);
     if (s.usable) problem.set_theta(coarse_problem.theta());
     coarse_time_s = s.time_s;

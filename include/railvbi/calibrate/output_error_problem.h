@@ -87,7 +87,7 @@ class OutputErrorProblem {
   // The profile likelihood's building block: the cost minimized over the other free parameters
   // (and z) with free parameter j held at the solution's value + `offset` (a log-multiplier),
   // by Gauss-Newton steps from the covariance's prediction of the others until the predicted
-  // decrease is below 1e-3 (which is then subtracted). Reads the solution without changing it,
+  // decrease is below 0.02 (which is then subtracted). Reads the solution without changing it,
   // so calls may run concurrently. Nothing when the inner problem cannot be solved.
   std::optional<double> ProfiledCost(int j, double offset) const;
   // The cost at the solution (the profile's reference).
