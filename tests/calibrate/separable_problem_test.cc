@@ -34,12 +34,17 @@ class SeparableProblemTest : public ::testing::Test {
     d_ << 2.0, 3.0;
     e_ << 7.0;
     theta_ << 1.5, -0.5;
-    // Blocks in different orders and combinations, one of them constant (e_).
-    problem_.AddResidualBlock(Mixing(1), nullptr, a_.data(), b_.data(), c_.data(), theta_.data());
-    problem_.AddResidualBlock(Mixing(2), new ceres::HuberLoss(0.5), e_.data(), d_.data(), c_.data(),
+    AddBlocks(&problem_, new ceres::HuberLoss(0.5));
+  }
+
+  // Blocks in different orders and combinations, one of them constant (e_), the second under
+  // `second_loss` (may be null).
+  void AddBlocks(ceres::Problem* problem, ceres::LossFunction* second_loss) {
+    problem->AddResidualBlock(Mixing(1), nullptr, a_.data(), b_.data(), c_.data(), theta_.data());
+    problem->AddResidualBlock(Mixing(2), second_loss, e_.data(), d_.data(), c_.data(),
                               theta_.data());
-    problem_.AddResidualBlock(Mixing(3), nullptr, a_.data(), d_.data(), c_.data(), theta_.data());
-    problem_.SetParameterBlockConstant(e_.data());
+    problem->AddResidualBlock(Mixing(3), nullptr, a_.data(), d_.data(), c_.data(), theta_.data());
+    problem->SetParameterBlockConstant(e_.data());
   }
 
   static ceres::CostFunction* Mixing(int seed) {
@@ -136,26 +141,11 @@ TEST_F(SeparableProblemTest, ThreadCountDoesNotChangeTheLinearization) {
 // Against Ceres' own evaluation of the same problem (without the robust loss, whose Ceres
 // corrector differs from the reweighting here by design): the cost, the residuals and the
 // Jacobian, with J_z in the problem's block order and J_theta after it.
-TEST(SeparableProblem, MatchesCeresProblemEvaluate) {
-  Eigen::Matrix<double, 1, 1> a, e;
-  Eigen::Vector2d b, d, theta;
-  Eigen::Vector3d c;
-  a << 0.5;
-  b << 1.0, -2.0;
-  c << 0.1, 0.2, 0.3;
-  d << 2.0, 3.0;
-  e << 7.0;
-  theta << 1.5, -0.5;
+TEST_F(SeparableProblemTest, MatchesCeresProblemEvaluate) {
   ceres::Problem problem;
-  using Cost = ceres::AutoDiffCostFunction<MixingResidual, 3, 1, 2, 3, 2>;
-  problem.AddResidualBlock(new Cost(new MixingResidual(1)), nullptr, a.data(), b.data(), c.data(),
-                           theta.data());
-  problem.AddResidualBlock(new Cost(new MixingResidual(2)), nullptr, e.data(), d.data(), c.data(),
-                           theta.data());
-  problem.AddResidualBlock(new Cost(new MixingResidual(3)), nullptr, a.data(), d.data(), c.data(),
-                           theta.data());
-  problem.SetParameterBlockConstant(e.data());
-  SeparableProblem separable(&problem, theta.data());
+  AddBlocks(&problem, nullptr);
+  double* const theta = theta_.data();
+  SeparableProblem separable(&problem, theta);
   Eigen::VectorXd r;
   Eigen::MatrixXd J_theta;
   const double cost =
@@ -165,10 +155,10 @@ TEST(SeparableProblem, MatchesCeresProblemEvaluate) {
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);
   for (double* block : blocks) {
-    if (block != theta.data() && !problem.IsParameterBlockConstant(block))
+    if (block != theta && !problem.IsParameterBlockConstant(block))
       options.parameter_blocks.push_back(block);
   }
-  options.parameter_blocks.push_back(theta.data());
+  options.parameter_blocks.push_back(theta);
   double ceres_cost = 0.0;
   std::vector<double> ceres_residuals;
   ceres::CRSMatrix crs;
