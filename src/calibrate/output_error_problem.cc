@@ -143,7 +143,8 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
                                         nullptr};
       for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots.col(i).data());
       Eigen::VectorXd r0(n);
-      CHECK(residual->Evaluate(parameters.data(), r0.data(), jacobians.data()));
+      // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
+      if (!residual->Evaluate(parameters.data(), r0.data(), jacobians.data())) return nullptr;
       // Phi_{k+1} = -J_next^-1 (J_previous Phi_{k-1} + J_current Phi_k + J_c), likewise phi.
       Eigen::MatrixXd rhs = J_blocks[0] * Phi[0] + J_blocks[1] * Phi[1];
       for (size_t i = 0; i < knots.size(); ++i) rhs.col(coefficient0 + knots[i]) += J_knots.col(i);
@@ -212,13 +213,13 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   }
   L.cost = 0.5 * (L.residual.squaredNorm() + prior);
   if (!std::isfinite(L.cost)) return nullptr;
-  if (sensitivity) AddSensitivity(&L);
+  if (sensitivity && !AddSensitivity(&L)) return nullptr;
   return lin;
 }
 
-void OutputErrorProblem::AddSensitivity(Linearization* lin) const {
+bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   Linearization& L = *lin;
-  if (free_.empty() || L.reduced_jacobian.size() > 0) return;
+  if (free_.empty() || L.reduced_jacobian.size() > 0) return true;
   const int n = n_;
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd& theta = L.theta;
@@ -243,12 +244,12 @@ void OutputErrorProblem::AddSensitivity(Linearization* lin) const {
                                                theta.data()};
       for (const int knot : knots) parameters.push_back(&coefficients(knot));
       Eigen::VectorXd r(n);
-      CHECK(residual.Evaluate(parameters.data(), r.data(), nullptr));
+      if (!residual.Evaluate(parameters.data(), r.data(), nullptr)) return false;
       q[2] = -L.J_next[c][k].solve(r);
       parameters[2] = q[2].data();
       std::vector<double*> jacobians(parameters.size(), nullptr);
       jacobians[3] = J_theta.data();
-      CHECK(residual.Evaluate(parameters.data(), r.data(), jacobians.data()));
+      if (!residual.Evaluate(parameters.data(), r.data(), jacobians.data())) return false;
       Eigen::MatrixXd rhs = L.J_previous[c][k] * S[0] + L.J_current[c][k] * S[1];
       for (Eigen::Index j = 0; j < p; ++j) rhs.col(j) += J_theta.col(free_[j]);
       S[2] = -L.J_next[c][k].solve(rhs);
@@ -268,6 +269,7 @@ void OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       QtE.topRows(nz_));
   QtE.topRows(nz_).setZero();
   L.reduced_jacobian = L.qr.householderQ() * QtE;
+  return true;
 }
 
 Eigen::VectorXd OutputErrorProblem::coefficients() const {
@@ -333,7 +335,9 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     VLOG(1) << "output-error step " << summary.iterations << ": cost " << at_->cost << " -> "
             << (next ? next->cost : NAN) << ", gain " << gain << ", lambda " << lambda;
     if (verbose) VLOG(2) << "step " << step.transpose();
-    if (!(gain > 1e-3)) {
+    // The accepted point's sensitivity (its forward pass and QR are done); a point whose
+    // sensitivity cannot be evaluated is rejected like one that did not decrease the cost.
+    if (!(gain > 1e-3) || !AddSensitivity(next.get())) {
       lambda *= nu;
       nu *= 2.0;
       if (lambda > 1e12) {
@@ -346,7 +350,6 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     const double decrease = at_->cost - next->cost;
     const double previous_cost = at_->cost;
     const Eigen::VectorXd theta_before = theta_;
-    AddSensitivity(next.get());  // the accepted point's: its forward pass and QR are done
     at_ = std::move(next);
     theta_ = trial;
     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));

@@ -112,7 +112,8 @@ class OutputErrorProblem {
   // free parameters. Nothing when the inner problem is singular.
   std::unique_ptr<Linearization> Linearize(const Eigen::VectorXd& theta, bool sensitivity) const;
   // The reduced Jacobian of the free parameters at a solved linearization (once).
-  void AddSensitivity(Linearization* lin) const;
+  // False when a residual cannot be evaluated (the point is then unusable).
+  bool AddSensitivity(Linearization* lin) const;
   Eigen::VectorXd coefficients() const;
   Eigen::Index QIndex(int crossing, int sample) const { return 2 * n_ * crossing + n_ * sample; }
 
