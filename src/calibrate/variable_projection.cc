@@ -64,8 +64,21 @@ struct VariableProjection::Workspace {
   double setup_time_s = 0.0;
 };
 
+bool VariableProjectionOptions::IsValid(std::string* why) const {
+  if (max_iterations < 1 || max_inner_iterations < 1 || !(step_tolerance > 0.0) ||
+      !(cost_tolerance > 0.0) || !(min_gain_ratio >= 0.0 && min_gain_ratio < 1.0)) {
+    *why =
+        "variable projection: expected max_iterations and max_inner_iterations >= 1, positive "
+        "tolerances and min_gain_ratio in [0, 1)";
+    return false;
+  }
+  return true;
+}
+
 VariableProjection::VariableProjection(ceres::Problem* problem, double* nonlinear_block,
                                        VariableProjectionOptions options) {
+  std::string why;
+  CHECK(options.IsValid(&why)) << why;
   const auto start = std::chrono::steady_clock::now();
   w_ = std::make_unique<Workspace>(problem, nonlinear_block, std::move(options));
   std::vector<int> reported;
@@ -111,7 +124,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     const Derivatives again =
         separable.linear_in_z() ? Derivatives::kTheta : Derivatives::kJacobianAndNormal;
     double cost = separable.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal);
-    for (int pass = 0; pass < std::max(1, options.max_inner_iterations); ++pass) {
+    for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
       if (!std::isfinite(cost) || !inner.Factorize(J_z_t, normal))
         return std::numeric_limits<double>::infinity();
       Eigen::MatrixXd step;
@@ -141,6 +154,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     summary.time_s = elapsed();
     return summary;
   }
+  summary.termination = "NO_CONVERGENCE";
   double mu = 1e-10;  // Levenberg-Marquardt damping, relative to diag(D^T D)
   // The reduced cost's Hessian is D^T D plus terms weighted by the residuals, which are not
   // small here (measurement noise): Kaufman's D^T D alone over-estimated the curvature along
@@ -157,7 +171,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     if (factorization_at_theta) D = inner.FitResiduals(J_theta, &X);
     summary.reduced_information = D.transpose() * D;
     if (separable.num_theta() == 0) {  // nothing but the inner solve
-      summary.converged = true;
+      summary.termination = "CONVERGENCE";
       summary.message = "no free parameters: the inner solve only";
     }
     const Eigen::VectorXd gradient = D.transpose() * r;
@@ -169,7 +183,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       if (std::abs(v.dot(s_k)) > 1e-8 * v.norm() * s_k.norm()) S += v * v.transpose() / v.dot(s_k);
       previous_step.resize(0, 0);
     }
-    if (summary.converged) break;
+    if (summary.converged()) break;
     if (summary.iterations >= options.max_iterations) {
       summary.message = "the iteration limit was reached";
       break;
@@ -190,7 +204,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     Eigen::LLT<Eigen::MatrixXd> model(summary.reduced_information + S);
     if (model.info() != Eigen::Success) model.compute(summary.reduced_information);
     if (model.info() == Eigen::Success && is_small(model.solve(gradient))) {
-      summary.converged = true;
+      summary.termination = "CONVERGENCE";
       summary.message = "the next step would move no parameter by more than " +
                         std::to_string(options.step_tolerance) + " of its standard deviation";
       break;  // the information and X are this theta's
@@ -206,6 +220,9 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       llt.compute(damped);
     }
     const Eigen::VectorXd step = -llt.solve(gradient);
+    // The model's decrease along the step (its Hessian D^T D + S, undamped), for the gain ratio.
+    const double predicted =
+        -(gradient.dot(step) + 0.5 * step.dot((summary.reduced_information + S) * step));
     const Eigen::VectorXd z = separable.GetZ(), r_at_theta = r;
     const Eigen::MatrixXd J_theta_at_theta = J_theta;
     separable.SetTheta(separable.ThetaPlus(theta, step));
@@ -217,12 +234,14 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
               << cost << "), |step| " << step.lpNorm<Eigen::Infinity>() << ", damping " << mu
               << ", " << elapsed() << " s";
     }
-    if (trial <= cost) {
+    const double gain = predicted > 0.0 ? (cost - trial) / predicted : (trial <= cost ? 1.0 : -1.0);
+    if (std::isfinite(trial) && gain > options.min_gain_ratio) {
       const bool small_decrease = cost - trial <= options.cost_tolerance * cost;
-      summary.converged = small_step || small_decrease;
+      if (small_step || small_decrease) summary.termination = "CONVERGENCE";
       theta = separable.GetTheta();
       cost = trial;
-      mu = std::max(mu / 10.0, 1e-12);
+      // Nielsen's update: less damping the better the model predicted the decrease.
+      mu = std::max(mu * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3)), 1e-12);
       previous_step = step;
       previous_gradient = gradient;
     } else {  // back to the best theta; a vanishing step that does not descend is the minimum
@@ -235,9 +254,9 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       // damped at least enough to matter.
       S.setZero();
       mu = std::max(10.0 * mu, 1e-4);
-      summary.converged = small_step;
+      if (small_step) summary.termination = "CONVERGENCE";
     }
-    if (summary.converged) {
+    if (summary.converged()) {
       summary.message = small_step ? "the parameters' step fell below the tolerance"
                                    : "the cost's decrease fell below the tolerance";
     }

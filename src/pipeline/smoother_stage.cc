@@ -27,8 +27,8 @@ SolverReport SolveProblem(CrossingProblem* problem) {
   r.num_residuals = problem->problem().NumResiduals();
   if (problem->calibrating()) {
     const VariableProjectionSummary summary = problem->Calibrate(/*verbose=*/true);
-    r.termination = summary.converged ? "CONVERGENCE" : "NO_CONVERGENCE";
-    r.converged = summary.converged;
+    r.termination = summary.termination;
+    r.converged = summary.converged();
     r.iterations = summary.iterations;
     r.initial_cost = summary.initial_cost;
     r.final_cost = summary.final_cost;

@@ -175,7 +175,7 @@ TEST(CrossingProblem, ReportedStandardDeviationsAreCeresCovariances) {
   options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
   CrossingProblem calibrator(e.model, e.filtered.crossings.front().simulated.measured, e.P, options,
                              e.start);
-  ASSERT_TRUE(calibrator.Calibrate().converged);
+  ASSERT_TRUE(calibrator.Calibrate().converged());
   const Eigen::VectorXd marginal = *calibrator.ProfileStdAtKnots();
   const Eigen::VectorXd ceres_marginal = CeresKnotStd(&calibrator, knots);
   for (size_t j = 0; j < knots.size(); ++j) {
@@ -207,7 +207,7 @@ TEST(CrossingProblem, PerCrossingParameterCovarianceIsCeresCovarianceInLayoutOrd
   CrossingProblem calibrator(e.model, e.filtered.crossings.front().simulated.measured, e.P, options,
                              e.start);
   EXPECT_FALSE(calibrator.ParameterCovariance().has_value());  // nothing before Calibrate()
-  ASSERT_TRUE(calibrator.Calibrate().converged);
+  ASSERT_TRUE(calibrator.Calibrate().converged());
   const std::vector<CalibratedParameter> free = calibrator.FreeParameters();
   ASSERT_EQ(free.size(), 3u);
   EXPECT_EQ(free[2].Name(), "mc[1]");

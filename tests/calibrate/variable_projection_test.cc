@@ -70,7 +70,7 @@ TEST(VariableProjection, MatchesCeresOnASmallSeparableProblem) {
   options.variance_of = {{{&ours.u(0), 1.0}}, {{&ours.u(1), 0.5}, {&ours.w(1), 0.5}}};
   const VariableProjectionSummary summary =
       SolveByVariableProjection(&ours.problem, ours.theta.data(), options);
-  ASSERT_TRUE(summary.converged) << summary.message;
+  ASSERT_TRUE(summary.converged()) << summary.message;
 
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
@@ -131,8 +131,8 @@ TEST(VariableProjection, ReachesTheSameMinimumFromAFarStart) {
       SolveByVariableProjection(&near.problem, near.theta.data(), VariableProjectionOptions());
   const VariableProjectionSummary b =
       SolveByVariableProjection(&far.problem, far.theta.data(), VariableProjectionOptions());
-  ASSERT_TRUE(a.converged) << a.message;
-  ASSERT_TRUE(b.converged) << b.message;
+  ASSERT_TRUE(a.converged()) << a.message;
+  ASSERT_TRUE(b.converged()) << b.message;
   const Eigen::Vector2d sigma = a.reduced_information.inverse().diagonal().cwiseSqrt();
   EXPECT_LT((near.theta - far.theta).cwiseQuotient(sigma).cwiseAbs().maxCoeff(), 0.03);
   EXPECT_NEAR(a.final_cost, b.final_cost, 0.5 * 0.03 * 0.03);

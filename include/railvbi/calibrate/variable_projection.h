@@ -27,10 +27,19 @@ struct VariableProjectionOptions {
   // Combinations of the inner unknowns (e.g. the profile's values at its knots) whose variance
   // to report at the solution, marginal over theta.
   std::vector<LinearCombination> variance_of;
+  // A trial step is taken when its gain ratio (actual over predicted decrease of the cost)
+  // exceeds this.
+  double min_gain_ratio = 1e-3;
+
+  bool IsValid(std::string* why) const;
 };
 
 struct VariableProjectionSummary {
-  bool converged = false;
+  // CONVERGENCE (a step or decrease below the tolerances), NO_CONVERGENCE (max_iterations),
+  // FAILURE (the inner problem could not be solved at the start: no solution).
+  std::string termination = "FAILURE";
+  bool converged() const { return termination == "CONVERGENCE"; }
+  bool IsSolutionUsable() const { return termination != "FAILURE"; }
   int iterations = 0;  // outer (parameter) steps taken, accepted or not
   // initial_cost: at the starting theta with the states and profile already solved for (not
   // at the start's states, as Ceres reports it).
