@@ -5,12 +5,15 @@
 #include <sys/resource.h>
 
 #include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/output_error_problem.h"
+#include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
+#include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
 
 namespace railvbi {
@@ -110,6 +113,67 @@ BENCHMARK(BM_CalibrateExample2)
     ->Args({1, 1})
     ->Args({3, 1})
     ->Args({10, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+// Issue 9's comparison of outer loops on the default job's fine problem (4 modes per span, two
+// substeps, k 0.8, mc 1.2, E 0.85 in the estimator, no coarse stage): argument 0 the
+// hand-written Levenberg-Marquardt of OutputErrorProblem::Calibrate, 1 Ceres' (the reduced cost
+// as one ProjectedCostFunction, DENSE_QR on its 3 columns). Both from the same start to the
+// same minimum (OutputErrorProblem.CeresOuterLoopReachesTheSameMinimum checks that).
+void BM_CalibrateOuterLoop(benchmark::State& state) {
+  Config config = Load("default.yaml");
+  config.estimator.parameter_factors.k = 0.8;
+  config.estimator.parameter_factors.mc = 1.2;
+  config.estimator.parameter_factors.E = 0.85;
+  config.filter.methods = {"vbi"};
+  const SimulatedCrossing sim = SimulateFromConfig(config);
+  const Eigen::Matrix2d P = Covariance(sim);
+  std::vector<std::string> notes;
+  const std::vector<SmoothingCrossing> crossings = {
+      {"", sim.measured, P, RunFilterMethods(config, sim.measured, P, &notes).front(), true}};
+  Config own = config;
+  own.estimator.modes_per_span = config.calibration.modes_per_span;
+  const VbiModel filters_model = MakeEstimatorModel(config, true);
+  const VbiModel model = MakeEstimatorModel(own, true);
+  std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
+  for (CrossingInput& in : inputs)
+    in.start = ProjectStart(in.start, *filters_model.bridge_basis(), *model.bridge_basis());
+  SmootherOptions options = SmootherOptionsFrom(config);
+  options.substeps = config.calibration.substeps;
+  options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
+  const bool ceres_loop = state.range(0) == 1;
+  double final_cost = 0.0;
+  int steps = 0, evaluations = 0;
+  for (auto _ : state) {
+    OutputErrorProblem problem(model, inputs, options);
+    if (ceres_loop) {
+      std::vector<double> theta(3, 0.0);
+      auto* cost = new ProjectedCostFunction(&problem, problem.theta());
+      ceres::Problem ceres_problem;
+      ceres_problem.AddResidualBlock(cost, nullptr, theta.data());
+      ceres::Solver::Options solver;
+      solver.linear_solver_type = ceres::DENSE_QR;
+      ceres::Solver::Summary summary;
+      ceres::Solve(solver, &ceres_problem, &summary);
+      final_cost = summary.final_cost;
+      steps = static_cast<int>(summary.iterations.size()) - 1;
+      evaluations = cost->evaluations();
+    } else {
+      const OutputErrorSummary summary = problem.Calibrate();
+      final_cost = summary.final_cost;
+      steps = summary.iterations;
+      evaluations = 0;
+    }
+  }
+  state.counters["final_cost"] = final_cost;
+  state.counters["steps"] = steps;
+  state.counters["ceres_evaluations"] = evaluations;
+}
+BENCHMARK(BM_CalibrateOuterLoop)
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

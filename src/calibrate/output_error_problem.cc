@@ -391,6 +391,26 @@ Eigen::MatrixXd OutputErrorProblem::InformationAt(const Linearization& L) const 
   return H;
 }
 
+bool OutputErrorProblem::ProjectedResiduals(const Eigen::VectorXd& theta,
+                                            Eigen::VectorXd* residuals,
+                                            Eigen::MatrixXd* jacobian) const {
+  const std::unique_ptr<Linearization> L = Linearize(theta, jacobian != nullptr);
+  if (!L) return false;
+  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
+  residuals->resize(rows_ + p);
+  residuals->head(rows_) = L->residual;
+  if (jacobian != nullptr) {
+    jacobian->setZero(rows_ + p, p);
+    jacobian->topRows(rows_) = L->reduced_jacobian;
+  }
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
+    (*residuals)(rows_ + j) = theta(free_[j]) / sigma;
+    if (jacobian != nullptr) (*jacobian)(rows_ + j, j) = 1.0 / sigma;
+  }
+  return true;
+}
+
 double OutputErrorProblem::cost() const {
   CHECK(at_) << "the cost before a solve";
   return at_->cost;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
@@ -136,6 +137,49 @@ TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
   EXPECT_TRUE((covariance->diagonal().array() > 0.0).all());
   const Eigen::VectorXd std_m = problem.ProfileStdAtKnots();
   EXPECT_TRUE((std_m.array() > 0.0).all());
+}
+
+// Issue 9's deliverable 5: Ceres' own Levenberg-Marquardt as the outer loop (the reduced cost
+// as one CostFunction of the free parameters) reaches the hand-written loop's minimum from the
+// same wrong start: the same parameters within a hundredth of their std and the same cost.
+TEST(OutputErrorProblem, CeresOuterLoopReachesTheSameMinimum) {
+  Config config = SmallJob();
+  config.estimator.parameter_factors.k = 0.85;
+  config.estimator.parameter_factors.mc = 1.15;
+  config.estimator.parameter_factors.E = 0.9;
+  SmallProblem s(config);
+  const VbiModel model = MakeEstimatorModel(config, true);
+  OutputErrorProblem own(model, s.inputs, s.options);
+  const OutputErrorSummary summary = own.Calibrate();
+  ASSERT_EQ(summary.termination, "CONVERGENCE") << summary.message;
+  const auto covariance = own.ParameterCovariance();
+  ASSERT_TRUE(covariance.has_value());
+
+  OutputErrorProblem reference(model, s.inputs, s.options);
+  const int free = static_cast<int>(reference.FreeParameters().size());
+  std::vector<double> theta(free, 0.0);
+  auto* cost = new ProjectedCostFunction(&reference, reference.theta());
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, theta.data());
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.function_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(options, &problem, &ceres_summary);
+  ASSERT_TRUE(ceres_summary.IsSolutionUsable()) << ceres_summary.BriefReport();
+  std::printf(
+      "own loop: %d steps, cost %.6f, %.2f s; Ceres: %d iterations, %d evaluations, "
+      "cost %.6f, %.2f s\n",
+      summary.iterations, summary.final_cost, summary.time_s,
+      static_cast<int>(ceres_summary.iterations.size()), cost->evaluations(),
+      ceres_summary.final_cost, ceres_summary.total_time_in_seconds);
+  EXPECT_NEAR(ceres_summary.final_cost, summary.final_cost, 1e-6 * summary.final_cost);
+  const Eigen::VectorXd& theta_own = own.theta();
+  for (int j = 0; j < free; ++j) {
+    const int index = own.layout().Index(own.FreeParameters()[j]);
+    EXPECT_NEAR(theta[j], theta_own(index), 0.01 * std::sqrt((*covariance)(j, j))) << j;
+  }
 }
 
 }  // namespace

@@ -92,6 +92,14 @@ class OutputErrorProblem {
   std::optional<double> ProfiledCost(int j, double offset) const;
   // The cost at the solution (the profile's reference).
   double cost() const;
+  // The reduced problem as a general least-squares solver sees it: at `theta` (the free
+  // parameters' entries of a full theta) the inner problem solved, its residuals followed by the
+  // free parameters' prior rows (theta_i / prior_sigma_i), whose half squared norm is the cost,
+  // and with `jacobian` Kaufman's Jacobian in the free parameters (num_projected_residuals() x
+  // free). Reads the solution without changing it. False when the inner problem is singular.
+  bool ProjectedResiduals(const Eigen::VectorXd& theta, Eigen::VectorXd* residuals,
+                          Eigen::MatrixXd* jacobian) const;
+  int num_projected_residuals() const { return static_cast<int>(rows_ + free_.size()); }
   // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution.
   std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
   // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
