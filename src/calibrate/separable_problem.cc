@@ -3,6 +3,8 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <iterator>
 #include <map>
 #include <thread>
@@ -243,6 +245,7 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
     for (std::vector<double>& share : normal_shares_) std::fill(share.begin(), share.end(), 0.0);
   }
 
+  std::atomic<bool> failed{false};
   const auto evaluate = [&](size_t first, size_t last, double* cost, double* normal_values) {
     RowMajor local;  // the block's weighted z Jacobian
     Eigen::MatrixXd gram;
@@ -261,8 +264,10 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
         const bool wanted = b.z_offset[p] == kTheta || (b.z_offset[p] >= 0 && values != nullptr);
         jacobian_ptrs[p] = wanted ? jacobians[p].data() : nullptr;
       }
-      CHECK(b.cost->Evaluate(b.parameters.data(), residuals.data(), jacobian_ptrs.data()))
-          << "variable projection: a residual could not be evaluated";
+      if (!b.cost->Evaluate(b.parameters.data(), residuals.data(), jacobian_ptrs.data())) {
+        failed = true;  // the point is unusable: its cost is infinite
+        return;
+      }
       const Eigen::Map<const Eigen::VectorXd> e(residuals.data(), m);
       double weight = 1.0;
       if (b.loss != nullptr) {
@@ -320,6 +325,7 @@ double SeparableProblem::Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta,
           Eigen::Map<const Eigen::VectorXd>(share.data(), normal_.nonZeros());
     }
   }
+  if (failed) return std::numeric_limits<double>::infinity();
   double cost = 0.0;
   for (double c : costs) cost += c;
   return cost;

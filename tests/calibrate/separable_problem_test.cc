@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <vector>
 
 namespace railvbi {
@@ -175,6 +176,38 @@ TEST_F(SeparableProblemTest, MatchesCeresProblemEvaluate) {
   EXPECT_TRUE(Eigen::MatrixXd(separable.jacobian_t()).transpose().isApprox(jacobian.leftCols(nz),
                                                                             1e-14));
   EXPECT_TRUE(J_theta.isApprox(jacobian.rightCols(2), 1e-14));
+}
+
+// A residual block that cannot be evaluated (its cost function returns false) makes the whole
+// linearization unusable: an infinite cost, which the variable projection takes as a rejected
+// step, not a crash.
+struct Difference {
+  template <typename T>
+  bool operator()(const T* x, const T* theta, T* r) const {
+    r[0] = x[0] - theta[0];
+    return true;
+  }
+};
+struct FailingCost : public ceres::SizedCostFunction<1, 1> {
+  bool Evaluate(double const* const*, double*, double**) const override { return false; }
+};
+
+TEST(SeparableProblem, AFailedResidualGivesAnInfiniteCost) {
+  double x = 1.0, theta = 0.5;
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Difference, 1, 1, 1>(new Difference),
+                           nullptr, &x, &theta);
+  SeparableProblem fine(&problem, &theta, 1);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J_theta;
+  using Derivatives = SeparableProblem::Derivatives;
+  EXPECT_NEAR(fine.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal), 0.125, 1e-15);
+  problem.AddResidualBlock(new FailingCost, nullptr, &x);
+  for (int threads : {1, 2}) {
+    SeparableProblem failing(&problem, &theta, threads);
+    EXPECT_TRUE(std::isinf(failing.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal)));
+    EXPECT_TRUE(std::isinf(failing.Linearize(&r, &J_theta, Derivatives::kTheta)));
+  }
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ class SeparableProblem {
   // residual block by residual block (each block's small dense Gram matrix): CHOLMOD
   // factorizes it twice as fast as it forms and factorizes J_z^T J_z from J_z^T itself. A
   // robust loss is applied as iteratively reweighted least squares: residual and Jacobian rows
-  // scaled by sqrt(rho'(|r|^2)).
+  // scaled by sqrt(rho'(|r|^2)). Infinite when a residual block cannot be evaluated (the caller
+  // treats the point as unusable).
   double Linearize(Eigen::VectorXd* r, Eigen::MatrixXd* J_theta, Derivatives derivatives);
   // As last evaluated; their patterns (values zero) before.
   const SparseMatrix& jacobian_t() const { return jacobian_t_; }
