@@ -26,7 +26,7 @@ std::vector<std::string> SplitFields(const std::string& line) {
 
 }  // namespace
 
-CsvTable CsvTable::Read(const std::string& path) {
+CsvTable CsvTable::Read(const std::string& path, const std::set<std::string>& may_be_nan) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the file (missing or unreadable)");
   CsvTable table;
@@ -60,7 +60,8 @@ CsvTable CsvTable::Read(const std::string& path) {
     for (size_t i = 0; i < fields.size(); ++i) {
       char* end = nullptr;
       const double v = std::strtod(fields[i].c_str(), &end);
-      if (fields[i].empty() || *end != '\0' || !std::isfinite(v)) {
+      const bool allowed_nan = std::isnan(v) && may_be_nan.count(table.header_[i]) > 0;
+      if (fields[i].empty() || *end != '\0' || (!std::isfinite(v) && !allowed_nan)) {
         throw InputError(where + "column '" + table.header_[i] +
                          "': expected a finite number, found '" + fields[i] + "'");
       }

@@ -47,8 +47,9 @@ MethodEstimate ReadMethodEstimate(const std::string& path, const std::string& me
 }
 
 ProfileFile ReadProfileCsv(const std::string& path) {
-  const CsvTable table = CsvTable::Read(path);
-  ProfileFile p{table.Column("x_m"), table.Column("R_m")};
+  const CsvTable table = CsvTable::Read(path, {"R_std_m"});
+  ProfileFile p{table.Column("x_m"), table.Column("R_m"),
+                table.Has("R_std_m") ? table.Column("R_std_m") : Eigen::VectorXd()};
   for (Eigen::Index i = 1; i < p.x_m.size(); ++i) {
     if (!(p.x_m(i) > p.x_m(i - 1))) {
       throw InputError(path + ": x_m must increase, found " + std::to_string(p.x_m(i)) + " after " +

@@ -52,7 +52,7 @@ std::vector<NamedProfile> FindEstimates(const std::vector<std::string>& dirs) {
       for (const NamedProfile& other : found) {
         if (other.method == name) name += " (" + dir + ")";
       }
-      found.push_back({name, {file.x_m, file.R_m}});
+      found.push_back({name, {file.x_m, file.R_m, file.R_std_m}});
     }
   }
   if (found.empty()) {

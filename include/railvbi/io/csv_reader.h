@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,9 @@ class CsvTable {
  public:
   // Reads `path`. Throws InputError naming the file and line for an unreadable file, an empty
   // or duplicate header name, a row with the wrong number of fields, or a field that is not a
-  // finite number. Blank lines are skipped; spaces around fields and CRLF endings are allowed.
-  static CsvTable Read(const std::string& path);
+  // finite number (but NaN, written "nan", in the columns of `may_be_nan`: values that were
+  // not computed). Blank lines are skipped; spaces around fields and CRLF endings are allowed.
+  static CsvTable Read(const std::string& path, const std::set<std::string>& may_be_nan = {});
 
   const std::string& source() const { return source_; }
   int num_rows() const { return rows_; }

@@ -27,7 +27,9 @@ MethodEstimate ReadMethodEstimate(const std::string& estimate_csv, const std::st
 // A profile.csv (x_m, R_m, optionally R_std_m) read back.
 struct ProfileFile {
   Eigen::VectorXd x_m, R_m;
+  Eigen::VectorXd R_std_m;  // empty without the column; NaN where it was not computed
 };
+// A profile.csv of a method folder: x_m, R_m, and R_std_m when the file has it.
 ProfileFile ReadProfileCsv(const std::string& path);
 
 // The measurement covariance P of the two car-body channels that `simulate` recorded in the
