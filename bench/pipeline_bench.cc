@@ -73,12 +73,18 @@ BENCHMARK(BM_SmootherExample2)->Unit(benchmark::kSecond)->Iterations(1);
 // profile-likelihood intervals. First argument: the number of crossings (speeds spread over
 // 150-250 km/h, each with its own noise). The peak resident memory is the
 // process's: run one argument per process (--benchmark_filter=.../3$) for its own figure.
-void BM_CalibrateExample2(benchmark::State& state) {
+// The default job with the estimator's k 0.8, mc 1.2, E 0.85 and the paper's filter only.
+Config WrongStartJob() {
   Config config = Load("default.yaml");
   config.estimator.parameter_factors.k = 0.8;
   config.estimator.parameter_factors.mc = 1.2;
   config.estimator.parameter_factors.E = 0.85;
   config.filter.methods = {"vbi"};
+  return config;
+}
+
+void BM_CalibrateExample2(benchmark::State& state) {
+  Config config = WrongStartJob();
   config.calibration.profile_intervals = state.range(1) != 0;
   const int crossings = static_cast<int>(state.range(0));
   std::vector<SmoothingCrossing> inputs;
@@ -123,11 +129,7 @@ BENCHMARK(BM_CalibrateExample2)
 // as one ProjectedCostFunction, DENSE_QR on its 3 columns). Both from the same start to the
 // same minimum (OutputErrorProblem.CeresOuterLoopReachesTheSameMinimum checks that).
 void BM_CalibrateOuterLoop(benchmark::State& state) {
-  Config config = Load("default.yaml");
-  config.estimator.parameter_factors.k = 0.8;
-  config.estimator.parameter_factors.mc = 1.2;
-  config.estimator.parameter_factors.E = 0.85;
-  config.filter.methods = {"vbi"};
+  Config config = WrongStartJob();
   const SimulatedCrossing sim = SimulateFromConfig(config);
   const Eigen::Matrix2d P = Covariance(sim);
   std::vector<std::string> notes;

@@ -29,8 +29,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }  // namespace
 
 bool OutputErrorOptions::IsValid(std::string* why) const {
-  if (max_iterations < 1 || !(step_tolerance > 0.0) || !(cost_tolerance > 0.0)) {
-    *why = "output-error calibrator: expected max_iterations >= 1 and positive tolerances";
+  if (max_iterations < 1 || !(step_tolerance > 0.0) || !(cost_tolerance > 0.0) ||
+      !(initial_damping > 0.0) || !(max_damping > initial_damping) ||
+      !(min_gain_ratio >= 0.0 && min_gain_ratio < line_search_gain && line_search_gain <= 1.0)) {
+    *why =
+        "output-error calibrator: expected max_iterations >= 1, positive tolerances, "
+        "0 < initial_damping < max_damping and 0 <= min_gain_ratio < line_search_gain <= 1";
     return false;
   }
   return true;
@@ -299,7 +303,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   summary.usable = true;
   summary.initial_cost = at_->cost;
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
-  double lambda = 1e-4, nu = 2.0;
+  double lambda = options.initial_damping, nu = 2.0;
   summary.termination = "NO_CONVERGENCE";
   while (p > 0 && summary.iterations < options.max_iterations) {
     ++summary.iterations;
@@ -320,7 +324,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     // Kaufman's Jacobian leaves out a curvature term that the residuals' size (the noise's)
     // makes felt: the full step can overshoot by a steady factor. The parabola through the cost
     // at 0 (value and slope) and at the step gives the best fraction of it.
-    if (next && gain > 1e-3 && gain < 0.75) {
+    if (next && gain > options.min_gain_ratio && gain < options.line_search_gain) {
       const double slope = g.dot(step), curvature = next->cost - at_->cost - slope;
       const double alpha = curvature > 0.0 ? -slope / (2.0 * curvature) : 1.0;
       if (alpha > 0.1 && alpha < 0.95) {
@@ -337,10 +341,10 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     if (verbose) VLOG(2) << "step " << step.transpose();
     // The accepted point's sensitivity (its forward pass and QR are done); a point whose
     // sensitivity cannot be evaluated is rejected like one that did not decrease the cost.
-    if (!(gain > 1e-3) || !AddSensitivity(next.get())) {
+    if (!(gain > options.min_gain_ratio) || !AddSensitivity(next.get())) {
       lambda *= nu;
       nu *= 2.0;
-      if (lambda > 1e12) {
+      if (lambda > options.max_damping) {
         summary.termination = "CONVERGENCE";
         summary.message = "no decrease left along the damped steps";
         break;

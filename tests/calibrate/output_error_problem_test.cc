@@ -32,6 +32,15 @@ Config SmallJob() {
       "small job");
 }
 
+// The small job with the estimator's k 0.85, mc 1.15, E 0.9.
+Config WrongStartSmallJob() {
+  Config config = SmallJob();
+  config.estimator.parameter_factors.k = 0.85;
+  config.estimator.parameter_factors.mc = 1.15;
+  config.estimator.parameter_factors.E = 0.9;
+  return config;
+}
+
 struct SmallProblem {
   explicit SmallProblem(const Config& c) : config(c), sim(SimulateFromConfig(config)) {
     P = Eigen::Vector2d(sim.noise[0].sigma * sim.noise[0].sigma,
@@ -113,10 +122,7 @@ TEST(OutputErrorProblem, SubstepsShrinkTheDiscretizationError) {
 }
 
 TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
-  Config config = SmallJob();
-  config.estimator.parameter_factors.k = 0.85;
-  config.estimator.parameter_factors.mc = 1.15;
-  config.estimator.parameter_factors.E = 0.9;
+  const Config config = WrongStartSmallJob();
   SmallProblem s(config);
   OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
   const OutputErrorSummary summary = problem.Calibrate();
@@ -143,10 +149,7 @@ TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
 // as one CostFunction of the free parameters) reaches the hand-written loop's minimum from the
 // same wrong start: the same parameters within a hundredth of their std and the same cost.
 TEST(OutputErrorProblem, CeresOuterLoopReachesTheSameMinimum) {
-  Config config = SmallJob();
-  config.estimator.parameter_factors.k = 0.85;
-  config.estimator.parameter_factors.mc = 1.15;
-  config.estimator.parameter_factors.E = 0.9;
+  const Config config = WrongStartSmallJob();
   SmallProblem s(config);
   const VbiModel model = MakeEstimatorModel(config, true);
   OutputErrorProblem own(model, s.inputs, s.options);

@@ -35,6 +35,14 @@ struct OutputErrorOptions {
   // standard deviations, or the cost by less than cost_tolerance (relative).
   double step_tolerance = 1e-2;
   double cost_tolerance = 1e-12;
+  // Levenberg-Marquardt: the damping's start (relative to diag(H)) and the limit past which
+  // no decrease is left; a step is taken when its gain ratio exceeds min_gain_ratio, and
+  // shortened along the parabola through the cost when the ratio is below line_search_gain
+  // (Kaufman's Jacobian can overshoot by a steady factor).
+  double initial_damping = 1e-4;
+  double max_damping = 1e12;
+  double min_gain_ratio = 1e-3;
+  double line_search_gain = 0.75;
 
   bool IsValid(std::string* why) const;
 };
