@@ -70,6 +70,11 @@ ParameterReport MakeParameterReport(const std::vector<CalibratedParameter>& cali
   return r;
 }
 
+IntervalValues ValuesOf(const LikelihoodInterval& in, double estimate) {
+  return {estimate * std::exp(in.lower68), estimate * std::exp(in.upper68),
+          estimate * std::exp(in.lower95), estimate * std::exp(in.upper95)};
+}
+
 void AddLikelihoodIntervals(std::vector<LikelihoodInterval> intervals, ParameterReport* report) {
   CHECK_EQ(intervals.size(), report->calibrated.size());
   for (size_t i = 0; i < intervals.size(); ++i) {

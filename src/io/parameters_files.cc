@@ -1,6 +1,5 @@
 #include "railvbi/io/parameters_files.h"
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -32,12 +31,12 @@ std::string ParametersJson(const CalibrationOutcome& o,
           << ", \"std\": " << JsonNumber(estimate * r.theta_std(static_cast<Eigen::Index>(i)));
       if (truth) out << ", \"true\": " << JsonNumber((*truth)(p));
       if (!r.intervals.empty()) {
-        const LikelihoodInterval& in = r.intervals[i];
-        out << ", \"lower68\": " << JsonNumber(estimate * std::exp(in.lower68))
-            << ", \"upper68\": " << JsonNumber(estimate * std::exp(in.upper68))
-            << ", \"lower95\": " << JsonNumber(estimate * std::exp(in.lower95))
-            << ", \"upper95\": " << JsonNumber(estimate * std::exp(in.upper95))
-            << ", \"profile_minima\": " << (in.another_minimum ? "\"more than one\"" : "\"one\"");
+        const IntervalValues v = ValuesOf(r.intervals[i], estimate);
+        out << ", \"lower68\": " << JsonNumber(v.lower68)
+            << ", \"upper68\": " << JsonNumber(v.upper68)
+            << ", \"lower95\": " << JsonNumber(v.lower95)
+            << ", \"upper95\": " << JsonNumber(v.upper95) << ", \"profile_minima\": "
+            << (r.intervals[i].another_minimum ? "\"more than one\"" : "\"one\"");
       }
       out << "}";
     }
@@ -101,13 +100,10 @@ std::string ParameterTable(const CalibrationOutcome& o,
   if (!r.intervals.empty()) {
     text += "profile-likelihood intervals (where the cost rises by 0.5 and 1.92):\n";
     for (size_t i = 0; i < r.calibrated.size(); ++i) {
-      const double estimate = o.Estimate(r.calibrated[i]);
-      const LikelihoodInterval& in = r.intervals[i];
+      const IntervalValues v = ValuesOf(r.intervals[i], o.Estimate(r.calibrated[i]));
       std::snprintf(line, sizeof line, "%-9s 68%% [%.5g, %.5g]  95%% [%.5g, %.5g]%s\n",
-                    r.calibrated[i].Name().c_str(), estimate * std::exp(in.lower68),
-                    estimate * std::exp(in.upper68), estimate * std::exp(in.lower95),
-                    estimate * std::exp(in.upper95),
-                    in.another_minimum ? "  (more than one minimum)" : "");
+                    r.calibrated[i].Name().c_str(), v.lower68, v.upper68, v.lower95, v.upper95,
+                    r.intervals[i].another_minimum ? "  (more than one minimum)" : "");
       text += line;
     }
   }

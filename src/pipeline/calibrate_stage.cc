@@ -56,8 +56,8 @@ CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterRepo
     data.nominal.push_back(o.nominal(p));
     if (truth) data.truth->push_back((*truth)(p));
     if (!r.intervals.empty()) {
-      const LikelihoodInterval& in = r.intervals[i];
-      data.interval95.push_back({estimate * std::exp(in.lower95), estimate * std::exp(in.upper95)});
+      const IntervalValues v = ValuesOf(r.intervals[i], estimate);
+      data.interval95.push_back({v.lower95, v.upper95});
     }
   }
   return data;
@@ -119,7 +119,8 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
   for (std::thread& t : pool) t.join();
   std::vector<LikelihoodInterval> intervals;
-  for (int j = 0; 2 * j < scans; ++j) intervals.push_back(MergeSides(sides[2 * j], sides[2 * j + 1]));
+  for (int j = 0; 2 * j < scans; ++j)
+    intervals.push_back(MergeSides(sides[2 * j], sides[2 * j + 1]));
   return intervals;
 }
 

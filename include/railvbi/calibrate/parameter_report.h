@@ -32,6 +32,13 @@ struct ParameterReport {
   std::vector<LikelihoodInterval> intervals;
 };
 
+// A profile-likelihood interval of a calibrated parameter as values of it (the scan's offsets
+// are in theta, its log-multiplier): estimate * exp(offset).
+struct IntervalValues {
+  double lower68, upper68, lower95, upper95;
+};
+IntervalValues ValuesOf(const LikelihoodInterval& interval, double estimate);
+
 // Adds the profile-likelihood intervals to a report, with a warning for each parameter whose
 // scan found more than one minimum (the verdict then says so).
 void AddLikelihoodIntervals(std::vector<LikelihoodInterval> intervals, ParameterReport* report);
