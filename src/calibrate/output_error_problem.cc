@@ -73,8 +73,8 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     const CrossingInput& input = crossings[c];
     const int N = input.crossing->num_samples();
     if (N < 10) throw InputError("calibrator: a crossing of fewer than 10 samples");
-    dynamics_.push_back(std::make_unique<CrossingDynamics>(
-        nominal, RefinedKinematics(*input.crossing, substeps_)));
+    dynamics_.push_back(
+        std::make_unique<CrossingDynamics>(nominal, RefinedKinematics(*input.crossing, substeps_)));
     const CrossingDynamics& dynamics = *dynamics_.back();
     const int steps = dynamics.num_samples();
     n_ = dynamics.num_dofs();
@@ -461,16 +461,18 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
   return estimate;
 }
 
+Eigen::MatrixXd OutputErrorProblem::ValuesOfCoefficients() const {
+  Eigen::MatrixXd V(num_coefficients_, num_coefficients_);
+  for (int j = 0; j < num_coefficients_; ++j)
+    V.col(j) = grid_.Values(Eigen::VectorXd::Unit(num_coefficients_, j));
+  return V;
+}
+
 Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
   CHECK(at_) << "ProfileStdAtKnots before a solve";
-  // The knot values as combinations of z: Values() of each unit coefficient vector.
-  const Eigen::Index coefficient0 = nz_ - num_coefficients_;
+  // The knot values as combinations of z.
   Eigen::MatrixXd knots_of_z = Eigen::MatrixXd::Zero(nz_, num_coefficients_);
-  for (int j = 0; j < num_coefficients_; ++j) {
-    Eigen::VectorXd unit = Eigen::VectorXd::Zero(num_coefficients_);
-    unit(j) = 1.0;
-    knots_of_z.row(coefficient0 + j) = grid_.Values(unit).transpose();
-  }
+  knots_of_z.bottomRows(num_coefficients_) = ValuesOfCoefficients().transpose();
   // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
   const Eigen::MatrixXd G =
       at_->qr.matrixQR().topLeftCorner(nz_, nz_).triangularView<Eigen::Upper>().transpose().solve(
@@ -481,6 +483,59 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
     variance += (Y.transpose() * *C * Y).diagonal();
   }
   return variance.cwiseSqrt();
+}
+
+std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUnderSpectrumPrior(
+    const SpectrumShape& shape, double reference_x0_m, double reference_x1_m) const {
+  CHECK(at_) << "ProfileUnderSpectrumPrior before a solve";
+  const int nc = num_coefficients_;
+  // The inner problem reduced to the coefficients (the crossings' start states eliminated): its
+  // information S = R22^T R22 from the QR, and S c = h at the solution. The roughness prior's
+  // rows touch only the coefficients and have no right-hand side, so taking them out of S leaves
+  // the information of the data, the gauge and the bridge's start alone, with the same h.
+  const Eigen::MatrixXd R22 =
+      at_->qr.matrixQR().block(nz_ - nc, nz_ - nc, nc, nc).triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd S = R22.transpose() * R22;
+  const Eigen::VectorXd h = S * coefficients();
+  Eigen::MatrixXd M = S;
+  const double w = 1.0 / (options_.roughness_sigma_m * options_.roughness_sigma_m);
+  const double stencil[3] = {1.0, -2.0, 1.0};
+  for (int i = 1; i + 1 < nc; ++i)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) M(i - 1 + a, i - 1 + b) -= w * stencil[a] * stencil[b];
+  const Eigen::MatrixXd V = ValuesOfCoefficients();
+  const Eigen::SparseMatrix<double> G =
+      (SpectrumPriorRows(nc, grid_.spacing_m(), shape) * V).sparseView();
+  // The search's centre: the German low-disturbance level (the data move it by decades).
+  constexpr double kGermanLowAv_m2radpm = 4.032e-7;
+  const std::optional<SpectrumPosterior> posterior =
+      PosteriorWithEstimatedLevel(M, h, G, kGermanLowAv_m2radpm);
+  if (!posterior) return std::nullopt;
+  SpectrumProfile out;
+  out.Av = posterior->Av;
+  out.Av_at_bound = posterior->at_bound;
+  out.values_m = V * posterior->mean;
+  Eigen::MatrixXd covariance = V * posterior->covariance * V.transpose();
+  if (const auto C = ParameterCovariance()) {
+    // The coefficients' sensitivity to the free parameters under this prior: the right-hand
+    // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that.
+    const Eigen::MatrixXd Y = V * posterior->covariance * S * at_->coupling.bottomRows(nc);
+    covariance += Y * *C * Y.transpose();
+  }
+  // Relative to the least-squares line over the reference knots: T = I - B (Bw^T Bw)^-1 Bw^T.
+  Eigen::MatrixX2d B(nc, 2);
+  Eigen::MatrixX2d Bw = Eigen::MatrixX2d::Zero(nc, 2);
+  for (int i = 0; i < nc; ++i) {
+    B.row(i) << 1.0, grid_.knot_x(i);
+    if (grid_.knot_x(i) >= reference_x0_m && grid_.knot_x(i) <= reference_x1_m)
+      Bw.row(i) = B.row(i);
+  }
+  const Eigen::Matrix2d BwBw = Bw.transpose() * Bw;
+  CHECK(BwBw.determinant() > 0.0) << "ProfileUnderSpectrumPrior: fewer than two reference knots";
+  const Eigen::MatrixXd T = Eigen::MatrixXd::Identity(nc, nc) - B * BwBw.inverse() * Bw.transpose();
+  const Eigen::VectorXd variance = (T * covariance * T.transpose()).diagonal();
+  out.std_m = variance.cwiseSqrt();
+  return out;
 }
 
 std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(

@@ -129,6 +129,45 @@ Figure ProfileComparisonFigure(const ProfileSeries& truth,
   return {"Track irregularity", {panel}, 1100, 420};
 }
 
+namespace {
+
+// The most accurate estimate that has stds: its detrended error over the evaluated range with
+// its 95% interval (+-1.96 R_std_m), as metrics.json's std_coverage95 judges them. Nothing when
+// no estimate has stds.
+std::optional<PlotPanel> StdBandPanel(const ProfileSeries& truth,
+                                      const std::vector<NamedProfile>& estimates,
+                                      const std::vector<MethodStyle>& styles,
+                                      const std::vector<double>& max_abs_mm, double x0_m,
+                                      double x1_m) {
+  std::optional<size_t> best;
+  DetrendedError e;
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    DetrendedError candidate = DetrendedErrorWithStd(estimates[i].profile, truth, x0_m, x1_m);
+    if (candidate.x_m.size() == 0 || (best && max_abs_mm[i] >= max_abs_mm[*best])) continue;
+    best = i;
+    e = std::move(candidate);
+  }
+  if (!best) return std::nullopt;
+  const double held = ((e.error_m.array().abs() <= 1.96 * e.std_m.array()).cast<double>()).mean();
+  PlotPanel panel;
+  panel.title = styles[*best].label + ": error less its line over the range, and its 95% interval" +
+                Format(" (holds it at %.0f%% of the knots)", 100.0 * held);
+  panel.x_label = "x along the track [m]";
+  panel.y_label = "detrended error [mm]";
+  panel.x_spans.push_back(EvaluatedRange(x0_m, x1_m));
+  panel.series.push_back(StyledSeries(styles[*best], e.x_m, e.error_m * 1e3));
+  MethodStyle bounds = styles[*best];
+  bounds.style = LineStyle::kDashed;
+  bounds.line_width_px = 1.0;
+  bounds.label = "±1.96 R_std_m";
+  panel.series.push_back(StyledSeries(bounds, e.x_m, 1.96e3 * e.std_m));
+  bounds.label.clear();
+  panel.series.push_back(StyledSeries(bounds, e.x_m, -1.96e3 * e.std_m));
+  return panel;
+}
+
+}  // namespace
+
 Figure ProfileErrorFigure(const ProfileSeries& truth, const std::vector<NamedProfile>& estimates,
                           double x0_m, double x1_m) {
   PlotPanel all;
@@ -146,25 +185,31 @@ Figure ProfileErrorFigure(const ProfileSeries& truth, const std::vector<NamedPro
     max_abs_mm.push_back(MaxAbsInRange(p.x_m, error_mm, x0_m, x1_m));
   }
   Figure figure{"Identification error", {all}, 1100, 400};
-
-  const std::optional<ErrorGap> gap = WidestErrorGap(max_abs_mm);
-  if (!gap) return figure;
-  const double largest_mm = *std::max_element(max_abs_mm.begin(), max_abs_mm.end());
-  if (kErrorZoomFactor * gap->below_mm > largest_mm) return figure;  // alike: one panel will do
-  PlotPanel close = all;
-  close.series.clear();
-  for (size_t i = 0; i < estimates.size(); ++i) {
-    if (max_abs_mm[i] <= gap->below_mm) close.series.push_back(all.series[i]);
-  }
-  close.title = "zoom: max |error| ≤ " +
-                Format("%.2g mm in the range (the others ≥ %.2g mm)", gap->below_mm, gap->above_mm);
-  // Symmetric about 0 over the evaluated range (the errors outside it are clipped), and the
-  // same x window as the first panel, so that the two read together.
-  if (gap->below_mm > 0.0) close.y_range = AxisRange{-1.15 * gap->below_mm, 1.15 * gap->below_mm};
   const auto [x_min, x_max] = Extent(estimates, x0_m, x1_m);
   const double margin = 0.02 * (x_max - x_min);
-  figure.panels[0].x_range = close.x_range = AxisRange{x_min - margin, x_max + margin};
-  figure.panels.push_back(close);
+  figure.panels[0].x_range = AxisRange{x_min - margin, x_max + margin};
+  const std::optional<ErrorGap> gap = WidestErrorGap(max_abs_mm);
+  const double largest_mm =
+      max_abs_mm.empty() ? 0.0 : *std::max_element(max_abs_mm.begin(), max_abs_mm.end());
+  if (gap && kErrorZoomFactor * gap->below_mm <= largest_mm) {  // else alike: no zoom
+    PlotPanel close = all;
+    close.series.clear();
+    for (size_t i = 0; i < estimates.size(); ++i) {
+      if (max_abs_mm[i] <= gap->below_mm) close.series.push_back(all.series[i]);
+    }
+    close.title = "zoom: max |error| ≤ " + Format("%.2g mm in the range (the others ≥ %.2g mm)",
+                                                  gap->below_mm, gap->above_mm);
+    // Symmetric about 0 over the evaluated range (the errors outside it are clipped), and the
+    // same x window as the first panel, so that the two read together.
+    if (gap->below_mm > 0.0) close.y_range = AxisRange{-1.15 * gap->below_mm, 1.15 * gap->below_mm};
+    close.x_range = figure.panels[0].x_range;
+    figure.panels.push_back(close);
+  }
+  if (std::optional<PlotPanel> band =
+          StdBandPanel(truth, estimates, styles, max_abs_mm, x0_m, x1_m)) {
+    band->x_range = figure.panels[0].x_range;
+    figure.panels.push_back(*band);
+  }
   return figure;
 }
 

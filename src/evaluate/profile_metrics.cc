@@ -209,31 +209,40 @@ namespace {
 std::pair<double, double> StdCoverage(const ProfileSeries& estimate, const ProfileSeries& truth,
                                       double x0_m, double x1_m) {
   const double nan = ProfileFigures::kNaN;
-  if (estimate.R_std_m.size() != estimate.x_m.size() || estimate.x_m.size() == 0) return {nan, nan};
+  const DetrendedError e = DetrendedErrorWithStd(estimate, truth, x0_m, x1_m);
+  if (e.x_m.size() == 0) return {nan, nan};
+  const Eigen::ArrayXd z = (e.error_m.array() / e.std_m.array()).abs();
+  return {(z <= 1.0).cast<double>().mean(), (z <= 1.96).cast<double>().mean()};
+}
+
+}  // namespace
+
+DetrendedError DetrendedErrorWithStd(const ProfileSeries& estimate, const ProfileSeries& truth,
+                                     double x0_m, double x1_m) {
+  if (estimate.R_std_m.size() != estimate.x_m.size() || estimate.x_m.size() == 0) return {};
   std::vector<Eigen::Index> inside;
   for (Eigen::Index i = 0; i < estimate.x_m.size(); ++i) {
     if (estimate.x_m(i) >= x0_m && estimate.x_m(i) <= x1_m && estimate.R_std_m(i) > 0.0)
       inside.push_back(i);
   }
-  if (inside.size() < 3) return {nan, nan};
+  if (inside.size() < 3) return {};
   const Eigen::Index n = static_cast<Eigen::Index>(inside.size());
-  Eigen::VectorXd x(n), error(n), std_m(n);
+  DetrendedError e;
+  e.x_m.resize(n);
+  e.error_m.resize(n);
+  e.std_m.resize(n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    x(j) = estimate.x_m(inside[j]);
-    error(j) = estimate.R_m(inside[j]);
-    std_m(j) = estimate.R_std_m(inside[j]);
+    e.x_m(j) = estimate.x_m(inside[j]);
+    e.error_m(j) = estimate.R_m(inside[j]);
+    e.std_m(j) = estimate.R_std_m(inside[j]);
   }
-  error -= InterpolateLinear(truth.x_m, truth.R_m, x, OutsideRange::kHoldEnds);
-  // The best-fit line of the error removed (least squares over the points).
+  e.error_m -= InterpolateLinear(truth.x_m, truth.R_m, e.x_m, OutsideRange::kHoldEnds);
   Eigen::MatrixX2d A(n, 2);
   A.col(0).setOnes();
-  A.col(1) = x.array() - x.mean();
-  error -= A * A.colPivHouseholderQr().solve(error);
-  const Eigen::ArrayXd z = (error.array() / std_m.array()).abs();
-  return {(z <= 1.0).cast<double>().mean(), (z <= 1.96).cast<double>().mean()};
+  A.col(1) = e.x_m.array() - e.x_m.mean();
+  e.error_m -= A * A.colPivHouseholderQr().solve(e.error_m);
+  return e;
 }
-
-}  // namespace
 
 std::vector<ProfileMetrics> EvaluateProfiles(const std::vector<NamedProfile>& estimates,
                                              const ProfileSeries& truth, double x0_m, double x1_m,

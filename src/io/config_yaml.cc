@@ -25,6 +25,8 @@ const EnumNames<StartState> kStartStateNames = {{"static", StartState::kStatic},
                                                 {"rest", StartState::kRest}};
 const EnumNames<Innovation> kInnovationNames = {{"projected", Innovation::kProjected},
                                                 {"literal", Innovation::kLiteral}};
+const EnumNames<ReportedProfilePrior> kReportedProfilePriorNames = {
+    {"spectrum", ReportedProfilePrior::kSpectrum}, {"roughness", ReportedProfilePrior::kRoughness}};
 const EnumNames<FilterStart> kFilterStartNames = {{"static", FilterStart::kStatic},
                                                   {"paper", FilterStart::kPaper}};
 const EnumNames<ProfileKind> kProfileNames = {{"sinusoid", ProfileKind::kSinusoid},
@@ -132,6 +134,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("modes_per_span", &p.modes_per_span);
   v.Value("substeps", &p.substeps);
   v.Value("profile_intervals", &p.profile_intervals);
+  v.Enum("reported_profile_prior", &p.reported_profile_prior, kReportedProfilePriorNames);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
   v.Value("parameters", &p.parameters);

@@ -120,6 +120,9 @@ Fields ReadSolverFields(const std::string& path) {
         fields.emplace_back(entry.first.Scalar() + "_" + name, ScalarText(entry.second[name]));
     }
   }
+  const YAML::Node prior = root.IsMap() ? root["profile_prior"] : YAML::Node();
+  if (prior && prior.IsMap() && prior["Av_m2radpm"])
+    fields.emplace_back("profile_prior_Av_m2radpm", ScalarText(prior["Av_m2radpm"]));
   return fields;
 }
 

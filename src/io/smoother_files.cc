@@ -38,6 +38,12 @@ std::string SolverJson(const SolverReport& r) {
       << "  \"num_parameters\": " << r.num_parameters << ",\n"
       << "  \"num_residuals\": " << r.num_residuals << ",\n";
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";
+  if (const auto& p = r.profile_prior) {
+    out << "  \"profile_prior\": {\"shape\": \"german\", \"Or_radpm\": " << JsonNumber(p->Or_radpm)
+        << ", \"Oc_radpm\": " << JsonNumber(p->Oc_radpm)
+        << ", \"Av_m2radpm\": " << JsonNumber(p->Av_m2radpm)
+        << ", \"at_bound\": " << (p->at_bound ? "true" : "false") << "},\n";
+  }
   out << "  \"message\": " << JsonString(r.message) << "\n}\n";
   return out.str();
 }

@@ -15,6 +15,7 @@
 #include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/parameters_files.h"
 #include "railvbi/io/smoother_files.h"
+#include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
@@ -124,6 +125,29 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
   return intervals;
 }
 
+// The reported profile under the German spectrum's shape, its level estimated from the data,
+// with the stds relative to the profile's line over the evaluated range: the roughness prior
+// the parameters are calibrated under is ten times looser than the track, so its stds are
+// several times the errors (docs/calibration.md, The reported profile). Keeps the roughness
+// prior's profile when the posterior cannot be factorized (solver.json says so).
+void ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& config,
+                              SmootherOutcome* out) {
+  const SpectrumShape shape;
+  const auto [x0, x1] = EvaluatedRange(config);
+  const std::optional<OutputErrorProblem::SpectrumProfile> profile =
+      problem.ProfileUnderSpectrumPrior(shape, x0, x1);
+  if (!profile) {
+    out->report.message +=
+        "; the spectrum prior's posterior could not be factorized: the "
+        "profile is the roughness prior's";
+    return;
+  }
+  out->R_m = profile->values_m;
+  out->R_std_m = profile->std_m;
+  out->report.profile_prior =
+      SolverReport::ProfilePrior{shape.Or_radpm, shape.Oc_radpm, profile->Av, profile->Av_at_bound};
+}
+
 // The crossings' inputs on a model of fewer modes: their starts projected onto its basis.
 std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs,
                                         const VbiModel& model, const VbiModel& coarse) {
@@ -186,6 +210,8 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   out.smoother.R_m = problem.ProfileAtKnots();
   const auto start = std::chrono::steady_clock::now();
   out.smoother.R_std_m = problem.ProfileStdAtKnots();
+  if (config.calibration.reported_profile_prior == ReportedProfilePrior::kSpectrum)
+    ReportUnderSpectrumPrior(problem, config, &out.smoother);
   ReadEstimates(problem, config, &out);
   ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)

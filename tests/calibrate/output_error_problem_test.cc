@@ -9,7 +9,9 @@
 #include <cstdio>
 
 #include "railvbi/calibrate/projected_cost_function.h"
+#include "railvbi/core/interpolation.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
@@ -119,6 +121,59 @@ TEST(OutputErrorProblem, SubstepsShrinkTheDiscretizationError) {
   }
   EXPECT_LT(cost[1], 0.4 * cost[0]);
   EXPECT_LT(cost[2], 0.6 * cost[1]);
+}
+
+// The reported profile's stds, pooled over the knots of the evaluated range of four crossings
+// (their own profiles and noise, calibrated from wrong parameters under the default job's loose
+// roughness prior): with the profile's line over the range removed from the error (the level
+// and slope are not in the data), the spectrum prior's stds hold it about as often as they
+// promise; the roughness prior's own stds, several times the error, hold it nearly always.
+TEST(OutputErrorProblem, SpectrumPriorStdsHoldTheDetrendedError) {
+  int held68 = 0, held95 = 0, roughness_held68 = 0, knots = 0;
+  for (const int seed : {21, 22, 23, 24}) {
+    Config config = WrongStartSmallJob();
+    config.track.seed = seed;
+    config.measurement.seed = seed;
+    config.calibration.roughness_sigma_m = 5e-4;
+    SmallProblem s(config);
+    OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
+    ASSERT_TRUE(problem.Calibrate().usable);
+    const auto [x0, x1] = EvaluatedRange(config);
+    const auto spectrum = problem.ProfileUnderSpectrumPrior(SpectrumShape{}, x0, x1);
+    ASSERT_TRUE(spectrum.has_value());
+    EXPECT_FALSE(spectrum->Av_at_bound);
+    const Eigen::VectorXd roughness_std = problem.ProfileStdAtKnots();
+    std::vector<int> inside;
+    for (int i = 0; i < problem.grid().num_knots(); ++i)
+      if (problem.grid().knot_x(i) >= x0 && problem.grid().knot_x(i) <= x1) inside.push_back(i);
+    const Eigen::Index n = static_cast<Eigen::Index>(inside.size());
+    Eigen::VectorXd error(n);
+    Eigen::MatrixX2d line(n, 2);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double x = problem.grid().knot_x(inside[j]);
+      const Eigen::VectorXd truth =
+          InterpolateLinear(s.sim.profile_x_m, s.sim.profile_R_m, Eigen::VectorXd::Constant(1, x),
+                            OutsideRange::kHoldEnds);
+      error(j) = spectrum->values_m(inside[j]) - truth(0);
+      line.row(j) << 1.0, x;
+    }
+    error -= line * line.colPivHouseholderQr().solve(error);
+    for (Eigen::Index j = 0; j < n; ++j, ++knots) {
+      const double z = std::abs(error(j)) / spectrum->std_m(inside[j]);
+      held68 += z <= 1.0;
+      held95 += z <= 1.96;
+      roughness_held68 += std::abs(error(j)) <= roughness_std(inside[j]);
+    }
+    std::printf("seed %d: Av %.3g m^2 rad/m\n", seed, spectrum->Av);
+  }
+  const double c68 = static_cast<double>(held68) / knots, c95 = static_cast<double>(held95) / knots;
+  std::printf("spectrum prior: 68%% held %.3f, 95%% held %.3f; roughness prior 68%% held %.3f\n",
+              c68, c95, static_cast<double>(roughness_held68) / knots);
+  EXPECT_GT(c68, 0.5);
+  EXPECT_LT(c68, 0.85);
+  EXPECT_GT(c95, 0.85);
+  EXPECT_LT(c95, 0.995);
+  EXPECT_GT(static_cast<double>(roughness_held68) / knots, 0.95);
 }
 
 TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {

@@ -108,6 +108,42 @@ TEST(ComparisonFigures, TheZoomNeedsOnlyToBeWellBelowTheLargestError) {
             (std::vector<std::string>{Label("filter"), Label("smoother"), Label("calibrate")}));
 }
 
+// With stds, a last panel shows the most accurate estimate that has them: its error less its
+// line over the range (a slow sine plus a trend: the trend goes), inside +-1.96 std, and the
+// share of its points held. The smoother's stds are given too, but the calibrator is better.
+TEST(ComparisonFigures, TheErrorFigureShowsTheBestEstimatesStdBand) {
+  const auto with_stds = [](double level_m, double slope) {
+    std::vector<NamedProfile> estimates = Mixed();
+    for (NamedProfile& e : estimates) {
+      if (e.method != "smoother" && e.method != "calibrate") continue;
+      e.profile.R_std_m = Eigen::VectorXd::Constant(e.profile.x_m.size(), 1.5e-5);
+      e.profile.R_m.array() += level_m + slope * e.profile.x_m.array();
+    }
+    return ProfileErrorFigure(TruthSeries(), estimates, kX0, kX1);
+  };
+  const Figure figure = with_stds(1e-4, 2e-6);  // a level and slope the stds leave out
+  ASSERT_EQ(figure.panels.size(), 3u);
+  const PlotPanel& band = figure.panels[2];
+  EXPECT_THAT(band.title, HasSubstr(Label("calibrate")));
+  ASSERT_EQ(band.series.size(), 3u);
+  const PlotSeries& error = band.series[0];
+  EXPECT_GE(error.x.minCoeff(), kX0);
+  EXPECT_LE(error.x.maxCoeff(), kX1);
+  // The level and slope are gone: the same error as without them.
+  const Figure without_trend = with_stds(0.0, 0.0);
+  const PlotSeries& plain = without_trend.panels[2].series[0];
+  ASSERT_EQ(plain.y.size(), error.y.size());
+  EXPECT_LT((plain.y - error.y).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(error.y.cwiseAbs().maxCoeff(), 0.015);  // mm: the 0.02 mm sine, less its line
+  EXPECT_NEAR(band.series[1].y.maxCoeff(), 1.96 * 0.015, 1e-9);
+  EXPECT_NEAR(band.series[2].y.minCoeff(), -1.96 * 0.015, 1e-9);
+  const double held =
+      (error.y.array().abs() <= band.series[1].y.array()).cast<double>().mean() * 100.0;
+  EXPECT_THAT(band.title, HasSubstr("holds it at " + std::to_string(std::lround(held)) + "%"));
+  // Without stds there is no such panel.
+  EXPECT_EQ(ProfileErrorFigure(TruthSeries(), Mixed(), kX0, kX1).panels.size(), 2u);
+}
+
 TEST(ComparisonFigures, EveryFigureDrawsEachMethodInItsStyle) {
   const std::vector<NamedProfile> estimates = Mixed();
   const std::vector<Figure> figures = {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,12 +30,12 @@ Simulated Simulate(const Config& config) {
   s.sim = SimulateFromConfig(config);
   const auto& noise = s.sim.noise;
   // As `run` takes it: the recorded covariance, floored for a noise-free crossing.
-  const Eigen::Matrix2d P = FilterMeasurementCovariance(
-      config,
-      Eigen::Matrix2d(
-          Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
-              .asDiagonal()),
-      "the simulated crossing");
+  const Eigen::Matrix2d P =
+      FilterMeasurementCovariance(config,
+                                  Eigen::Matrix2d(Eigen::Vector2d(noise[0].sigma * noise[0].sigma,
+                                                                  noise[1].sigma * noise[1].sigma)
+                                                      .asDiagonal()),
+                                  "the simulated crossing");
   Config filter_config = config;
   filter_config.filter.methods = {"vbi"};
   std::vector<std::string> notes;
@@ -279,6 +280,23 @@ TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
     EXPECT_NEAR(in.lower95 / std, -1.96, 0.5);
     EXPECT_NEAR(in.upper95 / std, 1.96, 0.5);
   }
+  // The reported profile is the spectrum prior's (docs/calibration.md, The reported profile):
+  // its level found inside the search, within a decade of the German low level the truth was
+  // drawn from (the band-limited truth puts it at about a quarter), and stds of hundredths of a
+  // millimetre on the bridge where the roughness prior's are tenths.
+  ASSERT_TRUE(out.smoother.report.profile_prior.has_value());
+  const SolverReport::ProfilePrior& prior = *out.smoother.report.profile_prior;
+  std::printf("reported profile's prior level Av %.3g m^2 rad/m\n", prior.Av_m2radpm);
+  EXPECT_FALSE(prior.at_bound);
+  EXPECT_GT(prior.Av_m2radpm, 4.032e-8);
+  EXPECT_LT(prior.Av_m2radpm, 4.032e-6);
+  std::vector<double> on_bridge;
+  for (Eigen::Index i = 0; i < out.smoother.x_m.size(); ++i)
+    if (out.smoother.x_m(i) >= 16.0 && out.smoother.x_m(i) <= 64.0)
+      on_bridge.push_back(out.smoother.R_std_m(i));
+  std::nth_element(on_bridge.begin(), on_bridge.begin() + on_bridge.size() / 2, on_bridge.end());
+  EXPECT_LT(on_bridge[on_bridge.size() / 2], 1e-4);
+  EXPECT_GT(on_bridge[on_bridge.size() / 2], 5e-6);
 }
 
 TEST(Calibration, ModelFitIsInconsistentForThePaperModelOnAFullTruth) {

@@ -13,6 +13,7 @@
 #include "railvbi/calibrate/dynamics_residual.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/calibrate/theta_layout.h"
 
 namespace railvbi {
@@ -87,6 +88,20 @@ class OutputErrorProblem {
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients()); }
   // The profile's standard deviation at every knot, marginal over the free parameters.
   Eigen::VectorXd ProfileStdAtKnots() const;
+  // The profile at the solution's theta under the track spectrum's prior of `shape`
+  // (SpectrumPriorRows on the knot values) in place of the roughness prior, its level Av
+  // estimated from the data (PosteriorWithEstimatedLevel): the knot values and their stds,
+  // marginal over the free parameters, relative to the profile's least-squares line over the
+  // knots in [reference_x0_m, reference_x1_m] (the profile's level and slope are not in the
+  // car body's accelerations). Nothing when the posterior cannot be factorized.
+  struct SpectrumProfile {
+    Eigen::VectorXd values_m, std_m;
+    double Av = 0.0;
+    bool Av_at_bound = false;
+  };
+  std::optional<SpectrumProfile> ProfileUnderSpectrumPrior(const SpectrumShape& shape,
+                                                           double reference_x0_m,
+                                                           double reference_x1_m) const;
   // The gradient of the cost in the free parameters at the solution, D^T r plus the prior's
   // (exact for the projected cost: the part Kaufman's Jacobian drops is orthogonal to r).
   Eigen::VectorXd ReducedGradient() const;
@@ -131,6 +146,8 @@ class OutputErrorProblem {
   // False when a residual cannot be evaluated (the point is then unusable).
   bool AddSensitivity(Linearization* lin) const;
   Eigen::VectorXd coefficients() const;
+  // The knot values as a linear map of the coefficients (knots x coefficients).
+  Eigen::MatrixXd ValuesOfCoefficients() const;
   Eigen::Index QIndex(int crossing, int sample) const { return 2 * n_ * crossing + n_ * sample; }
 
   SmootherOptions options_;

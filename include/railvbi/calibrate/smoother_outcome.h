@@ -22,6 +22,14 @@ struct SolverReport {
   // The residuals' test at the solution: the strong formulation's only. The weak one's states
   // absorb part of the noise and of any misfit, so its residuals cannot be tested.
   std::optional<ModelFit> model_fit;
+  // The reported profile's prior: the track spectrum's shape with its level estimated from the
+  // data (the strong formulation's; OutputErrorProblem::ProfileUnderSpectrumPrior).
+  struct ProfilePrior {
+    double Or_radpm = 0.0, Oc_radpm = 0.0;
+    double Av_m2radpm = 0.0;
+    bool at_bound = false;  // the level's search ended at its edge
+  };
+  std::optional<ProfilePrior> profile_prior;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

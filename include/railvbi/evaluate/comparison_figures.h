@@ -22,7 +22,9 @@ Figure ProfileComparisonFigure(const ProfileSeries& truth,
 // |error| over the evaluated range, those below the widest step (by ratio) between neighbours,
 // if their largest is at most a third of the largest of all (the baselines' millimetres beside
 // the calibrator's hundredths). Its y window is symmetric about 0 and fitted to their errors
-// over the evaluated range, its x window the first panel's. Signed errors in mm on linear axes
+// over the evaluated range, its x window the first panel's. With it, a third panel: the most
+// accurate estimate that has stds (R_std_m), its error less its line over the range with its 95%
+// interval, and how often that holds it. Signed errors in mm on linear axes
 // are what a track engineer holds against tolerances in mm and reads offsets and trends from;
 // a log |error| panel would show every method on one scale, but it dips to zero at each sign
 // change and hides the sign.

@@ -72,6 +72,16 @@ struct ProfileMetrics : ProfileFigures {
   double std_coverage95 = ProfileFigures::kNaN;
 };
 
+// An estimate's error at its own points in [x0_m, x1_m] that have a positive R_std_m, with the
+// error's least-squares line over those points removed (the level and slope that accelerations
+// cannot observe, as the reported stds leave them out), and the stds there. Empty (no points)
+// without stds or with fewer than 3 such points.
+struct DetrendedError {
+  Eigen::VectorXd x_m, error_m, std_m;
+};
+DetrendedError DetrendedErrorWithStd(const ProfileSeries& estimate, const ProfileSeries& truth,
+                                     double x0_m, double x1_m);
+
 // Compares an estimated profile with the truth over the evaluated range [x0_m, x1_m].
 //
 // Both series are linearly interpolated onto one uniform grid that spans [x0, x1] exactly

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/model/bridge_params.h"
 #include "railvbi/model/fidelity.h"
@@ -120,6 +121,10 @@ struct CalibrationConfig {
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).
   int coarse_modes_per_span = 2;
+  // The strong formulation's reported profile: the posterior at the calibrated parameters under
+  // the German spectrum's shape with its level estimated from the data (spectrum), or under
+  // roughness_sigma_m, the parameters' own (roughness) (docs/calibration.md, The reported profile).
+  ReportedProfilePrior reported_profile_prior = ReportedProfilePrior::kSpectrum;
   // The profile's standard deviations (R_std_m; about half the smoother's time on long
   // crossings). false: R_std_m is NaN.
   bool profile_std = true;

@@ -1,0 +1,52 @@
+#ifndef RAILVBI_CALIBRATE_SPECTRUM_PRIOR_H_
+#define RAILVBI_CALIBRATE_SPECTRUM_PRIOR_H_
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <optional>
+
+namespace railvbi {
+
+// Which prior the calibrator's reported profile (R_m, R_std_m) is the posterior under: the track
+// spectrum's shape with its level estimated from the data, or the roughness prior the parameters
+// were calibrated under (whose stds are several times the errors: docs/calibration.md).
+enum class ReportedProfilePrior { kSpectrum, kRoughness };
+
+// The shape of the track spectrum the reported profile's prior follows: the German form
+// S(Omega) = Av Oc^2 / ((Omega^2 + Or^2)(Omega^2 + Oc^2)) (one-sided, m^2/(rad/m)), with its
+// corners; the level Av is left to the data (SpectrumPosterior).
+struct SpectrumShape {
+  double Or_radpm = 0.0206;
+  double Oc_radpm = 0.8246;
+};
+
+// The prior's rows on a profile's values v at knots of spacing h: one row per interior knot, the
+// operator (D + Or)(D + Oc) v by central differences (the German spectrum is white noise through
+// its inverse), scaled so that a profile of that spectrum with Av = 1 m^2 rad/m gives rows of
+// unit variance: (D + Or)(D + Oc) R = sqrt(pi Av) Oc w with w of unit intensity, averaged over
+// one spacing. (knots - 2) x knots, three entries per row.
+Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
+                                              const SpectrumShape& shape);
+
+// The posterior of a linear-Gaussian problem in x under the prior |G x|^2 / Av, with the level
+// Av chosen where the data's marginal likelihood is largest (empirical Bayes):
+//   -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) log Av + const,  H = M + G^T G / Av,
+// for the data's information M and right-hand side h (everything but this prior; M must hold
+// what pins G's null space). The search runs over log Av within `log_range` either side of
+// `Av_guess` by golden sections.
+struct SpectrumPosterior {
+  double Av = 0.0;             // the chosen level
+  bool at_bound = false;       // the likelihood still rose at the search's edge
+  Eigen::VectorXd mean;        // H^-1 h
+  Eigen::MatrixXd covariance;  // H^-1
+  int evaluations = 0;
+};
+std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::MatrixXd& M,
+                                                             const Eigen::VectorXd& h,
+                                                             const Eigen::SparseMatrix<double>& G,
+                                                             double Av_guess,
+                                                             double log_range = 12.0);
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_CALIBRATE_SPECTRUM_PRIOR_H_
