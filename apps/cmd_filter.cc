@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -29,8 +30,9 @@ int RunFilterCommand(const RepeatedFlags& repeated) {
   }
   const std::string measurements = MeasurementsFile(repeated.measurements.front());
   const Crossing crossing = ReadCrossingCsv(measurements, config.run.start_x_m);
-  const Eigen::Matrix2d P = FilterMeasurementCovariance(
-      config, ReadRecordedMeasurementCovariance(measurements), measurements);
+  const MeasurementNoise noise = ResolveMeasurementNoise(
+      config, ReadRecordedMeasurementCovariance(measurements), crossing, measurements);
+  const Eigen::Matrix2d& P = noise.covariance;
   const auto folders = MakeFilterOutputFolders(FLAGS_out, FLAGS_force);
   progress.Stage("run " + std::to_string(config.filter.methods.size()) + " methods over " +
                  std::to_string(crossing.num_samples()) + " samples");
@@ -40,6 +42,8 @@ int RunFilterCommand(const RepeatedFlags& repeated) {
   WriteFilterOutputs(estimates, ConfigToYaml(config), folders);
   progress.Done();
   for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
+  std::printf("measurement noise (%s): yc_dd_mps2 %.4g m/s^2, theta_dd_radps2 %.4g rad/s^2\n",
+              noise.source.c_str(), std::sqrt(P(0, 0)), std::sqrt(P(1, 1)));
   for (const MethodEstimate& e : estimates) {
     std::printf("wrote %s/%s/{estimate.csv, profile.csv, run.yaml}\n", FLAGS_out.c_str(),
                 e.method.c_str());

@@ -25,6 +25,8 @@ const EnumNames<StartState> kStartStateNames = {{"static", StartState::kStatic},
                                                 {"rest", StartState::kRest}};
 const EnumNames<Innovation> kInnovationNames = {{"projected", Innovation::kProjected},
                                                 {"literal", Innovation::kLiteral}};
+const EnumNames<MeasurementSigmaSource> kMeasurementSigmaSourceNames = {
+    {"auto", MeasurementSigmaSource::kAuto}, {"estimated", MeasurementSigmaSource::kEstimated}};
 const EnumNames<ReportedProfilePrior> kReportedProfilePriorNames = {
     {"spectrum", ReportedProfilePrior::kSpectrum}, {"roughness", ReportedProfilePrior::kRoughness}};
 const EnumNames<FilterStart> kFilterStartNames = {{"static", FilterStart::kStatic},
@@ -118,6 +120,7 @@ void VisitFilter(V& v, FilterConfig& p) {
   v.Value("process_noise", &p.process_noise);
   v.Value("initial_covariance", &p.initial_covariance);
   v.Value("measurement_sigma", &p.measurement_sigma);
+  v.Enum("measurement_sigma_source", &p.measurement_sigma_source, kMeasurementSigmaSourceNames);
   v.Value("baseline_highpass_wavelength_m", &p.baseline_highpass_wavelength_m);
 }
 
@@ -537,8 +540,12 @@ void Validate(const Config& c, ReadContext* context) {
   const auto& sigma = c.filter.measurement_sigma;
   if (!(sigma[0] >= 0.0 && sigma[1] >= 0.0) || ((sigma[0] > 0.0) != (sigma[1] > 0.0))) {
     more << "filter.measurement_sigma expected two values > 0, or [0, 0] for the covariance "
-            "recorded in the measurements' run.yaml, found ["
+            "recorded in the measurements' run.yaml or else estimated from the data, found ["
          << c.filter.measurement_sigma[0] << ", " << c.filter.measurement_sigma[1] << "]\n";
+  }
+  if (sigma[0] > 0.0 && c.filter.measurement_sigma_source == MeasurementSigmaSource::kEstimated) {
+    more << "filter.measurement_sigma_source: expected auto when filter.measurement_sigma is "
+            "given (the given one is used), found estimated\n";
   }
   if (!(c.filter.baseline_highpass_wavelength_m > 0.0)) {
     more << "filter.baseline_highpass_wavelength_m must be > 0, found "

@@ -120,6 +120,14 @@ Fields ReadSolverFields(const std::string& path) {
         fields.emplace_back(entry.first.Scalar() + "_" + name, ScalarText(entry.second[name]));
     }
   }
+  const YAML::Node sigma = root.IsMap() ? root["measurement_sigma"] : YAML::Node();
+  if (sigma && sigma.IsMap()) {
+    for (const char* channel : {"yc_dd_mps2", "theta_dd_radps2"})
+      if (sigma[channel])
+        fields.emplace_back(std::string(channel) + "_sigma", ScalarText(sigma[channel]));
+    if (root["measurement_sigma_source"])
+      fields.emplace_back("measurement_sigma_source", ScalarText(root["measurement_sigma_source"]));
+  }
   const YAML::Node prior = root.IsMap() ? root["profile_prior"] : YAML::Node();
   if (prior && prior.IsMap() && prior["Av_m2radpm"])
     fields.emplace_back("profile_prior_Av_m2radpm", ScalarText(prior["Av_m2radpm"]));

@@ -37,6 +37,24 @@ std::string SolverJson(const SolverReport& r) {
       << "  \"linear_solver\": " << JsonString(r.linear_solver) << ",\n"
       << "  \"num_parameters\": " << r.num_parameters << ",\n"
       << "  \"num_residuals\": " << r.num_residuals << ",\n";
+  const auto sigma_json = [](const SolverReport::MeasurementSigma& m) {
+    return "{\"yc_dd_mps2\": " + JsonNumber(m.sigma(0)) +
+           ", \"theta_dd_radps2\": " + JsonNumber(m.sigma(1)) + "}";
+  };
+  if (!r.measurement_sigma.empty()) {
+    // The first crossing's under the contract's names; every crossing's when there are several.
+    out << "  \"measurement_sigma\": " << sigma_json(r.measurement_sigma.front()) << ",\n"
+        << "  \"measurement_sigma_source\": " << JsonString(r.measurement_sigma.front().source)
+        << ",\n";
+    if (r.measurement_sigma.size() > 1) {
+      out << "  \"crossings_measurement_sigma\": [";
+      for (size_t i = 0; i < r.measurement_sigma.size(); ++i) {
+        out << (i ? ", " : "") << "{\"sigma\": " << sigma_json(r.measurement_sigma[i])
+            << ", \"source\": " << JsonString(r.measurement_sigma[i].source) << "}";
+      }
+      out << "],\n";
+    }
+  }
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";
   if (const auto& p = r.profile_prior) {
     out << "  \"profile_prior\": {\"shape\": \"german\", \"Or_radpm\": " << JsonNumber(p->Or_radpm)

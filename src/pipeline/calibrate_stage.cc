@@ -290,6 +290,7 @@ CalibrationOutcome RunCalibration(const Config& config,
         config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
   }
   const int modes = config.calibration.modes_per_span;
+  CalibrationOutcome out;
   if (modes > 0 && modes != config.estimator.modes_per_span) {
     // The calibrator's own model order: the filters' starts projected onto its basis.
     Config own = config;
@@ -297,11 +298,14 @@ CalibrationOutcome RunCalibration(const Config& config,
     own.calibration.modes_per_span = 0;
     const VbiModel filters_model = MakeEstimatorModel(config, true);
     const VbiModel model = MakeEstimatorModel(own, true);
-    return CalibrateOnModel(
+    out = CalibrateOnModel(
         own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
+  } else {
+    out = CalibrateOnModel(config, MakeEstimatorModel(config, true),
+                           CrossingInputs(config, crossings), options);
   }
-  return CalibrateOnModel(config, MakeEstimatorModel(config, true),
-                          CrossingInputs(config, crossings), options);
+  out.smoother.report.measurement_sigma = MeasurementSigmas(crossings);
+  return out;
 }
 
 void WriteCalibrationOutputs(const CalibrationOutcome& outcome,

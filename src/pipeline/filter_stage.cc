@@ -6,6 +6,7 @@
 #include "railvbi/core/input_error.h"
 #include "railvbi/estimate/axle_box_integration.h"
 #include "railvbi/estimate/inertial_reference.h"
+#include "railvbi/estimate/noise_level.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/estimate_files.h"
 #include "railvbi/pipeline/estimator_model.h"
@@ -32,24 +33,31 @@ MethodEstimate RunFilter(const std::string& method, const VbiModel& model, const
 
 }  // namespace
 
-Eigen::Matrix2d FilterMeasurementCovariance(const Config& config,
-                                            const std::optional<Eigen::Matrix2d>& recorded,
-                                            const std::string& source) {
+MeasurementNoise ResolveMeasurementNoise(const Config& config,
+                                         const std::optional<Eigen::Matrix2d>& recorded,
+                                         const Crossing& crossing, const std::string& source) {
   const auto& sigma = config.filter.measurement_sigma;
   if (sigma[0] > 0.0 && sigma[1] > 0.0) {
-    return Eigen::Vector2d(sigma[0] * sigma[0], sigma[1] * sigma[1]).asDiagonal();
+    return {Eigen::Vector2d(sigma[0] * sigma[0], sigma[1] * sigma[1]).asDiagonal(), "config"};
   }
-  if (!recorded) {
-    throw InputError(
-        "filter.measurement_sigma: expected the noise standard deviations of "
-        "[yc_dd_mps2, theta_dd_radps2] (no measurement covariance is recorded "
-        "for " +
-        source + "), found [0, 0]");
+  if (recorded && config.filter.measurement_sigma_source == MeasurementSigmaSource::kAuto) {
+    Eigen::Matrix2d P = *recorded;
+    P(0, 0) = std::max(P(0, 0), 1e-12);
+    P(1, 1) = std::max(P(1, 1), 1e-12);
+    return {P, "recorded"};
   }
-  Eigen::Matrix2d P = *recorded;
-  P(0, 0) = std::max(P(0, 0), 1e-12);
-  P(1, 1) = std::max(P(1, 1), 1e-12);
-  return P;
+  const Eigen::Vector2d estimated = CarBodyNoiseSigma(crossing);
+  const char* channels[2] = {"yc_dd_mps2", "theta_dd_radps2"};
+  for (int i = 0; i < 2; ++i) {
+    if (!(estimated(i) > 0.0)) {
+      throw InputError(source + ": cannot estimate the noise of " + channels[i] +
+                       " from its samples (expected at least 23 finite samples that are not "
+                       "all on one polynomial, found " +
+                       std::to_string(crossing.num_samples()) +
+                       " samples); give filter.measurement_sigma");
+    }
+  }
+  return {estimated.cwiseAbs2().asDiagonal(), "estimated"};
 }
 
 std::vector<MethodEstimate> RunFilterMethods(const Config& config, const Crossing& crossing,

@@ -31,13 +31,14 @@ PipelineResult RunPipeline(const Config& config,
       const Eigen::Matrix2d recorded =
           Eigen::Vector2d(c.noise[0].sigma * c.noise[0].sigma, c.noise[1].sigma * c.noise[1].sigma)
               .asDiagonal();
-      const Eigen::Matrix2d P =
-          FilterMeasurementCovariance(config, recorded, "the simulated crossing");
+      const MeasurementNoise noise =
+          ResolveMeasurementNoise(config, recorded, c.measured, "the simulated crossing");
       std::vector<std::string> notes;  // the same for every crossing: the first one's kept
-      run.estimates = RunFilterMethods(configs[i], c.measured, P, &notes);
+      run.estimates = RunFilterMethods(configs[i], c.measured, noise.covariance, &notes);
       if (i == 0) result.notes = notes;
       for (const MethodEstimate& e : run.estimates) {
-        if (e.method == "filter") joint.push_back({"", c.measured, P, e, true});
+        if (e.method == "filter")
+          joint.push_back({"", c.measured, noise.covariance, e, true, noise.source});
       }
     }
     result.crossings.push_back(std::move(run));

@@ -91,7 +91,9 @@ std::vector<CrossingInput> CrossingInputs(const Config& config,
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
   CrossingProblem problem(MakeEstimatorModel(config, true), CrossingInputs(config, crossings),
                           SmootherOptionsFrom(config));
-  return SolveAndReport(&problem);
+  SmootherOutcome out = SolveAndReport(&problem);
+  out.report.measurement_sigma = MeasurementSigmas(crossings);
+  return out;
 }
 
 }  // namespace railvbi

@@ -38,6 +38,14 @@ MethodEstimate ReadFilterStart(const Config& config, const std::string& init_dir
 
 }  // namespace
 
+std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
+    const std::vector<SmoothingCrossing>& crossings) {
+  std::vector<SolverReport::MeasurementSigma> out;
+  for (const SmoothingCrossing& c : crossings)
+    out.push_back({c.measurement_covariance.diagonal().cwiseSqrt(), c.measurement_sigma_source});
+  return out;
+}
+
 std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
                                                    const std::vector<std::string>& measurements,
                                                    const std::vector<std::string>& init_dirs) {
@@ -61,7 +69,10 @@ std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
     in.crossing = ReadCrossingCsv(in.measurements_csv, config.run.start_x_m);
     const auto recorded = ReadRecordedMeasurementCovariance(in.measurements_csv);
     in.simulated = recorded.has_value();
-    in.measurement_covariance = FilterMeasurementCovariance(config, recorded, in.measurements_csv);
+    const MeasurementNoise noise =
+        ResolveMeasurementNoise(config, recorded, in.crossing, in.measurements_csv);
+    in.measurement_covariance = noise.covariance;
+    in.measurement_sigma_source = noise.source;
     if (init_dirs.empty()) {
       std::vector<std::string> notes;
       in.filter =

@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
 #include "../scratch_dir.h"
+#include "railvbi/io/experiment_files.h"
 #include "run_railvbi.h"
 
 namespace {
@@ -386,6 +389,58 @@ TEST_F(RailvbiCli, CalibrateWritesParametersWithTheirStandardDeviations) {
   EXPECT_THAT(stopped.output, HasSubstr("did not converge"));
   EXPECT_THAT(ReadFile(dir_ / "k" / "calibrate" / "solver.json"),
               HasSubstr("\"converged\": false"));
+}
+
+// Issue 10's acceptance 4: a bare measured file (t_s, x_front_m, v_mps, a_mps2 and the two
+// car-body channels, no run.yaml beside it) with a config that records no noise calibrates,
+// the noise estimated from the data; the nominal model is the truth's with k 20% low, mc 15%
+// and E 20% high (the default job's start), and k, mc, E come back within 3%.
+TEST_F(RailvbiCli, ABareMeasuredFileCalibratesWithTheNoiseEstimated) {
+  const fs::path sim = dir_ / "sim", bare = dir_ / "bare";
+  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("default.yaml") + " --out " + sim.string())
+                .exit_code,
+            0);
+  fs::create_directories(bare);
+  {
+    std::ifstream in(sim / "measurements.csv");
+    std::ofstream out(bare / "crossing.csv");
+    const std::vector<std::string> keep = {"t_s",    "x_front_m",  "v_mps",
+                                           "a_mps2", "yc_dd_mps2", "theta_dd_radps2"};
+    std::string line;
+    std::vector<int> columns;
+    for (bool header = true; std::getline(in, line); header = false) {
+      std::vector<std::string> cells;
+      std::stringstream fields(line);
+      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+      if (header) {
+        for (const std::string& name : keep)
+          columns.push_back(static_cast<int>(std::find(cells.begin(), cells.end(), name) -
+                                             cells.begin()));
+      }
+      for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << cells.at(columns[i]);
+      out << "\n";
+    }
+  }
+  const Result r = RunRailvbi(
+      "calibrate --config " + Shipped("measured_example.yaml") + " --measurements " +
+      (bare / "crossing.csv").string() + " --out " + (dir_ / "cal").string() +
+      " --set vehicle.spring_front_Npm=9.44e5 --set vehicle.spring_rear_Npm=9.44e5"
+      " --set vehicle.body_mass_kg=48070 --set bridge.youngs_modulus_Pa=4.14e10");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
+  EXPECT_THAT(solver, HasSubstr("\"measurement_sigma_source\": \"estimated\""));
+  const std::map<std::string, double> truth = {{"k", 1.18e6}, {"mc", 4.18e4}, {"E", 3.45e10}};
+  const railvbi::ParameterFields p =
+      railvbi::ReadParameterFields((dir_ / "cal" / "calibrate" / "parameters.json").string());
+  ASSERT_EQ(p.parameters.size(), 3u);
+  for (const auto& [name, fields] : p.parameters) {
+    SCOPED_TRACE(name);
+    const auto estimate = std::find_if(fields.begin(), fields.end(),
+                                       [](const auto& f) { return f.first == "estimate"; });
+    ASSERT_NE(estimate, fields.end());
+    EXPECT_NEAR(std::stod(estimate->second) / truth.at(name), 1.0, 0.03);
+    for (const auto& f : fields) EXPECT_NE(f.first, "true") << "no truth is known";
+  }
 }
 
 }  // namespace

@@ -30,17 +30,19 @@ Simulated Simulate(const Config& config) {
   s.sim = SimulateFromConfig(config);
   const auto& noise = s.sim.noise;
   // As `run` takes it: the recorded covariance, floored for a noise-free crossing.
-  const Eigen::Matrix2d P =
-      FilterMeasurementCovariance(config,
-                                  Eigen::Matrix2d(Eigen::Vector2d(noise[0].sigma * noise[0].sigma,
-                                                                  noise[1].sigma * noise[1].sigma)
-                                                      .asDiagonal()),
-                                  "the simulated crossing");
+  const MeasurementNoise resolved = ResolveMeasurementNoise(
+      config,
+      Eigen::Matrix2d(
+          Eigen::Vector2d(noise[0].sigma * noise[0].sigma, noise[1].sigma * noise[1].sigma)
+              .asDiagonal()),
+      s.sim.measured, "the simulated crossing");
+  const Eigen::Matrix2d& P = resolved.covariance;
   Config filter_config = config;
   filter_config.filter.methods = {"vbi"};
   std::vector<std::string> notes;
   s.input = {"", s.sim.measured, P,
-             RunFilterMethods(filter_config, s.sim.measured, P, &notes).front(), true};
+             RunFilterMethods(filter_config, s.sim.measured, P, &notes).front(), true,
+             resolved.source};
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "railvbi/calibrate/model_fit.h"
 
@@ -30,6 +31,13 @@ struct SolverReport {
     bool at_bound = false;  // the level's search ended at its edge
   };
   std::optional<ProfilePrior> profile_prior;
+  // Per crossing, the car-body channels' noise stds [yc_dd_mps2, theta_dd_radps2] the solve
+  // assumed and where they came from ("config", "recorded" or "estimated").
+  struct MeasurementSigma {
+    Eigen::Vector2d sigma = Eigen::Vector2d::Zero();
+    std::string source;
+  };
+  std::vector<MeasurementSigma> measurement_sigma;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

@@ -71,6 +71,9 @@ struct EstimatorOptions {
   ParameterFactors parameter_factors;
 };
 
+// filter.measurement_sigma_source.
+enum class MeasurementSigmaSource { kAuto, kEstimated };
+
 // filter.*: the paper's filter and the baselines that `filter` runs.
 struct FilterConfig {
   Innovation innovation = Innovation::kProjected;
@@ -83,6 +86,10 @@ struct FilterConfig {
   // Standard deviations of the noise on [yc'', theta'']; 0 = take the measurement covariance
   // from the run.yaml beside the measurements (a simulated crossing).
   std::array<double, 2> measurement_sigma = {0.0, 0.0};
+  // Without measurement_sigma: auto = the covariance recorded beside simulated measurements,
+  // else estimated from the data; estimated = from the data even when one is recorded
+  // (ResolveMeasurementNoise, docs/measured-data.md).
+  MeasurementSigmaSource measurement_sigma_source = MeasurementSigmaSource::kAuto;
   double baseline_highpass_wavelength_m = 60.0;  // the baselines' drift remedy
 };
 

@@ -14,12 +14,19 @@
 
 namespace railvbi {
 
-// The P of the two car-body channels: from filter.measurement_sigma when set, else the
-// `recorded` covariance of a simulation (floored at 1e-12 so that a noise-free run works).
-// Throws InputError naming `source` when neither is there.
-Eigen::Matrix2d FilterMeasurementCovariance(const Config& config,
-                                            const std::optional<Eigen::Matrix2d>& recorded,
-                                            const std::string& source);
+// The noise of the two car-body channels and where it came from (solver.json's
+// measurement_sigma_source): "config" (filter.measurement_sigma, when set), "recorded" (the
+// covariance a simulation recorded beside its measurements, floored at 1e-12 so that a
+// noise-free run works), or "estimated" from the crossing itself (CarBodyNoiseSigma), when
+// neither is there or filter.measurement_sigma_source is `estimated`. Throws InputError naming
+// `source` when the noise cannot be estimated (too few samples).
+struct MeasurementNoise {
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  std::string source;
+};
+MeasurementNoise ResolveMeasurementNoise(const Config& config,
+                                         const std::optional<Eigen::Matrix2d>& recorded,
+                                         const Crossing& crossing, const std::string& source);
 
 // Runs the methods of config.filter.methods on a crossing: the paper's filter on the
 // estimator's VBI model ("filter"), the same filter on the vehicle alone ("filter_no_vbi"), and

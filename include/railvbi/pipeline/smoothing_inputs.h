@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/smoother_outcome.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
 #include "railvbi/simulate/crossing.h"
@@ -20,7 +21,12 @@ struct SmoothingCrossing {
   Eigen::Matrix2d measurement_covariance;
   MethodEstimate filter;
   bool simulated = false;
+  std::string measurement_sigma_source = "recorded";  // MeasurementNoise::source
 };
+
+// Each crossing's noise stds and their source, as solver.json reports them.
+std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
+    const std::vector<SmoothingCrossing>& crossings);
 
 // `measurements`: one or more measurements.csv files or folders holding one, each crossing
 // with its own speed profile. `init_dirs`: none (the paper's filter then runs here on every
