@@ -7,9 +7,8 @@
 #include "flags.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/io/config_yaml.h"
-#include "railvbi/io/crossing_csv.h"
-#include "railvbi/io/estimate_files.h"
 #include "railvbi/pipeline/filter_stage.h"
+#include "railvbi/pipeline/measured_crossing.h"
 
 namespace railvbi::app {
 namespace {
@@ -29,9 +28,9 @@ int RunFilterCommand(const RepeatedFlags& repeated) {
                      std::to_string(repeated.measurements.size()));
   }
   const std::string measurements = MeasurementsFile(repeated.measurements.front());
-  const Crossing crossing = ReadCrossingCsv(measurements, config.run.start_x_m);
-  const MeasurementNoise noise = ResolveMeasurementNoise(
-      config, ReadRecordedMeasurementCovariance(measurements), crossing, measurements);
+  const MeasuredCrossing measured = LoadMeasuredCrossing(config, measurements);
+  const Crossing& crossing = measured.crossing;
+  const MeasurementNoise& noise = measured.noise;
   const Eigen::Matrix2d& P = noise.covariance;
   const auto folders = MakeFilterOutputFolders(FLAGS_out, FLAGS_force);
   progress.Stage("run " + std::to_string(config.filter.methods.size()) + " methods over " +

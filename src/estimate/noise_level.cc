@@ -28,9 +28,23 @@ double DifferenceNoiseSigma(const Eigen::VectorXd& samples) {
     if (std::isfinite(value)) d.push_back(value);
   }
   if (d.size() < 20) return std::numeric_limits<double>::quiet_NaN();
+  // A robust first scale: the median absolute deviation from the median.
   const double centre = Median(&d);
-  for (double& x : d) x = std::abs(x - centre);
-  return kMadToStd * Median(&d) / std::sqrt(kThirdDifferenceGain);
+  std::vector<double> deviation(d.size());
+  for (size_t i = 0; i < d.size(); ++i) deviation[i] = std::abs(d[i] - centre);
+  const double robust = kMadToStd * Median(&deviation);
+  // Then the mean square of the differences within kKeep of it: as efficient as the plain
+  // std (the MAD's sampling error is 1.6 times larger), and what is beyond kKeep robust stds
+  // (spikes and steps) left out; a Gaussian loses 6e-5 of its mass there.
+  constexpr double kKeep = 4.0;
+  double sum = 0.0;
+  int kept = 0;
+  for (const double x : d) {
+    if (std::abs(x - centre) > kKeep * robust) continue;
+    sum += (x - centre) * (x - centre);
+    ++kept;
+  }
+  return std::sqrt(sum / kept / kThirdDifferenceGain);
 }
 
 Eigen::Vector2d CarBodyNoiseSigma(const Crossing& crossing) {

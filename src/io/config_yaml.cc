@@ -95,6 +95,7 @@ void VisitMeasurement(V& v, MeasurementOptions& p) {
   v.Value("rate_hz", &p.rate_hz);
   v.Value("noise_level", &p.noise_level);
   v.Value("seed", &p.seed);
+  v.Value("bridge_start_x_m", &p.bridge_start_x_m);
 }
 
 template <class V>
@@ -662,6 +663,30 @@ void Resolve(Config* c) {
 }  // namespace
 
 YAML::Node ParseYaml(const std::string& yaml_text, const std::string& source_name) {
+  // No config nests deeply; a bound keeps the parser's recursion (and its message) sane.
+  constexpr int kMaxFlowDepth = 32;
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;
+  for (const char ch : yaml_text) {
+    ++column;
+    if (ch == '\n') {
+      ++line;
+      column = 0;
+      quote = 0;  // this scan's quotes end with the line: it only bounds the nesting
+    } else if (quote != 0) {
+      if (ch == quote) quote = 0;
+    } else if (ch == '"' || ch == '\'') {
+      quote = ch;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxFlowDepth) {
+        throw InputError(source_name + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": expected lists and maps nested at most " +
+                         std::to_string(kMaxFlowDepth) + " deep, found deeper");
+      }
+    } else if (ch == ']' || ch == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
   try {
     return YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {

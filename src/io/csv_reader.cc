@@ -1,5 +1,6 @@
 #include "railvbi/io/csv_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -42,9 +43,15 @@ CsvTable CsvTable::Read(const std::string& path, const std::set<std::string>& ma
   if (table.header_.empty()) throw InputError(path + ": empty file, expected a header line");
   for (size_t i = 0; i < table.header_.size(); ++i) {
     const std::string& name = table.header_[i];
-    if (name.empty() || std::count(table.header_.begin(), table.header_.end(), name) > 1) {
+    const auto first = std::find(table.header_.begin(), table.header_.end(), name);
+    if (name.empty() || first != table.header_.begin() + static_cast<std::ptrdiff_t>(i)) {
+      const std::string again =
+          name.empty()
+              ? ""
+              : " again (column " + std::to_string(first - table.header_.begin() + 1) + ")";
       throw InputError(path + ":" + std::to_string(line_number) + ": header column " +
-                       std::to_string(i + 1) + ": expected a unique name, found '" + name + "'");
+                       std::to_string(i + 1) + ": expected a unique name, found '" + name + "'" +
+                       again);
     }
   }
   std::vector<std::vector<double>> values(table.header_.size());

@@ -4,10 +4,10 @@
 #include <filesystem>
 
 #include "railvbi/core/input_error.h"
-#include "railvbi/io/crossing_csv.h"
 #include "railvbi/io/estimate_files.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
+#include "railvbi/pipeline/measured_crossing.h"
 
 namespace railvbi {
 namespace {
@@ -66,13 +66,11 @@ std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
     SmoothingCrossing& in = crossings[i];
     const fs::path m(measurements[i]);
     in.measurements_csv = fs::is_directory(m) ? (m / "measurements.csv").string() : m.string();
-    in.crossing = ReadCrossingCsv(in.measurements_csv, config.run.start_x_m);
-    const auto recorded = ReadRecordedMeasurementCovariance(in.measurements_csv);
-    in.simulated = recorded.has_value();
-    const MeasurementNoise noise =
-        ResolveMeasurementNoise(config, recorded, in.crossing, in.measurements_csv);
-    in.measurement_covariance = noise.covariance;
-    in.measurement_sigma_source = noise.source;
+    MeasuredCrossing measured = LoadMeasuredCrossing(config, in.measurements_csv);
+    in.crossing = std::move(measured.crossing);
+    in.simulated = measured.simulated;
+    in.measurement_covariance = measured.noise.covariance;
+    in.measurement_sigma_source = measured.noise.source;
     if (init_dirs.empty()) {
       std::vector<std::string> notes;
       in.filter =

@@ -284,14 +284,14 @@ TEST_F(RailvbiCli, RunWithSeveralSpeedsCalibratesTheCrossingsJointly) {
   const std::string settings =
       " --set 'run.speeds_kmh=[200, 250]' --set 'run.stages=[filter, calibrate]'"
       " --set 'filter.methods=[vbi]' --set measurement.seed=7";
-  const Result run = RunRailvbi("run --config " + Shipped("default.yaml") + " --out " +
-                                out.string() + settings);
+  const Result run =
+      RunRailvbi("run --config " + Shipped("default.yaml") + " --out " + out.string() + settings);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, AllOf(HasSubstr("simulate the crossing 2 of 2 (250 km/h)"),
                                 HasSubstr("2 crossings")));
-  for (const char* file : {"measurements.csv", "filter/profile.csv", "crossing-2/measurements.csv",
-                           "crossing-2/run.yaml", "crossing-2/filter/profile.csv",
-                           "calibrate/parameters.json"}) {
+  for (const char* file :
+       {"measurements.csv", "filter/profile.csv", "crossing-2/measurements.csv",
+        "crossing-2/run.yaml", "crossing-2/filter/profile.csv", "calibrate/parameters.json"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   EXPECT_FALSE(fs::exists(out / "crossing-1"));
@@ -414,18 +414,18 @@ TEST_F(RailvbiCli, ABareMeasuredFileCalibratesWithTheNoiseEstimated) {
       for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
       if (header) {
         for (const std::string& name : keep)
-          columns.push_back(static_cast<int>(std::find(cells.begin(), cells.end(), name) -
-                                             cells.begin()));
+          columns.push_back(
+              static_cast<int>(std::find(cells.begin(), cells.end(), name) - cells.begin()));
       }
       for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << cells.at(columns[i]);
       out << "\n";
     }
   }
-  const Result r = RunRailvbi(
-      "calibrate --config " + Shipped("measured_example.yaml") + " --measurements " +
-      (bare / "crossing.csv").string() + " --out " + (dir_ / "cal").string() +
-      " --set vehicle.spring_front_Npm=9.44e5 --set vehicle.spring_rear_Npm=9.44e5"
-      " --set vehicle.body_mass_kg=48070 --set bridge.youngs_modulus_Pa=4.14e10");
+  const Result r =
+      RunRailvbi("calibrate --config " + Shipped("measured_example.yaml") + " --measurements " +
+                 (bare / "crossing.csv").string() + " --out " + (dir_ / "cal").string() +
+                 " --set vehicle.spring_front_Npm=9.44e5 --set vehicle.spring_rear_Npm=9.44e5"
+                 " --set vehicle.body_mass_kg=48070 --set bridge.youngs_modulus_Pa=4.14e10");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
   EXPECT_THAT(solver, HasSubstr("\"measurement_sigma_source\": \"estimated\""));

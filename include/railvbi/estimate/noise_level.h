@@ -11,9 +11,11 @@ namespace railvbi {
 // from its third differences: d3_k = y_{k+3} - 3 y_{k+2} + 3 y_{k+1} - y_k of white noise of
 // std sigma has std sqrt(20) sigma, while a signal of frequency f loses (2 pi f dt)^3 of its
 // amplitude (at 1 kHz a 10 Hz car-body component 2.5e-4, a 35 Hz one 1e-2). The std of d3 is
-// taken robustly, 1.4826 x the median absolute deviation from the median, so spikes and a few
-// steps do not move it. Non-finite samples (gaps) are skipped with the differences that touch
-// them. NaN with fewer than 20 usable differences.
+// taken robustly: its root mean square about the median over the differences within 4 robust
+// stds (1.4826 x the median absolute deviation), so spikes and a few steps do not move it and
+// the sampling error is the plain std's (3.2% at 1150 samples: d3 is correlated over 3 lags).
+// Non-finite samples (gaps) are skipped with the differences that touch them. NaN with fewer
+// than 20 usable differences.
 double DifferenceNoiseSigma(const Eigen::VectorXd& samples);
 
 // The two car-body channels' noise stds, [yc_dd_mps2, theta_dd_radps2], by DifferenceNoiseSigma.

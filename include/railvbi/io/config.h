@@ -46,11 +46,15 @@ struct RunOptions {
   }
 };
 
-// measurement.*: sampling and noise of the simulated measurements.
+// measurement.*: sampling and noise of the simulated measurements, and where the bridge lies in
+// a measured file's coordinates.
 struct MeasurementOptions {
   double rate_hz = 1000.0;
   double noise_level = 0.05;  // RMS(noise)/RMS(signal), every channel
   std::uint64_t seed = 1;
+  // A measurements file's x_front_m where the bridge starts: its positions are shifted by it on
+  // reading, so that the bridge runs from 0 (LoadMeasuredCrossing).
+  double bridge_start_x_m = 0.0;
 };
 
 // estimator.parameter_factors: multipliers of the truth that the estimators' model uses.
