@@ -97,6 +97,7 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     start_q1_.push_back(start_q0_.back() +
                         (input.start.q.row(1).transpose() - start_q0_.back()) / substeps_);
     measurement_rows_ += 2 * (N - 2);
+    sqrt_weights_.push_back(Eigen::VectorXd::Ones(N - 2));
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
   rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
@@ -160,10 +161,12 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       // states at steps j - 1, j, j + 1, for j = k * substeps.
       const int j = static_cast<int>(L.J_next[c].size()) + 1;
       if (j % substeps_ == 0) {
+        const double weight = sqrt_weights_[c](j / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row) {
-          L.A.row(row) = w(d) * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
-          L.b(row) = w(d) * (measured_[c](j / substeps_, d) -
-                             inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+          const double wd = weight * w(d);
+          L.A.row(row) = wd * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
+          L.b(row) = wd * (measured_[c](j / substeps_, d) -
+                           inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
         }
       }
       L.J_previous[c].push_back(J_blocks[0]);
@@ -258,8 +261,9 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       for (Eigen::Index j = 0; j < p; ++j) rhs.col(j) += J_theta.col(free_[j]);
       S[2] = -L.J_next[c][k].solve(rhs);
       if ((k + 1) % substeps_ == 0) {  // step j = k + 1 is a measured sample's
+        const double weight = sqrt_weights_[c](static_cast<Eigen::Index>(k + 1) / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row)
-          E.row(row) = w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+          E.row(row) = weight * w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
       }
       std::swap(q[0], q[1]);
       std::swap(q[1], q[2]);
@@ -555,6 +559,43 @@ std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
 std::vector<Eigen::MatrixX2d> OutputErrorProblem::WhitenedMeasurementResiduals() const {
   CHECK(at_) << "residuals before a solve";
   return MeasurementRows(at_->residual);
+}
+
+void OutputErrorProblem::set_measurement_weights(const std::vector<Eigen::VectorXd>& weights) {
+  CHECK_EQ(weights.size(), sqrt_weights_.size()) << "set_measurement_weights: crossings";
+  for (size_t c = 0; c < weights.size(); ++c) {
+    CHECK_EQ(weights[c].size(), sqrt_weights_[c].size()) << "set_measurement_weights: samples";
+    CHECK((weights[c].array() > 0.0).all() && (weights[c].array() <= 1.0).all())
+        << "set_measurement_weights: weights in (0, 1]";
+    sqrt_weights_[c] = weights[c].cwiseSqrt();
+  }
+  at_.reset();
+}
+
+std::vector<Eigen::VectorXd> OutputErrorProblem::measurement_weights() const {
+  std::vector<Eigen::VectorXd> out;
+  for (const Eigen::VectorXd& w : sqrt_weights_) out.push_back(w.cwiseAbs2());
+  return out;
+}
+
+double OutputErrorProblem::ReweightForHuber(double scale, int* downweighted) {
+  CHECK(scale > 0.0) << "ReweightForHuber: a scale > 0";
+  const std::vector<Eigen::MatrixX2d> residuals = WhitenedMeasurementResiduals();
+  std::vector<Eigen::VectorXd> weights;
+  double change = 0.0;
+  *downweighted = 0;
+  for (size_t c = 0; c < residuals.size(); ++c) {
+    const Eigen::VectorXd size = residuals[c].rowwise().norm().cwiseQuotient(sqrt_weights_[c]);
+    Eigen::VectorXd w = (scale / size.array()).min(1.0).matrix();
+    for (Eigen::Index k = 0; k < w.size(); ++k) {
+      if (!(w(k) > 1e-12)) w(k) = 1e-12;  // a residual of inf or NaN size: as good as dropped
+      change = std::max(change, std::abs(w(k) - sqrt_weights_[c](k) * sqrt_weights_[c](k)));
+      *downweighted += w(k) < 1.0;
+    }
+    weights.push_back(std::move(w));
+  }
+  set_measurement_weights(weights);
+  return change;
 }
 
 std::vector<std::vector<Eigen::MatrixX2d>> OutputErrorProblem::NullResiduals(int draws) const {

@@ -134,6 +134,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("initial_bridge_sigma_m", &p.initial_bridge_sigma_m);
   v.Value("max_iterations", &p.max_iterations);
   v.Value("huber_scale", &p.huber_scale);
+  v.Value("measured_huber_scale", &p.measured_huber_scale);
   v.Value("formulation", &p.formulation);
   v.Value("modes_per_span", &p.modes_per_span);
   v.Value("substeps", &p.substeps);
@@ -603,17 +604,16 @@ void Validate(const Config& c, ReadContext* context) {
     more << "calibration.huber_scale must be >= 0 (0: no robust loss), found "
          << c.calibration.huber_scale << "\n";
   }
+  if (!(c.calibration.measured_huber_scale >= 0.0)) {
+    more << "calibration.measured_huber_scale must be >= 0 (0: no robust loss), found "
+         << c.calibration.measured_huber_scale << "\n";
+  }
   if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
     more << "calibration.formulation expected weak or strong, found '" << c.calibration.formulation
          << "'\n";
   }
   if (c.calibration.substeps < 1 || c.calibration.substeps > 16) {
     more << "calibration.substeps expected 1 to 16, found " << c.calibration.substeps << "\n";
-  }
-  if (c.calibration.formulation == "strong" && c.calibration.huber_scale > 0.0) {
-    more << "calibration.huber_scale expected 0 with calibration.formulation strong (the "
-            "output-error calibrator has no robust loss yet; use formulation weak), found "
-         << c.calibration.huber_scale << "\n";
   }
   if (c.calibration.modes_per_span < 0) {
     more << "calibration.modes_per_span must be >= 0 (0: the estimator's), found "

@@ -55,6 +55,8 @@ std::string SolverJson(const SolverReport& r) {
       out << "],\n";
     }
   }
+  if (r.downweighted_samples >= 0)
+    out << "  \"downweighted_samples\": " << r.downweighted_samples << ",\n";
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";
   if (const auto& p = r.profile_prior) {
     out << "  \"profile_prior\": {\"shape\": \"german\", \"Or_radpm\": " << JsonNumber(p->Or_radpm)

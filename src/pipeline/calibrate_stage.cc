@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <memory>
 #include <optional>
@@ -125,6 +126,68 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
   return intervals;
 }
 
+// The robust loss's reweighting rounds at most (each one calibration from the last solution).
+constexpr int kMaxReweightings = 10;
+
+std::string Format(const char* format, double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// Calibrates `problem` from its theta; with a Huber scale > 0 by iteratively reweighted least
+// squares: every sample reweighted by its residual at the start (the inner problem solved
+// there) and after each solve, and solved again from the last solution, until no weight moves
+// by more than 1e-3 (or kMaxReweightings). The summary covers every solve;
+// *downweighted, when given, gets the samples below full weight at the end (-1 without Huber).
+OutputErrorSummary CalibrateRobustly(OutputErrorProblem* problem, double huber_scale,
+                                     const OutputErrorOptions& solve_options, int* downweighted) {
+  int below = -1;
+  OutputErrorSummary s;
+  if (huber_scale > 0.0 && problem->CostAt(problem->theta())) {
+    problem->ReweightForHuber(huber_scale, &below);
+  }
+  s = problem->Calibrate(solve_options, /*verbose=*/true);
+  if (huber_scale > 0.0 && s.usable) {
+    int rounds = 0;
+    for (double change = 1.0; change > 1e-3 && rounds < kMaxReweightings && s.usable; ++rounds) {
+      change = problem->ReweightForHuber(huber_scale, &below);
+      const OutputErrorSummary again = problem->Calibrate(solve_options, /*verbose=*/true);
+      s.iterations += again.iterations;
+      s.time_s += again.time_s;
+      s.final_cost = again.final_cost;
+      s.termination = again.termination;
+      s.usable = again.usable;
+    }
+    s.message += "; Huber at " + Format("%g", huber_scale) + " sigma: " + std::to_string(rounds) +
+                 " reweightings, " + std::to_string(below) + " samples down-weighted";
+  }
+  if (downweighted != nullptr) *downweighted = below;
+  return s;
+}
+
+// Residual rows (per crossing, one per interior sample) of the samples at full weight: the
+// model-fit test reads the samples the robust loss kept, not the outliers it set aside.
+std::vector<Eigen::MatrixX2d> FullWeightRows(const OutputErrorProblem& problem,
+                                             const std::vector<Eigen::MatrixX2d>& rows) {
+  std::vector<Eigen::MatrixX2d> kept;
+  for (size_t c = 0; c < rows.size(); ++c) {
+    const Eigen::VectorXd w = problem.measurement_weights()[c];
+    std::vector<Eigen::Index> full;
+    for (Eigen::Index k = 0; k < w.size(); ++k)
+      if (w(k) >= 1.0) full.push_back(k);
+    kept.push_back(rows[c](full, Eigen::all));
+  }
+  return kept;
+}
+
+std::vector<std::vector<Eigen::MatrixX2d>> FullWeightRows(
+    const OutputErrorProblem& problem, const std::vector<std::vector<Eigen::MatrixX2d>>& draws) {
+  std::vector<std::vector<Eigen::MatrixX2d>> kept;
+  for (const auto& draw : draws) kept.push_back(FullWeightRows(problem, draw));
+  return kept;
+}
+
 // The reported profile under the German spectrum's shape, its level estimated from the data,
 // with the stds relative to the profile's line over the evaluated range: the roughness prior
 // the parameters are calibrated under is ten times looser than the track, so its stds are
@@ -165,8 +228,6 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                         const SmootherOptions& smoother_options) {
   SmootherOptions options = smoother_options;
   options.substeps = config.calibration.substeps;
-  if (options.huber_scale > 0.0)
-    throw InputError("calibration.huber_scale: the strong formulation has no robust loss yet");
   OutputErrorOptions solve_options;
   solve_options.max_iterations = options.max_iterations;
   OutputErrorProblem problem(model, inputs, options);
@@ -181,17 +242,25 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     SmootherOptions coarse_options = options;
     coarse_options.substeps = 1;
     OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), coarse_options);
-    const OutputErrorSummary s = coarse_problem.Calibrate(solve_options, /*verbose=*/true);
-    if (s.usable) problem.set_theta(coarse_problem.theta());
+    const OutputErrorSummary s =
+        CalibrateRobustly(&coarse_problem, options.huber_scale, solve_options, nullptr);
+    if (s.usable) {
+      problem.set_theta(coarse_problem.theta());
+      if (options.huber_scale > 0.0)
+        problem.set_measurement_weights(coarse_problem.measurement_weights());
+    }
     coarse_time_s = s.time_s;
     coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
                   " modes per span): " + std::to_string(s.iterations) + " steps, " + s.termination;
   }
-  OutputErrorSummary s = problem.Calibrate(solve_options, /*verbose=*/true);
+  int downweighted = -1;
+  OutputErrorSummary s =
+      CalibrateRobustly(&problem, options.huber_scale, solve_options, &downweighted);
   s.message += coarse_note;
   s.time_s += coarse_time_s;
   CalibrationOutcome out;
   SolverReport& r = out.smoother.report;
+  r.downweighted_samples = downweighted;
   r.termination = s.termination;
   r.converged = s.termination == "CONVERGENCE";
   r.iterations = s.iterations;
@@ -206,7 +275,8 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   out.smoother.x_m.resize(knots);
   for (int i = 0; i < knots; ++i) out.smoother.x_m(i) = problem.grid().knot_x(i);
   if (!s.usable) return out;
-  r.model_fit = AssessModelFit(problem.WhitenedMeasurementResiduals(), problem.NullResiduals(20));
+  r.model_fit = AssessModelFit(FullWeightRows(problem, problem.WhitenedMeasurementResiduals()),
+                               FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();
   const auto start = std::chrono::steady_clock::now();
   out.smoother.R_std_m = problem.ProfileStdAtKnots();
@@ -279,6 +349,7 @@ ParameterVector TrueParameterValues(const Config& config) {
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings) {
   SmootherOptions options = SmootherOptionsFrom(config);
+  options.huber_scale = EffectiveHuberScale(config, crossings);
   for (const std::string& name : config.calibration.parameters) {
     options.calibrated.push_back(ParameterNamed(name));
   }

@@ -89,8 +89,10 @@ std::vector<CrossingInput> CrossingInputs(const Config& config,
 }
 
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
+  SmootherOptions options = SmootherOptionsFrom(config);
+  options.huber_scale = EffectiveHuberScale(config, crossings);
   CrossingProblem problem(MakeEstimatorModel(config, true), CrossingInputs(config, crossings),
-                          SmootherOptionsFrom(config));
+                          options);
   SmootherOutcome out = SolveAndReport(&problem);
   out.report.measurement_sigma = MeasurementSigmas(crossings);
   return out;

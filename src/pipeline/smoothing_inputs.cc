@@ -46,6 +46,13 @@ std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
   return out;
 }
 
+double EffectiveHuberScale(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
+  if (config.calibration.huber_scale > 0.0) return config.calibration.huber_scale;
+  for (const SmoothingCrossing& c : crossings)
+    if (!c.simulated) return config.calibration.measured_huber_scale;
+  return 0.0;
+}
+
 std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
                                                    const std::vector<std::string>& measurements,
                                                    const std::vector<std::string>& init_dirs) {

@@ -123,8 +123,19 @@ class OutputErrorProblem {
   bool ProjectedResiduals(const Eigen::VectorXd& theta, Eigen::VectorXd* residuals,
                           Eigen::MatrixXd* jacobian) const;
   int num_projected_residuals() const { return static_cast<int>(rows_ + free_.size()); }
-  // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution.
+  // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution, with
+  // the samples' weights (set_measurement_weights) in them.
   std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
+  // Per crossing and sample (its rows as WhitenedMeasurementResiduals', samples - 2 of them) a
+  // weight in (0, 1] on both car-body channels' squared residuals: the robust loss's reweighting
+  // (ReweightForHuber). All 1 until set; setting them drops the solution.
+  void set_measurement_weights(const std::vector<Eigen::VectorXd>& weights);
+  // The weights (not their square roots), as set.
+  std::vector<Eigen::VectorXd> measurement_weights() const;
+  // Huber's weights at the solution, min(1, scale / |r_k|) for each sample's pair of whitened
+  // residuals r_k (their weights taken out), set as the problem's. Returns the largest change of
+  // a weight and, in *downweighted, the number of samples below full weight.
+  double ReweightForHuber(double scale, int* downweighted);
   // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
   // residual (seeded: the same every time), in the same shape: AssessModelFit's null draws.
   std::vector<std::vector<Eigen::MatrixX2d>> NullResiduals(int draws) const;
@@ -160,6 +171,7 @@ class OutputErrorProblem {
   std::vector<std::vector<std::unique_ptr<DynamicsResidual>>> residuals_;
   std::vector<Eigen::MatrixX2d> measured_;
   std::vector<Eigen::Vector2d> measurement_info_;
+  std::vector<Eigen::VectorXd> sqrt_weights_;         // per crossing, per interior sample
   std::vector<Eigen::VectorXd> start_q0_, start_q1_;  // the bridge's start states
   double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
   int n_ = 0;

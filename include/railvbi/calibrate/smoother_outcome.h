@@ -38,6 +38,9 @@ struct SolverReport {
     std::string source;
   };
   std::vector<MeasurementSigma> measurement_sigma;
+  // With the strong calibrator's robust loss: the samples it set below full weight (-1: no
+  // robust loss, or the weak formulation's, which Ceres applies inside).
+  int downweighted_samples = -1;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

@@ -111,6 +111,9 @@ struct CalibrationConfig {
   int max_iterations = 50;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
+  // The Huber scale for measured crossings (none with a recorded covariance) when huber_scale
+  // is 0: measured data have spikes and dropouts that simulations lack. 0: plain least squares.
+  double measured_huber_scale = 3.0;
   // How `calibrate` ties the states to the model: "weak" (every sample's states are unknowns
   // under the soft force balance of dynamics_sigma; variable projection over sparse Cholesky)
   // or "strong" (output error: the states are the model's exact response from each crossing's

@@ -28,6 +28,11 @@ struct SmoothingCrossing {
 std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
     const std::vector<SmoothingCrossing>& crossings);
 
+// The Huber scale the smoother and the calibrator use on these crossings:
+// calibration.huber_scale when > 0, else calibration.measured_huber_scale when any crossing is
+// measured (no covariance recorded beside it), else 0 (plain least squares).
+double EffectiveHuberScale(const Config& config, const std::vector<SmoothingCrossing>& crossings);
+
 // `measurements`: one or more measurements.csv files or folders holding one, each crossing
 // with its own speed profile. `init_dirs`: none (the paper's filter then runs here on every
 // crossing) or one --out of a filter run per measurement, in the same order. Throws
