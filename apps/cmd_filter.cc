@@ -40,6 +40,7 @@ int RunFilterCommand(const RepeatedFlags& repeated) {
   progress.Stage("write " + FLAGS_out);
   WriteFilterOutputs(estimates, ConfigToYaml(config), folders);
   progress.Done();
+  if (!measured.note.empty()) notes.insert(notes.begin(), measured.note);
   for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
   std::printf("measurement noise (%s): yc_dd_mps2 %.4g m/s^2, theta_dd_radps2 %.4g rad/s^2\n",
               noise.source.c_str(), std::sqrt(P(0, 0)), std::sqrt(P(1, 1)));

@@ -96,6 +96,10 @@ void VisitMeasurement(V& v, MeasurementOptions& p) {
   v.Value("noise_level", &p.noise_level);
   v.Value("seed", &p.seed);
   v.Value("bridge_start_x_m", &p.bridge_start_x_m);
+  v.Value("odometer_scale", &p.odometer_scale);
+  v.Section("columns", [&p](V& s) {
+    for (auto& [name, column] : p.columns) s.Value(name.c_str(), &column);
+  });
 }
 
 template <class V>
@@ -603,6 +607,11 @@ void Validate(const Config& c, ReadContext* context) {
   if (!(c.calibration.huber_scale >= 0.0)) {
     more << "calibration.huber_scale must be >= 0 (0: no robust loss), found "
          << c.calibration.huber_scale << "\n";
+  }
+  if (!(c.measurement.odometer_scale > 0.5 && c.measurement.odometer_scale < 2.0)) {
+    more << "measurement.odometer_scale: expected a ratio of measured to true distance in "
+            "(0.5, 2), found "
+         << c.measurement.odometer_scale << "\n";
   }
   if (!(c.calibration.measured_huber_scale >= 0.0)) {
     more << "calibration.measured_huber_scale must be >= 0 (0: no robust loss), found "

@@ -46,6 +46,13 @@ std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
   return out;
 }
 
+std::string CrossingNotes(const std::vector<SmoothingCrossing>& crossings) {
+  std::string out;
+  for (const SmoothingCrossing& c : crossings)
+    if (!c.note.empty()) out += "; " + c.measurements_csv + ": " + c.note;
+  return out;
+}
+
 double EffectiveHuberScale(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
   if (config.calibration.huber_scale > 0.0) return config.calibration.huber_scale;
   for (const SmoothingCrossing& c : crossings)
@@ -78,6 +85,7 @@ std::vector<SmoothingCrossing> LoadSmoothingInputs(const Config& config,
     in.simulated = measured.simulated;
     in.measurement_covariance = measured.noise.covariance;
     in.measurement_sigma_source = measured.noise.source;
+    in.note = measured.note;
     if (init_dirs.empty()) {
       std::vector<std::string> notes;
       in.filter =

@@ -180,8 +180,9 @@ TEST_P(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements)
         EXPECT_GE(report.downweighted_samples, job.num_spikes);
         EXPECT_LE(report.downweighted_samples, 4 * job.num_spikes);
         EXPECT_TRUE(report.model_fit.has_value());
-        if (report.model_fit)
+        if (report.model_fit) {
           EXPECT_EQ(report.model_fit->verdict, "consistent") << report.model_fit->reason;
+        }
       }
     }
     return (ratio - 1.0).abs().maxCoeff();

@@ -9,6 +9,7 @@
 
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/estimate/unknown_input_filter.h"
+#include "railvbi/io/crossing_csv.h"
 #include "railvbi/model/bridge_params.h"
 #include "railvbi/model/fidelity.h"
 #include "railvbi/model/vehicle_params.h"
@@ -55,6 +56,13 @@ struct MeasurementOptions {
   // A measurements file's x_front_m where the bridge starts: its positions are shifted by it on
   // reading, so that the bridge runs from 0 (LoadMeasuredCrossing).
   double bridge_start_x_m = 0.0;
+  // A measured file's distances over the true ones (an odometer reading 1% long: 1.01): its
+  // positions from the bridge's start, speeds and accelerations are divided by it on reading.
+  double odometer_scale = 1.0;
+  // Per contract column (t_s, x_front_m, ..., yc_dd_mps2, theta_dd_radps2) the name a measured
+  // file uses for it, its unit from its suffix ("": the contract's stem with a unit suffix;
+  // ReadCrossingCsv).
+  std::map<std::string, std::string> columns = ContractColumnNames();
 };
 
 // estimator.parameter_factors: multipliers of the truth that the estimators' model uses.

@@ -22,7 +22,11 @@ struct SmoothingCrossing {
   MethodEstimate filter;
   bool simulated = false;
   std::string measurement_sigma_source = "recorded";  // MeasurementNoise::source
+  std::string note = "";  // what reading did to the measurements (MeasuredCrossing::note)
 };
+
+// The crossings' notes, "; "-joined with their files named, for a solver report's message.
+std::string CrossingNotes(const std::vector<SmoothingCrossing>& crossings);
 
 // Each crossing's noise stds and their source, as solver.json reports them.
 std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
