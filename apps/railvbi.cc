@@ -4,6 +4,7 @@
 
 #include <gflags/gflags.h>
 #include <glog/logging.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "flags.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
+#include "railvbi/io/output_folder.h"
 
 DEFINE_string(config, "", "YAML config file");
 DEFINE_string(out, "", "output folder");
@@ -126,8 +128,26 @@ void RequireFlag(const Command& command, const char* name, const std::string& va
   }
 }
 
+// SIGINT and SIGTERM: the uncommitted outputs removed, then the signal's own end (so the
+// caller sees the process killed by it).
+extern "C" void OnStopSignal(int signal_number) {
+  OutputFolder::RemoveUncommittedOnSignal();
+  struct sigaction fallback {};
+  fallback.sa_handler = SIG_DFL;
+  sigaction(signal_number, &fallback, nullptr);
+  raise(signal_number);
+}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  for (const int signal_number : {SIGINT, SIGTERM}) sigaction(signal_number, &action, nullptr);
+}
+
 int Main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
+  InstallStopHandlers();
   FLAGS_logtostderr = true;
   if (argc < 2) {
     PrintUsage();

@@ -53,7 +53,7 @@ std::string ResampleUniformly(Crossing* c) {
   r.wheel_r_dd_mps2 = onto(c->wheel_r_dd_mps2);
   r.stroke_f_m = onto(c->stroke_f_m);
   r.stroke_r_m = onto(c->stroke_r_m);
-  char note[160];
+  char note[256];
   std::snprintf(note, sizeof(note),
                 "irregular time stamps (steps up to %.3g s off the median %.4g s): every channel "
                 "linearly interpolated onto %ld samples %.4g s apart",

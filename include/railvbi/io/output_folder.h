@@ -35,6 +35,12 @@ class OutputFolder {
 
   const std::string& dir() const { return dir_; }
 
+  // For a handler of SIGINT and SIGTERM (apps): removes the temporary files of every output
+  // folder of this process and then the folders their writes created, when empty, so that a
+  // run stopped midway leaves its output folder as it was. Only async-signal-safe calls
+  // (unlink, rmdir) on paths recorded at write time; a file already committed is not touched.
+  static void RemoveUncommittedOnSignal();
+
  private:
   std::string TemporaryPath(const std::string& name) const;
   std::string PrepareTemporary(const std::string& name);  // makes folders, records the name
