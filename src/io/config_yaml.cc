@@ -195,12 +195,12 @@ std::string Describe(const YAML::Node& node) {
 // Reading state shared by the section readers: where each key was found, what went wrong.
 struct ReadContext {
   std::string source;
-  std::set<std::string> overridden;          // key paths set by --set
-  std::map<std::string, std::string> where;  // key path -> "file:line:col" or "--set"
+  std::map<std::string, std::string> overridden;  // key path -> its --set text, KEY=VALUE
+  std::map<std::string, std::string> where;       // key path -> "file:line:col" or "--set"
   std::vector<std::string> problems;
 
   std::string Locate(const std::string& path, const YAML::Node& node) const {
-    if (overridden.count(path)) return "--set " + path;
+    if (const auto it = overridden.find(path); it != overridden.end()) return "--set " + it->second;
     const YAML::Mark mark = node.Mark();
     if (mark.is_null()) return source;
     std::ostringstream out;
@@ -448,7 +448,7 @@ void ApplyOverride(const std::string& text, YAML::Node* root, ReadContext* conte
   try {
     value = YAML::Load(text.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    context->problems.push_back("--set " + path + ": the value is not valid YAML (" + e.msg + ")");
+    context->problems.push_back("--set " + text + ": the value is not valid YAML (" + e.msg + ")");
     return;
   }
   std::vector<std::string> parts;
@@ -462,7 +462,7 @@ void ApplyOverride(const std::string& text, YAML::Node* root, ReadContext* conte
     current.reset(current[parts[i]]);
   }
   current[parts.back()] = value;
-  context->overridden.insert(path);
+  context->overridden[path] = text;
 }
 
 // Checks that go beyond one key's type: ranges and consistency.

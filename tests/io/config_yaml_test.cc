@@ -85,7 +85,19 @@ TEST(ConfigYaml, UnknownKeyNamesTheKeyItsLineAndTheNearestValidKey) {
                            HasSubstr("unknown key"), HasSubstr("'body_mass_kg'")));
   EXPECT_THAT(ErrorOf("brige: {spans: 2}\n"), AllOf(HasSubstr("brige"), HasSubstr("'bridge'")));
   EXPECT_THAT(ErrorOf("", {"bridge.span_lenght_m=3"}),
-              AllOf(HasSubstr("--set bridge.span_lenght_m"), HasSubstr("'span_length_m'")));
+              AllOf(HasSubstr("--set bridge.span_lenght_m=3:"), HasSubstr("'span_length_m'")));
+}
+
+// A value given by --set is located as the --set it came from (KEY=VALUE), not as a line of
+// the config file (or of a run.yaml read back).
+TEST(ConfigYaml, SetValuesAreLocatedAsTheirSet) {
+  EXPECT_THAT(ErrorOf("bridge:\n  spans: 2\n", {"bridge.spans=two"}),
+              AllOf(HasSubstr("--set bridge.spans=two: bridge.spans: expected an integer"),
+                    ::testing::Not(HasSubstr("test.yaml"))));
+  EXPECT_THAT(ErrorOf("", {"vehicle.body_mass_kg=-5"}),
+              HasSubstr("--set vehicle.body_mass_kg=-5: vehicle.body_mass_kg: must be > 0"));
+  EXPECT_THAT(ErrorOf("", {"bridge.spans=[2"}),
+              HasSubstr("--set bridge.spans=[2: the value is not valid YAML"));
 }
 
 TEST(ConfigYaml, WrongTypesNameExpectedAndFound) {
