@@ -7,6 +7,24 @@ const char* ModelParameterName(ModelParameter p) {
   return kNames[p];
 }
 
+std::vector<std::string> ModelParameterNames() {
+  std::vector<std::string> names;
+  for (int p = 0; p < kNumModelParameters; ++p)
+    names.push_back(ModelParameterName(static_cast<ModelParameter>(p)));
+  return names;
+}
+
+std::optional<ModelParameter> ParameterNamed(const std::string& name) {
+  for (int p = 0; p < kNumModelParameters; ++p)
+    if (name == ModelParameterName(static_cast<ModelParameter>(p)))
+      return static_cast<ModelParameter>(p);
+  return std::nullopt;
+}
+
+bool IsVehicleParameter(ModelParameter p) {
+  return p == kSpringK || p == kBodyMassMc || p == kDamperC || p == kPitchInertiaJc;
+}
+
 const GroupExponents& TermGroupExponents() {
   static const GroupExponents exponents = [] {
     GroupExponents a = GroupExponents::Zero();

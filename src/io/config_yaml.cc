@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
 #include "railvbi/track/spectrum_profile.h"
@@ -564,11 +565,17 @@ void Validate(const Config& c, ReadContext* context) {
            {"initial_bridge_sigma_m", c.calibration.initial_bridge_sigma_m}}) {
     if (!(value > 0.0)) more << "calibration." << name << " must be > 0, found " << value << "\n";
   }
-  const std::vector<std::string> parameter_names = {"k", "mc", "E", "c", "zeta", "mb", "Jc"};
+  const std::vector<std::string> parameter_names = ModelParameterNames();
+  std::string all_names, vehicle_names;
+  for (const std::string& name : parameter_names) {
+    all_names += (all_names.empty() ? "" : ", ") + name;
+    if (IsVehicleParameter(*ParameterNamed(name)))
+      vehicle_names += (vehicle_names.empty() ? "" : ", ") + name;
+  }
   for (const std::string& name : c.calibration.parameters) {
-    if (std::find(parameter_names.begin(), parameter_names.end(), name) == parameter_names.end()) {
-      more << "calibration.parameters expected names among k, mc, E, c, zeta, mb, Jc, found '"
-           << name << "' (did you mean '" << NearestName(name, parameter_names) << "'?)\n";
+    if (!ParameterNamed(name)) {
+      more << "calibration.parameters expected names among " << all_names << ", found '" << name
+           << "' (did you mean '" << NearestName(name, parameter_names) << "'?)\n";
     }
     if (std::count(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) > 1 &&
         &name ==
@@ -576,12 +583,11 @@ void Validate(const Config& c, ReadContext* context) {
       more << "calibration.parameters lists '" << name << "' more than once\n";
     }
   }
-  const std::vector<std::string> vehicle_names = {"k", "mc", "c", "Jc"};
   for (const std::string& name : c.calibration.per_crossing) {
-    if (std::find(vehicle_names.begin(), vehicle_names.end(), name) == vehicle_names.end()) {
-      more << "calibration.per_crossing expected vehicle parameters among k, mc, c, Jc (the "
-              "bridge is the same for every crossing), found '"
-           << name << "'\n";
+    const std::optional<ModelParameter> p = ParameterNamed(name);
+    if (!p || !IsVehicleParameter(*p)) {
+      more << "calibration.per_crossing expected vehicle parameters among " << vehicle_names
+           << " (the bridge is the same for every crossing), found '" << name << "'\n";
     } else if (std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) ==
                c.calibration.parameters.end()) {
       more << "calibration.per_crossing lists '" << name

@@ -36,11 +36,8 @@ ParameterVector Values(const VehicleParams& v, const BridgeParams& b) {
   return p;
 }
 
-ModelParameter ParameterNamed(const std::string& name) {
-  for (int p = 0; p < kNumModelParameters; ++p) {
-    if (name == ModelParameterName(static_cast<ModelParameter>(p)))
-      return static_cast<ModelParameter>(p);
-  }
+ModelParameter CalibratedNamed(const std::string& name) {
+  if (const std::optional<ModelParameter> p = ParameterNamed(name)) return *p;
   throw InputError("calibration.parameters: unknown parameter '" + name + "'");
 }
 
@@ -351,10 +348,10 @@ CalibrationOutcome RunCalibration(const Config& config,
   SmootherOptions options = SmootherOptionsFrom(config);
   options.huber_scale = EffectiveHuberScale(config, crossings);
   for (const std::string& name : config.calibration.parameters) {
-    options.calibrated.push_back(ParameterNamed(name));
+    options.calibrated.push_back(CalibratedNamed(name));
   }
   for (const std::string& name : config.calibration.per_crossing) {
-    options.per_crossing.push_back(ParameterNamed(name));
+    options.per_crossing.push_back(CalibratedNamed(name));
   }
   for (int p = 0; p < kNumModelParameters; ++p) {
     options.prior_sigma(p) =

@@ -88,6 +88,17 @@ TEST(ConfigYaml, UnknownKeyNamesTheKeyItsLineAndTheNearestValidKey) {
               AllOf(HasSubstr("--set bridge.span_lenght_m=3:"), HasSubstr("'span_length_m'")));
 }
 
+// The parameter names come from one list (calibrate/model_parameters.h): a name that is none of
+// them, and a bridge parameter per crossing, are named with the valid ones.
+TEST(ConfigYaml, CalibratedParameterNamesComeFromTheModelsList) {
+  EXPECT_THAT(ErrorOf("calibration: {parameters: [k, mk]}\n"),
+              HasSubstr("test.yaml:1:15: calibration.parameters: expected names among k, mc, E, "
+                        "c, zeta, mb, Jc, found 'mk' (did you mean 'k'?)"));
+  EXPECT_THAT(ErrorOf("calibration: {parameters: [k, E], per_crossing: [E]}\n"),
+              HasSubstr("calibration.per_crossing: expected vehicle parameters among k, mc, c, Jc "
+                        "(the bridge is the same for every crossing), found 'E'"));
+}
+
 // A value given by --set is located as the --set it came from (KEY=VALUE), not as a line of
 // the config file (or of a run.yaml read back).
 TEST(ConfigYaml, SetValuesAreLocatedAsTheirSet) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/crossing_csv.h"
@@ -156,9 +157,11 @@ struct CalibrationConfig {
   // Of those, the vehicle parameters (k, mc, c, Jc) that each crossing has its own value of
   // (another vehicle, or the same one loaded differently); the others are shared.
   std::vector<std::string> per_crossing;
-  std::map<std::string, double> prior_sigma = {{"k", 0.25}, {"mc", 0.25},   {"E", 0.25},
-                                               {"c", 0.25}, {"zeta", 0.25}, {"mb", 0.25},
-                                               {"Jc", 0.25}};
+  std::map<std::string, double> prior_sigma = [] {
+    std::map<std::string, double> sigma;
+    for (const std::string& name : ModelParameterNames()) sigma[name] = 0.25;
+    return sigma;
+  }();
 };
 
 // evaluate.*: how `compare` scores estimates against the truth.
