@@ -16,7 +16,7 @@
 #include "flags.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
-#include "railvbi/io/output_folder.h"
+#include "railvbi/core/signal_cleanup.h"
 
 DEFINE_string(config, "", "YAML config file");
 DEFINE_string(out, "", "output folder");
@@ -131,7 +131,7 @@ void RequireFlag(const Command& command, const char* name, const std::string& va
 // SIGINT and SIGTERM: the uncommitted outputs removed, then the signal's own end (so the
 // caller sees the process killed by it).
 extern "C" void OnStopSignal(int signal_number) {
-  OutputFolder::RemoveUncommittedOnSignal();
+  RemoveRecordedOnSignal();
   struct sigaction fallback {};
   fallback.sa_handler = SIG_DFL;
   sigaction(signal_number, &fallback, nullptr);

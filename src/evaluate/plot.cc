@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/signal_cleanup.h"
 
 namespace railvbi {
 namespace {
@@ -528,6 +529,7 @@ void WriteFigureSvg(const Figure& figure, const std::string& path) {
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
 
+  RemoveOnSignal(temporary.string(), false);
   // PLplot exits the process if it cannot open its output file, so make sure it can.
   {
     std::ofstream probe(temporary, std::ios::binary | std::ios::trunc);

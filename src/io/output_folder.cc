@@ -2,52 +2,16 @@
 
 #include <unistd.h>
 
-#include <atomic>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <system_error>
 
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/signal_cleanup.h"
 
 namespace railvbi {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// What a signal handler removes: temporary files and the folders made for them, in the order
-// they were made (the handler removes files first, then folders deepest first). Fixed storage:
-// a handler may not allocate; registrations beyond it are not recorded.
-constexpr int kMaxCleanupPaths = 4096;
-constexpr size_t kMaxCleanupPathLength = 1024;
-struct CleanupPath {
-  char path[kMaxCleanupPathLength];
-  bool is_directory;
-};
-CleanupPath g_cleanup[kMaxCleanupPaths];
-std::atomic<int> g_cleanup_count{0};
-std::mutex g_cleanup_mutex;  // writers from several threads
-
-void RegisterForCleanup(const std::string& path, bool is_directory) {
-  std::lock_guard<std::mutex> lock(g_cleanup_mutex);
-  const int i = g_cleanup_count.load(std::memory_order_relaxed);
-  if (i >= kMaxCleanupPaths || path.size() >= kMaxCleanupPathLength) return;
-  std::memcpy(g_cleanup[i].path, path.c_str(), path.size() + 1);
-  g_cleanup[i].is_directory = is_directory;
-  g_cleanup_count.store(i + 1, std::memory_order_release);
-}
-
-}  // namespace
-
-void OutputFolder::RemoveUncommittedOnSignal() {
-  const int n = g_cleanup_count.load(std::memory_order_acquire);
-  for (int i = 0; i < n; ++i)
-    if (!g_cleanup[i].is_directory) ::unlink(g_cleanup[i].path);
-  for (int i = n - 1; i >= 0; --i)
-    if (g_cleanup[i].is_directory) ::rmdir(g_cleanup[i].path);
-}
 
 OutputFolder::OutputFolder(std::string dir, const std::vector<std::string>& files, bool force)
     : dir_(std::move(dir)), files_(files) {
@@ -84,14 +48,14 @@ std::string OutputFolder::PrepareTemporary(const std::string& name) {
     made.push_back(p);
     if (p == p.parent_path()) break;
   }
-  for (auto it = made.rbegin(); it != made.rend(); ++it) RegisterForCleanup(it->string(), true);
+  for (auto it = made.rbegin(); it != made.rend(); ++it) RemoveOnSignal(it->string(), true);
   fs::create_directories(parent, error);
   if (error) {
     throw InputError(parent.string() + ": cannot create the output folder (" + error.message() +
                      ")");
   }
   written_.push_back(name);
-  RegisterForCleanup(TemporaryPath(name), false);
+  RemoveOnSignal(TemporaryPath(name), false);
   return TemporaryPath(name);
 }
 

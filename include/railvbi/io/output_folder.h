@@ -11,6 +11,8 @@ namespace railvbi {
 // A command's output folder, written all or nothing: every file goes to a temporary name in the
 // folder first, and only Commit() renames them into place, so a failure half-way leaves the
 // old outputs (or none) and no partial file. Refuses to replace existing outputs unless `force`.
+// Its temporary files and the folders made for them are recorded for RemoveRecordedOnSignal, so
+// that a run stopped by a signal leaves the folder as it was.
 class OutputFolder {
  public:
   // Checks `dir` (created at the first Write, so a failure before any output leaves no
@@ -34,12 +36,6 @@ class OutputFolder {
   void RemoveEarlierOutputs();
 
   const std::string& dir() const { return dir_; }
-
-  // For a handler of SIGINT and SIGTERM (apps): removes the temporary files of every output
-  // folder of this process and then the folders their writes created, when empty, so that a
-  // run stopped midway leaves its output folder as it was. Only async-signal-safe calls
-  // (unlink, rmdir) on paths recorded at write time; a file already committed is not touched.
-  static void RemoveUncommittedOnSignal();
 
  private:
   std::string TemporaryPath(const std::string& name) const;
