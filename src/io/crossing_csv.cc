@@ -93,16 +93,6 @@ std::optional<Eigen::VectorXd> ContractColumnOf(const CsvTable& table, const Con
   std::optional<std::string> found;
   for (const std::string& column : table.header()) {
     if (column.rfind(prefix, 0) != 0) continue;
-    // A longer stem that starts with this one's prefix is another channel, not a unit.
-    const std::string suffix = column.substr(prefix.size());
-    bool other_stem = false;
-    for (const ContractColumn& other : kContractColumns) {
-      const std::string other_prefix = std::string(other.stem) + "_";
-      if (other.stem != c.stem && other_prefix.size() > prefix.size() &&
-          column.rfind(other_prefix, 0) == 0)
-        other_stem = true;
-    }
-    if (other_stem) continue;
     if (found) {
       throw InputError(path + ": expected one column for " + c.name + ", found '" + *found +
                        "' and '" + column + "'");
