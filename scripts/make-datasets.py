@@ -64,11 +64,15 @@ def bare(folder):
     write_expected(folder, sigma, [])
 
 
+GAP = (700, 750)  # the records the recorder dropped (0.70 s to 0.75 s, front axle near 38 m)
+
+
 def recorder(folder):
     """200 km/h, 5% noise, as a recording car writes it: its own column names and units (ms,
     g, deg/s^2, an odometer in m), a clock that samples at jittered instants (+-0.2 ms about each
     1 ms tick, stamped exactly), an odometer reading 1% long and offset (the bridge starts at
-    1234.5 m on it), and 0.5% of the samples spiked to 10x the channel's RMS."""
+    1234.5 m on it), 0.5% of the samples spiked to 10x the channel's RMS, and a gap of 50
+    records (50 ms) never written, with both axles on the first span."""
     rate = 5000.0  # simulated at 5 kHz; each sample taken at the one nearest its instant
     with tempfile.TemporaryDirectory() as tmp:
         rows, sigma = simulate(tmp, ["run.speed_kmh=200", "track.seed=201",
@@ -86,13 +90,17 @@ def recorder(folder):
         w = csv.writer(f)
         w.writerow(["clock_ms", "odometer_m", "body_vert_g", "body_pitch_degps2"])
         for k, r in enumerate(picked):
+            if GAP[0] <= k < GAP[1]:
+                continue
             yc, th = float(r["yc_dd_mps2"]), float(r["theta_dd_radps2"])
             if k in spiked:
                 yc = rng.choice((-1, 1)) * 10 * rms["yc_dd_mps2"]
                 th = rng.choice((-1, 1)) * 10 * rms["theta_dd_radps2"]
             w.writerow(["%.4f" % (float(r["t_s"]) * 1e3), "%.4f" % (1234.5 + 1.01 * float(r["x_front_m"])),
                         "%.7g" % (yc / G), "%.7g" % (math.degrees(th))])
-    write_expected(folder, sigma, ["odometer_scale: 1.01", "spiked_samples: %d" % len(spiked)])
+    write_expected(folder, sigma, ["odometer_scale: 1.01",
+                                   "spiked_samples: %d" % len(spiked - set(range(*GAP))),
+                                   "lost_samples: %d" % (GAP[1] - GAP[0])])
     with open(os.path.join(ROOT, "configs/measured_example.yaml")) as f:
         base = f.read()
     with open(os.path.join(folder, "config.yaml"), "w") as f:
@@ -100,6 +108,7 @@ def recorder(folder):
                 "# place on its odometer (datasets/recorder_200kmh/README.md).\n")
         f.write(base)
         f.write("measurement:\n  bridge_start_x_m: 1234.5\n"
+                "  allow_gaps: true  # the recorder drops records now and then\n"
                 "  odometer_scale: 1.01  # from the landmark survey: the odometer reads 1% long\n"
                 "  columns:\n"
                 "    t_s: clock_ms\n    x_front_m: odometer_m\n"

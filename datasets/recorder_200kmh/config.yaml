@@ -35,6 +35,7 @@ calibration:
   roughness_sigma_m: 5.0e-4
 measurement:
   bridge_start_x_m: 1234.5
+  allow_gaps: true  # the recorder drops records now and then
   odometer_scale: 1.01  # from the landmark survey: the odometer reads 1% long
   columns:
     t_s: clock_ms

@@ -7,3 +7,4 @@ yc_dd_mps2_sigma: 0.00963998
 theta_dd_radps2_sigma: 0.00234207
 odometer_scale: 1.01
 spiked_samples: 7
+lost_samples: 50

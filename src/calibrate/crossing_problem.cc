@@ -194,6 +194,7 @@ void CrossingProblem::AddCrossing(int c, const CrossingInput& input) {
     for (int knot : residual->knots()) blocks.push_back(&coefficients_(knot));
     problem_->AddResidualBlock(residual, nullptr, blocks);
 
+    if (!crossing.observed(k)) continue;  // a lost sample: no measurement
     ceres::LossFunction* loss =
         options_.huber_scale > 0.0 ? new ceres::HuberLoss(options_.huber_scale) : nullptr;
     problem_->AddResidualBlock(

@@ -97,7 +97,9 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     start_q1_.push_back(start_q0_.back() +
                         (input.start.q.row(1).transpose() - start_q0_.back()) / substeps_);
     measurement_rows_ += 2 * (N - 2);
-    sqrt_weights_.push_back(Eigen::VectorXd::Ones(N - 2));
+    Eigen::VectorXd observed(N - 2);  // a lost sample is no measurement: weight 0
+    for (int k = 1; k + 1 < N; ++k) observed(k - 1) = input.crossing->observed(k) ? 1.0 : 0.0;
+    sqrt_weights_.push_back(observed);
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
   rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
@@ -565,8 +567,8 @@ void OutputErrorProblem::set_measurement_weights(const std::vector<Eigen::Vector
   CHECK_EQ(weights.size(), sqrt_weights_.size()) << "set_measurement_weights: crossings";
   for (size_t c = 0; c < weights.size(); ++c) {
     CHECK_EQ(weights[c].size(), sqrt_weights_[c].size()) << "set_measurement_weights: samples";
-    CHECK((weights[c].array() > 0.0).all() && (weights[c].array() <= 1.0).all())
-        << "set_measurement_weights: weights in (0, 1]";
+    CHECK((weights[c].array() >= 0.0).all() && (weights[c].array() <= 1.0).all())
+        << "set_measurement_weights: weights in [0, 1]";
     sqrt_weights_[c] = weights[c].cwiseSqrt();
   }
   at_.reset();
@@ -588,6 +590,10 @@ double OutputErrorProblem::ReweightForHuber(double scale, int* downweighted) {
     const Eigen::VectorXd size = residuals[c].rowwise().norm().cwiseQuotient(sqrt_weights_[c]);
     Eigen::VectorXd w = (scale / size.array()).min(1.0).matrix();
     for (Eigen::Index k = 0; k < w.size(); ++k) {
+      if (sqrt_weights_[c](k) == 0.0) {  // a lost sample stays out
+        w(k) = 0.0;
+        continue;
+      }
       if (!(w(k) > 1e-12)) w(k) = 1e-12;  // a residual of inf or NaN size: as good as dropped
       change = std::max(change, std::abs(w(k) - sqrt_weights_[c](k) * sqrt_weights_[c](k)));
       *downweighted += w(k) < 1.0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "railvbi/core/input_error.h"
 
@@ -44,6 +45,21 @@ Eigen::VectorXd InterpolateLinear(const Eigen::VectorXd& x, const Eigen::VectorX
       out[k] = (1.0 - w) * y[i - 1] + w * y[i];
     }
   }
+  return out;
+}
+
+Eigen::VectorXd FillNonFiniteLinearly(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  CHECK_EQ(x.size(), y.size());
+  std::vector<Eigen::Index> finite;
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if (std::isfinite(y(i))) finite.push_back(i);
+  CHECK(!finite.empty()) << "FillNonFiniteLinearly: no finite value";
+  if (static_cast<Eigen::Index>(finite.size()) == y.size()) return y;
+  const Eigen::VectorXd filled =
+      InterpolateLinear(x(finite), y(finite), x, OutsideRange::kHoldEnds);
+  Eigen::VectorXd out = y;
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if (!std::isfinite(y(i))) out(i) = filled(i);
   return out;
 }
 

@@ -3,6 +3,8 @@
 #include <glog/logging.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <vector>
 #include <sstream>
 
 #include "railvbi/core/input_error.h"
@@ -28,6 +30,40 @@ Eigen::MatrixXd JosephUpdate(const Eigen::MatrixXd& P, const Eigen::MatrixXd& ga
   const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(P.rows(), P.cols()) - gain * H;
   const Eigen::MatrixXd updated = I_KH * P * I_KH.transpose() + gain * R * gain.transpose();
   return 0.5 * (updated + updated.transpose());
+}
+
+// The car body's channels with each run of lost samples (Crossing::missing) bridged by the
+// quadratic that fits, in least squares, the 10 samples either side of it. The zero dynamics of the filter integrate the car body's
+// acceleration twice, so a gap must be bridged by what the car body most likely did, not
+// skipped: an error in its velocity at the gap's end stays, and grows as a displacement. A fit,
+// not the line between the two samples at the gap's edges, so their noise does not become such
+// an error.
+Eigen::MatrixX2d BridgedCarBodyChannels(const Crossing& c) {
+  const int N = c.num_samples();
+  Eigen::MatrixX2d y(N, 2);
+  y << c.yc_dd_mps2, c.theta_dd_radps2;
+  for (int first = 0; first < N; ++first) {
+    if (c.observed(first)) continue;
+    int end = first;  // one past the gap
+    while (end < N && !c.observed(end)) ++end;
+    const int reach = 10;
+    std::vector<int> rows;
+    for (int k = std::max(0, first - reach); k < std::min(N, end + reach); ++k)
+      if (c.observed(k)) rows.push_back(k);
+    const double t0 = c.t_s(first), scale = c.t_s(std::min(N - 1, end)) - t0 + 1e-3;
+    const auto powers = [&](int k) {
+      const double s = (c.t_s(k) - t0) / scale;
+      return Eigen::RowVector3d(1.0, s, s * s);
+    };
+    const int degree = std::min<int>(2, static_cast<int>(rows.size()) - 1);  // fewer near an end
+    if (degree < 0) break;  // nothing observed: nothing to bridge with
+    Eigen::MatrixXd basis(rows.size(), degree + 1);
+    for (size_t i = 0; i < rows.size(); ++i) basis.row(i) = powers(rows[i]).head(degree + 1);
+    const Eigen::MatrixXd fit = basis.colPivHouseholderQr().solve(y(rows, Eigen::all));
+    for (int k = first; k < end; ++k) y.row(k) = powers(k).head(degree + 1) * fit;
+    first = end;
+  }
+  return y;
 }
 
 }  // namespace
@@ -81,9 +117,8 @@ FilterEstimate RunUnknownInputFilter(const VbiModel& model, const Crossing& c,
     Phat *= options.initial_covariance;
   }
 
-  const auto measured = [&c](int k) {
-    return Eigen::Vector2d(c.yc_dd_mps2(k), c.theta_dd_radps2(k));
-  };
+  const Eigen::MatrixX2d y = BridgedCarBodyChannels(c);
+  const auto measured = [&y](int k) { return Eigen::Vector2d(y.row(k).transpose()); };
   // R = (D^T W D)^-1 D^T W (y - H x - G f), W = (H PHat H^T + P)^-1 (Eqs. 49-50).
   const auto identify = [&](const ContinuousStateSpace& s, const Eigen::VectorXd& x,
                             const Eigen::MatrixXd& Pstate, const Eigen::Vector2d& y) {

@@ -98,6 +98,8 @@ void VisitMeasurement(V& v, MeasurementOptions& p) {
   v.Value("seed", &p.seed);
   v.Value("bridge_start_x_m", &p.bridge_start_x_m);
   v.Value("odometer_scale", &p.odometer_scale);
+  v.Value("allow_gaps", &p.allow_gaps);
+  v.Value("max_gap_s", &p.max_gap_s);
   v.Section("columns", [&p](V& s) {
     for (auto& [name, column] : p.columns) s.Value(name.c_str(), &column);
   });
@@ -618,6 +620,9 @@ void Validate(const Config& c, ReadContext* context) {
     more << "measurement.odometer_scale: expected a ratio of measured to true distance in "
             "(0.5, 2), found "
          << c.measurement.odometer_scale << "\n";
+  }
+  if (!(c.measurement.max_gap_s > 0.0)) {
+    more << "measurement.max_gap_s must be > 0, found " << c.measurement.max_gap_s << "\n";
   }
   if (!(c.calibration.measured_huber_scale >= 0.0)) {
     more << "calibration.measured_huber_scale must be >= 0 (0: no robust loss), found "

@@ -2,10 +2,12 @@
 
 #include <glog/logging.h>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/interpolation.h"
 #include "railvbi/io/csv_reader.h"
 
 namespace railvbi {
@@ -120,8 +122,10 @@ std::map<std::string, std::string> ContractColumnNames() {
 }
 
 Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
-                         const std::map<std::string, std::string>& names) {
-  const CsvTable table = CsvTable::Read(path);
+                         const std::map<std::string, std::string>& names, bool gaps_allowed) {
+  const CsvTable table = CsvTable::Read(path, [gaps_allowed](const std::string&) {
+    return gaps_allowed;
+  });
   if (table.num_rows() < 2) {
     throw InputError(path + ": expected at least 2 samples, found " +
                      std::to_string(table.num_rows()));
@@ -141,6 +145,13 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
   };
   Crossing c;
   c.t_s = required("t_s");
+  for (Eigen::Index i = 0; i < c.t_s.size(); ++i) {
+    if (!std::isfinite(c.t_s(i))) {
+      throw InputError(path + ": data row " + std::to_string(i + 1) +
+                       ": t_s: expected a finite time stamp (a lost sample's time must be "
+                       "known), found nan");
+    }
+  }
   for (Eigen::Index i = 1; i < c.t_s.size(); ++i) {
     if (!(c.t_s(i) > c.t_s(i - 1))) {
       throw InputError(path + ": t_s must increase, found " + std::to_string(c.t_s(i)) + " after " +
@@ -149,7 +160,16 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
   }
   c.yc_dd_mps2 = required("yc_dd_mps2");
   c.theta_dd_radps2 = required("theta_dd_radps2");
-  const std::optional<Eigen::VectorXd> x = column("x_front_m"), v = column("v_mps");
+  // Every other channel bridged over gaps: the train kept moving, the car body's samples are lost.
+  const auto bridged = [&](const char* name) -> std::optional<Eigen::VectorXd> {
+    std::optional<Eigen::VectorXd> y = column(name);
+    if (!y || y->allFinite()) return y;
+    if (!y->array().isFinite().any()) {
+      throw InputError(path + ": " + name + ": expected numbers, found only NaN");
+    }
+    return FillNonFiniteLinearly(c.t_s, *y);
+  };
+  const std::optional<Eigen::VectorXd> x = bridged("x_front_m"), v = bridged("v_mps");
   if (!x && !v) {
     throw InputError(path +
                      ": expected a column x_front_m or v_mps (the train's position or "
@@ -167,11 +187,11 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
           c.x_front_m(i - 1) + 0.5 * (c.v_mps(i) + c.v_mps(i - 1)) * (c.t_s(i) - c.t_s(i - 1));
     }
   }
-  const std::optional<Eigen::VectorXd> a = column("a_mps2");
+  const std::optional<Eigen::VectorXd> a = bridged("a_mps2");
   c.a_mps2 = a ? *a : Derivative(c.v_mps, c.t_s);
-  const std::optional<Eigen::VectorXd> wheel[4] = {column("wheel_f_dd_mps2"),
-                                                   column("wheel_r_dd_mps2"), column("stroke_f_m"),
-                                                   column("stroke_r_m")};
+  const std::optional<Eigen::VectorXd> wheel[4] = {
+      bridged("wheel_f_dd_mps2"), bridged("wheel_r_dd_mps2"), bridged("stroke_f_m"),
+      bridged("stroke_r_m")};
   if (wheel[0] && wheel[1] && wheel[2] && wheel[3]) {
     c.wheel_f_dd_mps2 = *wheel[0];
     c.wheel_r_dd_mps2 = *wheel[1];

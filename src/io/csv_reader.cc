@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "railvbi/core/input_error.h"
@@ -28,6 +29,11 @@ std::vector<std::string> SplitFields(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::Read(const std::string& path, const std::set<std::string>& may_be_nan) {
+  return Read(path, [&may_be_nan](const std::string& column) { return may_be_nan.count(column); });
+}
+
+CsvTable CsvTable::Read(const std::string& path,
+                        const std::function<bool(const std::string& column)>& may_be_nan) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the file (missing or unreadable)");
   CsvTable table;
@@ -55,6 +61,8 @@ CsvTable CsvTable::Read(const std::string& path, const std::set<std::string>& ma
     }
   }
   std::vector<std::vector<double>> values(table.header_.size());
+  std::vector<bool> nan_allowed(table.header_.size());
+  for (size_t i = 0; i < nan_allowed.size(); ++i) nan_allowed[i] = may_be_nan(table.header_[i]);
   while (std::getline(in, line)) {
     ++line_number;
     if (Trim(line).empty()) continue;
@@ -66,9 +74,10 @@ CsvTable CsvTable::Read(const std::string& path, const std::set<std::string>& ma
     }
     for (size_t i = 0; i < fields.size(); ++i) {
       char* end = nullptr;
-      const double v = std::strtod(fields[i].c_str(), &end);
-      const bool allowed_nan = std::isnan(v) && may_be_nan.count(table.header_[i]) > 0;
-      if (fields[i].empty() || *end != '\0' || (!std::isfinite(v) && !allowed_nan)) {
+      const double v = fields[i].empty() ? std::numeric_limits<double>::quiet_NaN()
+                                         : std::strtod(fields[i].c_str(), &end);
+      const bool allowed_nan = std::isnan(v) && nan_allowed[i];
+      if ((end != nullptr && *end != '\0') || (!std::isfinite(v) && !allowed_nan)) {
         throw InputError(where + "column '" + table.header_[i] +
                          "': expected a finite number, found '" + fields[i] + "'");
       }

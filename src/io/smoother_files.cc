@@ -55,6 +55,7 @@ std::string SolverJson(const SolverReport& r) {
       out << "],\n";
     }
   }
+  out << "  \"missing_samples\": " << r.missing_samples << ",\n";
   if (r.downweighted_samples >= 0)
     out << "  \"downweighted_samples\": " << r.downweighted_samples << ",\n";
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";

@@ -373,6 +373,7 @@ CalibrationOutcome RunCalibration(const Config& config,
                            CrossingInputs(config, crossings), options);
   }
   out.smoother.report.measurement_sigma = MeasurementSigmas(crossings);
+  out.smoother.report.missing_samples = MissingSamples(crossings);
   out.smoother.report.message += CrossingNotes(crossings);
   return out;
 }

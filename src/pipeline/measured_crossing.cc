@@ -1,14 +1,12 @@
 #include "railvbi/pipeline/measured_crossing.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "railvbi/core/input_error.h"
-#include "railvbi/core/interpolation.h"
 #include "railvbi/io/crossing_csv.h"
 #include "railvbi/io/estimate_files.h"
+#include "railvbi/pipeline/uniform_resampling.h"
 
 namespace railvbi {
 namespace {
@@ -19,47 +17,31 @@ std::string Metres(double x) {
   return buffer;
 }
 
-// The median of the steps between samples.
-double MedianStep(const Eigen::VectorXd& t) {
-  std::vector<double> steps(static_cast<size_t>(t.size() - 1));
-  for (Eigen::Index i = 1; i < t.size(); ++i) steps[static_cast<size_t>(i - 1)] = t(i) - t(i - 1);
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  return steps[steps.size() / 2];
+std::string Seconds(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4g s", t);
+  return buffer;
 }
 
-// Irregular time stamps (a step off the median by more than 1e-6 of it): every channel onto
-// t_0 + k dt, dt the median step, by linear interpolation. Returns what was done, or "".
-std::string ResampleUniformly(Crossing* c) {
-  const Eigen::VectorXd& t = c->t_s;
-  const double dt = MedianStep(t);
-  double worst = 0.0;
-  for (Eigen::Index i = 1; i < t.size(); ++i)
-    worst = std::max(worst, std::abs(t(i) - t(i - 1) - dt));
-  if (worst <= 1e-6 * dt) return "";
-  const Eigen::Index n = static_cast<Eigen::Index>(std::floor((t(t.size() - 1) - t(0)) / dt)) + 1;
-  const Eigen::VectorXd uniform = t(0) + dt * Eigen::VectorXd::LinSpaced(n, 0.0, n - 1.0).array();
-  const auto onto = [&](const Eigen::VectorXd& y) {
-    return y.size() == t.size() ? InterpolateLinear(t, y, uniform, OutsideRange::kHoldEnds)
-                                : Eigen::VectorXd(y);
-  };
-  Crossing r;
-  r.t_s = uniform;
-  r.x_front_m = onto(c->x_front_m);
-  r.v_mps = onto(c->v_mps);
-  r.a_mps2 = onto(c->a_mps2);
-  r.yc_dd_mps2 = onto(c->yc_dd_mps2);
-  r.theta_dd_radps2 = onto(c->theta_dd_radps2);
-  r.wheel_f_dd_mps2 = onto(c->wheel_f_dd_mps2);
-  r.wheel_r_dd_mps2 = onto(c->wheel_r_dd_mps2);
-  r.stroke_f_m = onto(c->stroke_f_m);
-  r.stroke_r_m = onto(c->stroke_r_m);
-  char note[256];
-  std::snprintf(note, sizeof(note),
-                "irregular time stamps (steps up to %.3g s off the median %.4g s): every channel "
-                "linearly interpolated onto %ld samples %.4g s apart",
-                worst, dt, static_cast<long>(n), dt);
-  *c = std::move(r);
-  return note;
+// Gaps are bad input unless measurement.allow_gaps, and then up to measurement.max_gap_s.
+void CheckGaps(const std::string& path, const MeasurementOptions& m, const Resampling& r) {
+  if (r.gaps.empty()) return;
+  const SampleGap* longest = &r.gaps.front();
+  for (const SampleGap& g : r.gaps)
+    if (g.length_s > longest->length_s) longest = &g;
+  char where[160];
+  std::snprintf(where, sizeof(where), "%d lost samples (%.4g s) from t = %.6g s", longest->num_samples,
+                longest->length_s, longest->t_start_s);
+  if (!m.allow_gaps) {
+    throw InputError(path + ": expected no gaps (NaN fields or a time step over 1.5x the median " +
+                     Seconds(r.step_s) + "), found " + std::to_string(r.gaps.size()) +
+                     " gap(s), the longest " + where +
+                     " (set measurement.allow_gaps: true to leave them out of the measurements)");
+  }
+  if (longest->length_s > m.max_gap_s) {
+    throw InputError(path + ": expected gaps of at most measurement.max_gap_s = " +
+                     Seconds(m.max_gap_s) + ", found " + where);
+  }
 }
 
 }  // namespace
@@ -67,7 +49,8 @@ std::string ResampleUniformly(Crossing* c) {
 MeasuredCrossing LoadMeasuredCrossing(const Config& config, const std::string& path) {
   MeasuredCrossing out;
   Crossing& c = out.crossing;
-  c = ReadCrossingCsv(path, config.run.start_x_m, config.measurement.columns);
+  const MeasurementOptions& m = config.measurement;
+  c = ReadCrossingCsv(path, config.run.start_x_m, m.columns, m.allow_gaps);
   const double scale = config.measurement.odometer_scale;
   c.x_front_m = (c.x_front_m.array() - config.measurement.bridge_start_x_m) / scale;
   c.v_mps /= scale;
@@ -98,7 +81,12 @@ MeasuredCrossing LoadMeasuredCrossing(const Config& config, const std::string& p
   out.simulated = recorded.has_value();
   // The noise from the samples as recorded: interpolation averages neighbours and would hide it.
   out.noise = ResolveMeasurementNoise(config, recorded, c, path);
-  out.note = ResampleUniformly(&c);
+  const Resampling resampling = ResampleOntoEqualSteps(&c);
+  CheckGaps(path, m, resampling);
+  if (c.num_missing() == c.num_samples()) {
+    throw InputError(path + ": expected car-body samples, found every one lost (NaN)");
+  }
+  out.note = resampling.Note();
   return out;
 }
 

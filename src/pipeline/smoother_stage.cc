@@ -95,6 +95,7 @@ SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCro
                           options);
   SmootherOutcome out = SolveAndReport(&problem);
   out.report.measurement_sigma = MeasurementSigmas(crossings);
+  out.report.missing_samples = MissingSamples(crossings);
   out.report.message += CrossingNotes(crossings);
   return out;
 }

@@ -53,6 +53,12 @@ std::string CrossingNotes(const std::vector<SmoothingCrossing>& crossings) {
   return out;
 }
 
+int MissingSamples(const std::vector<SmoothingCrossing>& crossings) {
+  int n = 0;
+  for (const SmoothingCrossing& c : crossings) n += c.crossing.num_missing();
+  return n;
+}
+
 double EffectiveHuberScale(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
   if (config.calibration.huber_scale > 0.0) return config.calibration.huber_scale;
   for (const SmoothingCrossing& c : crossings)

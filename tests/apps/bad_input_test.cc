@@ -21,7 +21,7 @@ using railvbi::testing_support::RunRailvbi;
 using ::testing::HasSubstr;
 
 // How a bad file is read.
-enum class Reader { kMeasurements, kConfig, kSweep, kProfile };
+enum class Reader { kMeasurements, kMeasurementsWithGaps, kConfig, kSweep, kProfile };
 
 struct BadFile {
   const char* name;  // under tests/data/bad/
@@ -38,6 +38,10 @@ std::string Command(const BadFile& f, const std::string& out) {
   switch (f.reader) {
     case Reader::kMeasurements:
       return "filter --config " + kSource + "/configs/measured_example.yaml --measurements " +
+             file + " --out " + out;
+    case Reader::kMeasurementsWithGaps:
+      return "filter --config " + kSource +
+             "/configs/measured_example.yaml --set measurement.allow_gaps=true --measurements " +
              file + " --out " + out;
     case Reader::kConfig:
       return "simulate --config " + file + " --out " + out;
@@ -129,6 +133,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"starts_on_the_bridge.csv",
                 Reader::kMeasurements,
                 {"expected the crossing to cover the bridge", "found the front axle from 20 m"}},
+        BadFile{"time_jump.csv",
+                Reader::kMeasurements,
+                {"expected no gaps", "found 1 gap(s), the longest 50 lost samples (0.05 s) from "
+                 "t = 0.6 s", "measurement.allow_gaps: true"}},
+        BadFile{"gap_too_long.csv",
+                Reader::kMeasurementsWithGaps,
+                {"expected gaps of at most measurement.max_gap_s = 0.1 s",
+                 "found 300 lost samples (0.3 s) from t = 0.6 s"}},
         // configs
         BadFile{"unknown_key.yaml",
                 Reader::kConfig,

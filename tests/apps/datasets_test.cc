@@ -64,6 +64,9 @@ TEST_P(Datasets, CalibratesWithinThreePercentAndEstimatesTheNoiseWithinTenPercen
   if (expected["spiked_samples"]) {
     EXPECT_GE(solver["downweighted_samples"].as<int>(), expected["spiked_samples"].as<int>());
   }
+  // The recorder's gap: exactly its lost records are left out of the measurements.
+  EXPECT_EQ(solver["missing_samples"].as<int>(),
+            expected["lost_samples"] ? expected["lost_samples"].as<int>() : 0);
   EXPECT_THAT(r.output, ::testing::HasSubstr("model fit: consistent"));
 }
 

@@ -391,47 +391,38 @@ TEST_F(RailvbiCli, CalibrateWritesParametersWithTheirStandardDeviations) {
               HasSubstr("\"converged\": false"));
 }
 
-// Issue 10's acceptance 4: a bare measured file (t_s, x_front_m, v_mps, a_mps2 and the two
-// car-body channels, no run.yaml beside it) with a config that records no noise calibrates,
-// the noise estimated from the data; the nominal model is the truth's with k 20% low, mc 15%
-// and E 20% high (the default job's start), and k, mc, E come back within 3%.
-TEST_F(RailvbiCli, ABareMeasuredFileCalibratesWithTheNoiseEstimated) {
-  const fs::path sim = dir_ / "sim", bare = dir_ / "bare";
-  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("default.yaml") + " --out " + sim.string())
-                .exit_code,
-            0);
-  fs::create_directories(bare);
-  {
-    std::ifstream in(sim / "measurements.csv");
-    std::ofstream out(bare / "crossing.csv");
-    const std::vector<std::string> keep = {"t_s",    "x_front_m",  "v_mps",
-                                           "a_mps2", "yc_dd_mps2", "theta_dd_radps2"};
-    std::string line;
-    std::vector<int> columns;
-    for (bool header = true; std::getline(in, line); header = false) {
-      std::vector<std::string> cells;
-      std::stringstream fields(line);
-      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-      if (header) {
-        for (const std::string& name : keep)
-          columns.push_back(
-              static_cast<int>(std::find(cells.begin(), cells.end(), name) - cells.begin()));
-      }
-      for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << cells.at(columns[i]);
-      out << "\n";
+// The contract's six columns of a simulation's measurements.csv (t_s, x_front_m, v_mps, a_mps2
+// and the two car-body channels), with every field but t_s of the data rows [lost_begin,
+// lost_end) written "nan": a logger's lost records.
+void WriteBareCrossing(const fs::path& measurements, const fs::path& bare, int lost_begin = 0,
+                       int lost_end = 0) {
+  std::ifstream in(measurements);
+  std::ofstream out(bare);
+  const std::vector<std::string> keep = {"t_s",    "x_front_m",  "v_mps",
+                                         "a_mps2", "yc_dd_mps2", "theta_dd_radps2"};
+  std::string line;
+  std::vector<int> columns;
+  for (int row = 0; std::getline(in, line); ++row) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (row == 0) {
+      for (const std::string& name : keep)
+        columns.push_back(
+            static_cast<int>(std::find(cells.begin(), cells.end(), name) - cells.begin()));
     }
+    const bool lost = row >= lost_begin && row < lost_end;
+    for (size_t i = 0; i < columns.size(); ++i)
+      out << (i ? "," : "") << (lost && i > 0 ? "nan" : cells.at(columns[i]));
+    out << "\n";
   }
-  const Result r =
-      RunRailvbi("calibrate --config " + Shipped("measured_example.yaml") + " --measurements " +
-                 (bare / "crossing.csv").string() + " --out " + (dir_ / "cal").string() +
-                 " --set vehicle.spring_front_Npm=9.44e5 --set vehicle.spring_rear_Npm=9.44e5"
-                 " --set vehicle.body_mass_kg=48070 --set bridge.youngs_modulus_Pa=4.14e10");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
-  EXPECT_THAT(solver, HasSubstr("\"measurement_sigma_source\": \"estimated\""));
+}
+
+// k, mc and E of a calibration within 3% of the default job's truth, and no truth claimed.
+void ExpectDefaultJobsParametersWithinThreePercent(const fs::path& calibrate_dir) {
   const std::map<std::string, double> truth = {{"k", 1.18e6}, {"mc", 4.18e4}, {"E", 3.45e10}};
   const railvbi::ParameterFields p =
-      railvbi::ReadParameterFields((dir_ / "cal" / "calibrate" / "parameters.json").string());
+      railvbi::ReadParameterFields((calibrate_dir / "parameters.json").string());
   ASSERT_EQ(p.parameters.size(), 3u);
   for (const auto& [name, fields] : p.parameters) {
     SCOPED_TRACE(name);
@@ -441,6 +432,55 @@ TEST_F(RailvbiCli, ABareMeasuredFileCalibratesWithTheNoiseEstimated) {
     EXPECT_NEAR(std::stod(estimate->second) / truth.at(name), 1.0, 0.03);
     for (const auto& f : fields) EXPECT_NE(f.first, "true") << "no truth is known";
   }
+}
+
+// The nominal model of the bare-file tests: the truth's with k 20% low, mc 15% and E 20% high
+// (the default job's start).
+const char* const kNominalOff =
+    " --set vehicle.spring_front_Npm=9.44e5 --set vehicle.spring_rear_Npm=9.44e5"
+    " --set vehicle.body_mass_kg=48070 --set bridge.youngs_modulus_Pa=4.14e10";
+
+// Issue 10's acceptance 4: a bare measured file (t_s, x_front_m, v_mps, a_mps2 and the two
+// car-body channels, no run.yaml beside it) with a config that records no noise calibrates,
+// the noise estimated from the data, and k, mc, E come back within 3% from 20% off.
+TEST_F(RailvbiCli, ABareMeasuredFileCalibratesWithTheNoiseEstimated) {
+  const fs::path sim = dir_ / "sim", bare = dir_ / "bare.csv";
+  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("default.yaml") + " --out " + sim.string())
+                .exit_code,
+            0);
+  WriteBareCrossing(sim / "measurements.csv", bare);
+  const Result r = RunRailvbi("calibrate --config " + Shipped("measured_example.yaml") +
+                              " --measurements " + bare.string() + " --out " +
+                              (dir_ / "cal").string() + kNominalOff);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
+  EXPECT_THAT(solver, HasSubstr("\"measurement_sigma_source\": \"estimated\""));
+  EXPECT_THAT(solver, HasSubstr("\"missing_samples\": 0,"));
+  ExpectDefaultJobsParametersWithinThreePercent(dir_ / "cal" / "calibrate");
+}
+
+// Gaps (issue 10): 40 records lost as NaN rows are bad input unless measurement.allow_gaps; with
+// it they are left out (solver.json counts them) and the calibration is as good.
+TEST_F(RailvbiCli, NanRowsAreLeftOutOfTheCalibrationWhenGapsAreAllowed) {
+  const fs::path sim = dir_ / "sim", bare = dir_ / "bare.csv";
+  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("default.yaml") + " --out " + sim.string())
+                .exit_code,
+            0);
+  WriteBareCrossing(sim / "measurements.csv", bare, 600, 640);
+  const std::string calibrate = "calibrate --config " + Shipped("measured_example.yaml") +
+                                " --measurements " + bare.string() + " --out " +
+                                (dir_ / "cal").string() + kNominalOff;
+  const Result refused = RunRailvbi(calibrate);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output, HasSubstr("bare.csv:601: column 'x_front_m': expected a finite "
+                                        "number, found 'nan'"));
+  EXPECT_FALSE(fs::exists(dir_ / "cal"));
+  const Result r = RunRailvbi(calibrate + " --set measurement.allow_gaps=true");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
+  EXPECT_THAT(solver, HasSubstr("\"missing_samples\": 40,"));
+  EXPECT_THAT(solver, HasSubstr("40 samples lost in 1 gap(s), the longest 0.04 s"));
+  ExpectDefaultJobsParametersWithinThreePercent(dir_ / "cal" / "calibrate");
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 
 #include "../default_job.h"
@@ -171,6 +173,57 @@ TEST(UnknownInputFilter, FullFidelityFilterRecoversTheProfileThroughTheDamperRou
   EXPECT_LE(full.max_abs_mm, 0.15);
   EXPECT_LE(full.rms_mm, 0.10);
   EXPECT_GT(paper.rms_mm, 10.0 * full.rms_mm);
+}
+
+
+// Lost samples (issue 10): the filter runs through a gap without reading its values, and stays
+// near its accuracy past it. A gap of 50 samples (50 ms, 1.4 m) at seven places along the bridge;
+// the error over the rest of the bridge against the run without the gap. The filter forgets no
+// velocity error, so the bridge's error stays as a drift: holding the last identified input
+// through the gap instead gave 18x (at one place).
+TEST(UnknownInputFilter, PropagatesThroughLostSamplesWithoutReadingThem) {
+  const Config c = Example1(10.0, 100.0, 0.02);
+  const SimulatedCrossing sim = SimulateFromConfig(c);
+  const VbiModel model = MakeEstimatorModel(c, true);
+  const FilterEstimate clean = RunUnknownInputFilter(model, sim.measured, OptionsFor(sim));
+  const int lost = 50;
+  const auto with_gap = [&](int first, double garbage) {
+    Crossing g = sim.measured;
+    g.missing.assign(static_cast<size_t>(g.num_samples()), false);
+    for (int k = first; k < first + lost; ++k) {
+      g.missing[static_cast<size_t>(k)] = true;
+      g.yc_dd_mps2(k) = garbage;
+      g.theta_dd_radps2(k) = -garbage;
+    }
+    return RunUnknownInputFilter(model, g, OptionsFor(sim));
+  };
+  std::vector<double> ratios;
+  const double length = c.bridge.length_m(), spacing = c.vehicle.axle_spacing_m();
+  for (double at = 0.1; at < 0.8; at += 0.1) {
+    int first = 0;
+    while (sim.measured.x_front_m(first) < spacing + at * (length - spacing)) ++first;
+    const FilterEstimate a = with_gap(first, 1e3), b = with_gap(first, -7.0);
+    ASSERT_TRUE(a.R_f_m.allFinite() && a.x.allFinite());
+    ASSERT_EQ(a.R_f_m, b.R_f_m) << "a lost sample's value was read";
+    ASSERT_EQ(a.x, b.x);
+    double clean2 = 0.0, gap2 = 0.0;
+    int n = 0;
+    for (int k = first + lost; k < sim.measured.num_samples(); ++k) {
+      const double x = sim.measured.x_front_m(k);
+      if (x > length) break;
+      clean2 += std::pow(clean.R_f_m(k) - sim.truth.R_f_m(k), 2);
+      gap2 += std::pow(a.R_f_m(k) - sim.truth.R_f_m(k), 2);
+      ++n;
+    }
+    ASSERT_GT(n, 100);
+    ratios.push_back(std::sqrt(gap2 / clean2));
+    std::printf("gap at %.1f m: RMS error past it %.4f mm, without the gap %.4f mm\n",
+                sim.measured.x_front_m(first), 1e3 * std::sqrt(gap2 / n),
+                1e3 * std::sqrt(clean2 / n));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_LT(ratios[ratios.size() / 2], 2.0);
+  EXPECT_LT(ratios.back(), 4.0);
 }
 
 }  // namespace

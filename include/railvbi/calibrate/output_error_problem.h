@@ -127,14 +127,16 @@ class OutputErrorProblem {
   // the samples' weights (set_measurement_weights) in them.
   std::vector<Eigen::MatrixX2d> WhitenedMeasurementResiduals() const;
   // Per crossing and sample (its rows as WhitenedMeasurementResiduals', samples - 2 of them) a
-  // weight in (0, 1] on both car-body channels' squared residuals: the robust loss's reweighting
-  // (ReweightForHuber). All 1 until set; setting them drops the solution.
+  // weight in [0, 1] on both car-body channels' squared residuals: the robust loss's reweighting
+  // (ReweightForHuber). 1, or 0 at a lost sample (Crossing::missing), until set; setting them
+  // drops the solution.
   void set_measurement_weights(const std::vector<Eigen::VectorXd>& weights);
   // The weights (not their square roots), as set.
   std::vector<Eigen::VectorXd> measurement_weights() const;
   // Huber's weights at the solution, min(1, scale / |r_k|) for each sample's pair of whitened
-  // residuals r_k (their weights taken out), set as the problem's. Returns the largest change of
-  // a weight and, in *downweighted, the number of samples below full weight.
+  // residuals r_k (their weights taken out), set as the problem's; lost samples stay at 0.
+  // Returns the largest change of a weight and, in *downweighted, the number of samples it put
+  // below full weight (lost ones not counted).
   double ReweightForHuber(double scale, int* downweighted);
   // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
   // residual (seeded: the same every time), in the same shape: AssessModelFit's null draws.

@@ -41,6 +41,8 @@ struct SolverReport {
   // With the strong calibrator's robust loss: the samples it set below full weight (-1: no
   // robust loss, or the weak formulation's, which Ceres applies inside).
   int downweighted_samples = -1;
+  // Samples lost in the measurements' gaps, left out of the solve (every crossing's).
+  int missing_samples = 0;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

@@ -20,6 +20,10 @@ enum class OutsideRange {
 Eigen::VectorXd InterpolateLinear(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
                                   const Eigen::VectorXd& x_query, OutsideRange outside);
 
+// y with every non-finite value replaced by the piecewise-linear interpolant of its finite
+// values over x (the ends held): a gap's samples bridged. CHECKs that y has a finite value.
+Eigen::VectorXd FillNonFiniteLinearly(const Eigen::VectorXd& x, const Eigen::VectorXd& y);
+
 // The equally spaced grid from x0 to x1, both included, with the fewest points whose spacing
 // is at most max_spacing: n = ceil((x1 - x0) / max_spacing) + 1 points, spacing
 // (x1 - x0) / (n - 1) (one point when x1 == x0). Throws InputError unless max_spacing > 0 and

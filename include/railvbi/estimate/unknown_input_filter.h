@@ -60,6 +60,12 @@ struct FilterEstimate {
 // routes together act as k_j (e - G) u_j with u_j = R_j + (c_j / k_j) dR_j/dt: that u is the
 // input the filter identifies, and R is recovered from it by RemoveDamperLag (only the wheels'
 // inertia terms, m_w (v^2 R'' + a R'), stay out of the filter's model).
+// Lost samples (Crossing::missing) are not read: the filter runs through a gap on a quadratic fitted
+// to the car body's 10 samples either side of it (the car body moves slowly against a gap of
+// tens of milliseconds), and its R there is what that implies. The filter's zero dynamics do
+// not forget the car body's velocity, so the bridge's error stays as a drift of R after the gap
+// (1-3x the error without a gap over the following second in the test): the smoother and the
+// calibrator, which leave the lost samples out, remove it.
 FilterEstimate RunUnknownInputFilter(const VbiModel& model, const Crossing& crossing,
                                      const UnknownInputFilterOptions& options);
 

@@ -60,6 +60,11 @@ struct MeasurementOptions {
   // A measured file's distances over the true ones (an odometer reading 1% long: 1.01): its
   // positions from the bridge's start, speeds and accelerations are divided by it on reading.
   double odometer_scale = 1.0;
+  // Gaps in a measured file (NaN in its fields, or a time step over 1.5x the median step): bad
+  // input unless allowed; then their samples are left out of the measurements (Crossing::missing)
+  // as long as no gap is longer than max_gap_s.
+  bool allow_gaps = false;
+  double max_gap_s = 0.1;
   // Per contract column (t_s, x_front_m, ..., yc_dd_mps2, theta_dd_radps2) the name a measured
   // file uses for it, its unit from its suffix ("": the contract's stem with a unit suffix;
   // ReadCrossingCsv).

@@ -32,6 +32,9 @@ std::string CrossingNotes(const std::vector<SmoothingCrossing>& crossings);
 std::vector<SolverReport::MeasurementSigma> MeasurementSigmas(
     const std::vector<SmoothingCrossing>& crossings);
 
+// The samples lost in the crossings' gaps (Crossing::missing), all crossings together.
+int MissingSamples(const std::vector<SmoothingCrossing>& crossings);
+
 // The Huber scale the smoother and the calibrator use on these crossings:
 // calibration.huber_scale when > 0, else calibration.measured_huber_scale when any crossing is
 // measured (no covariance recorded beside it), else 0 (plain least squares).

@@ -2,6 +2,7 @@
 #define RAILVBI_SIMULATE_CROSSING_H_
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace railvbi {
 
@@ -18,8 +19,18 @@ struct Crossing {
   // Channels for the conventional baselines; empty when not measured.
   Eigen::VectorXd wheel_f_dd_mps2, wheel_r_dd_mps2;  // axle-box accelerations
   Eigen::VectorXd stroke_f_m, stroke_r_m;            // suspension strokes yc + L1 th - y_wf, ...
+  // Samples lost in a gap of a measured file (empty: none): their channels hold values
+  // interpolated across the gap, which the filter, smoother and calibrator do not use as
+  // measurements (LoadMeasuredCrossing).
+  std::vector<bool> missing;
 
   int num_samples() const { return static_cast<int>(t_s.size()); }
+  bool observed(int k) const { return missing.empty() || !missing[static_cast<size_t>(k)]; }
+  int num_missing() const {
+    int n = 0;
+    for (bool m : missing) n += m;
+    return n;
+  }
   bool has_wheel_channels() const { return wheel_f_dd_mps2.size() == t_s.size(); }
 };
 
