@@ -13,6 +13,7 @@
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
 
@@ -142,7 +143,7 @@ void BM_CalibrateOuterLoop(benchmark::State& state) {
   std::vector<CrossingInput> inputs = CrossingInputs(config, crossings);
   for (CrossingInput& in : inputs)
     in.start = ProjectStart(in.start, *filters_model.bridge_basis(), *model.bridge_basis());
-  SmootherOptions options = SmootherOptionsFrom(config);
+  SmootherOptions options = SmootherOptionsOf(config.calibration);
   options.substeps = config.calibration.substeps;
   options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
   const bool ceres_loop = state.range(0) == 1;

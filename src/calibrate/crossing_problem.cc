@@ -35,7 +35,8 @@ bool SmootherOptions::IsValid(std::string* why) const {
     }
   }
   if (!(huber_scale >= 0.0))
-    problems << "calibration.huber_scale must be >= 0, found " << huber_scale << "\n";
+    problems << "calibration.huber_scale must be >= 0 (0: no robust loss), found " << huber_scale
+             << "\n";
   if (substeps < 1) problems << "calibration.substeps must be >= 1, found " << substeps << "\n";
   for (size_t i = 0; i < calibrated.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
@@ -46,9 +47,9 @@ bool SmootherOptions::IsValid(std::string* why) const {
     }
   }
   for (ModelParameter p : per_crossing) {
-    if (p != kSpringK && p != kBodyMassMc && p != kDamperC && p != kPitchInertiaJc) {
+    if (!IsVehicleParameter(p)) {
       problems << "calibration.per_crossing: '" << ModelParameterName(p)
-               << "' is not a vehicle parameter (k, mc, c, Jc)\n";
+               << "' is not a vehicle parameter\n";
     } else if (std::find(calibrated.begin(), calibrated.end(), p) == calibrated.end()) {
       problems << "calibration.per_crossing: '" << ModelParameterName(p)
                << "' is not among the calibrated parameters\n";

@@ -3,7 +3,6 @@
 #include <glog/logging.h>
 #include <plplot.h>
 #include <plstream.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -19,7 +18,6 @@
 #include <utility>
 
 #include "railvbi/core/input_error.h"
-#include "railvbi/core/signal_cleanup.h"
 
 namespace railvbi {
 namespace {
@@ -520,49 +518,42 @@ RgbColour PaletteColour(int index) {
 
 void WriteFigureSvg(const Figure& figure, const std::string& path) {
   CheckFigure(figure);
-  const fs::path target(path);
-  if (target.filename().empty()) throw InputError(path + ": expected a file name for the figure");
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" +
-                                                     std::to_string(::getpid()));
-
-  // PLplot keeps global state, and the temporary file name is per process.
+  if (fs::path(path).filename().empty()) {
+    throw InputError(path + ": expected a file name for the figure");
+  }
+  // PLplot keeps global state.
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
 
-  RemoveOnSignal(temporary.string(), false);
   // PLplot exits the process if it cannot open its output file, so make sure it can.
   {
-    std::ofstream probe(temporary, std::ios::binary | std::ios::trunc);
+    std::ofstream probe(path, std::ios::binary | std::ios::trunc);
     if (!probe) {
       throw InputError(path + ": cannot create the figure file (" + std::strerror(errno) + ")");
     }
   }
-  struct RemoveOnExit {
-    fs::path file;
-    ~RemoveOnExit() {
+  struct RemoveUnlessDone {
+    std::string file;
+    bool done = false;
+    ~RemoveUnlessDone() {
       std::error_code ignored;
-      fs::remove(file, ignored);
+      if (!done) fs::remove(file, ignored);
     }
-  } remove_temporary{temporary};
+  } cleanup{path};
 
-  Render(figure, temporary.string());
-
+  Render(figure, path);
   std::string svg;
   {
-    std::ifstream in(temporary, std::ios::binary);
+    std::ifstream in(path, std::ios::binary);
     svg.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(temporary.string() + ": cannot read the figure back");
+    if (in.bad()) throw InputError(path + ": cannot read the figure back");
   }
   DeclarePixels(&svg);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << svg;
-    out.flush();
-    if (!out) throw InputError(path + ": writing the figure failed (disk full?)");
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) throw InputError(path + ": cannot write the figure (" + error.message() + ")");
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << svg;
+  out.flush();
+  if (!out) throw InputError(path + ": writing the figure failed (disk full?)");
+  cleanup.done = true;
 }
 
 }  // namespace railvbi

@@ -483,180 +483,25 @@ void Validate(const Config& c, ReadContext* context) {
                          ", found '" + c.track.spectrum + "'\n");
     }
   }
+  const auto check = [&messages](const auto& options) {
+    std::string problems;
+    if (!options.IsValid(&problems)) messages.push_back(problems);
+  };
+  check(c.run);
+  check(c.measurement);
+  check(c.estimator);
+  check(c.filter);
+  check(c.calibration);
+  check(c.evaluate);
+  check(c.output);
+  // Across sections.
   std::ostringstream more;
-  if (c.run.speed_table.empty() && !(c.run.speed_kmh > 0.0)) {
-    more << "run.speed_kmh must be > 0, found " << c.run.speed_kmh << "\n";
-  }
-  for (const double v : c.run.speeds_kmh) {
-    if (!(v > 0.0)) more << "run.speeds_kmh expected speeds > 0, found " << v << "\n";
-  }
-  if (!c.run.speeds_kmh.empty() && !c.run.speed_table.empty()) {
-    more << "run.speeds_kmh and run.speed_table: expected one of them, found both\n";
-  }
-  if (!(c.run.time_step_s > 0.0))
-    more << "run.time_step_s must be > 0, found " << c.run.time_step_s << "\n";
-  if (c.run.modes_per_span < 0) {
-    more << "run.modes_per_span must be >= 1 (or 0 for twice the estimator's), found "
-         << c.run.modes_per_span << "\n";
-  }
-  if (!(c.run.tail_s >= 0.0)) more << "run.tail_s must be >= 0, found " << c.run.tail_s << "\n";
-  if (!(c.measurement.rate_hz > 0.0)) {
-    more << "measurement.rate_hz must be > 0, found " << c.measurement.rate_hz << "\n";
-  }
-  if (!(c.measurement.noise_level >= 0.0)) {
-    more << "measurement.noise_level must be >= 0, found " << c.measurement.noise_level << "\n";
-  }
-  if (c.estimator.modes_per_span < 1) {
-    more << "estimator.modes_per_span must be >= 1, found " << c.estimator.modes_per_span << "\n";
-  }
-  const ParameterFactors& f = c.estimator.parameter_factors;
-  for (const auto& [name, value] : std::vector<std::pair<const char*, double>>{
-           {"k", f.k}, {"mc", f.mc}, {"E", f.E}, {"c", f.c}, {"zeta", f.zeta}, {"mb", f.mb}}) {
-    if (!(value > 0.0)) {
-      more << "estimator.parameter_factors." << name << " must be > 0, found " << value << "\n";
-    }
-  }
-  if (!(f.kbs >= 0.0)) {
-    more << "estimator.parameter_factors.kbs must be >= 0, found " << f.kbs << "\n";
-  }
-  const std::vector<std::string> methods = {"vbi", "no_vbi", "inertial", "axlebox"};
-  for (const std::string& m : c.filter.methods) {
-    if (std::find(methods.begin(), methods.end(), m) == methods.end()) {
-      more << "filter.methods expected names among vbi, no_vbi, inertial, axlebox, found '" << m
-           << "' (did you mean '" << NearestName(m, methods) << "'?)\n";
-    }
-  }
-  const std::vector<std::string> stages = {"filter", "smoother", "calibrate"};
-  for (const std::string& s : c.run.stages) {
-    if (std::find(stages.begin(), stages.end(), s) == stages.end()) {
-      more << "run.stages expected names among filter, smoother, calibrate, found '" << s
-           << "' (did you mean '" << NearestName(s, stages) << "'?)\n";
-    }
-  }
   const bool has_vbi =
       std::find(c.filter.methods.begin(), c.filter.methods.end(), "vbi") != c.filter.methods.end();
   if ((c.run.HasStage("smoother") || c.run.HasStage("calibrate")) &&
       (!c.run.HasStage("filter") || !has_vbi)) {
     more << "run.stages lists smoother or calibrate, which start from the paper's filter: "
             "expected filter in run.stages and vbi in filter.methods\n";
-  }
-  if (!(c.filter.process_noise >= 0.0)) {
-    more << "filter.process_noise must be >= 0, found " << c.filter.process_noise << "\n";
-  }
-  if (!(c.filter.initial_covariance > 0.0)) {
-    more << "filter.initial_covariance must be > 0, found " << c.filter.initial_covariance << "\n";
-  }
-  const auto& sigma = c.filter.measurement_sigma;
-  if (!(sigma[0] >= 0.0 && sigma[1] >= 0.0) || ((sigma[0] > 0.0) != (sigma[1] > 0.0))) {
-    more << "filter.measurement_sigma expected two values > 0, or [0, 0] for the covariance "
-            "recorded in the measurements' run.yaml or else estimated from the data, found ["
-         << c.filter.measurement_sigma[0] << ", " << c.filter.measurement_sigma[1] << "]\n";
-  }
-  if (sigma[0] > 0.0 && c.filter.measurement_sigma_source == MeasurementSigmaSource::kEstimated) {
-    more << "filter.measurement_sigma_source: expected auto when filter.measurement_sigma is "
-            "given (the given one is used), found estimated\n";
-  }
-  if (!(c.filter.baseline_highpass_wavelength_m > 0.0)) {
-    more << "filter.baseline_highpass_wavelength_m must be > 0, found "
-         << c.filter.baseline_highpass_wavelength_m << "\n";
-  }
-  for (const auto& [name, value] : std::vector<std::pair<const char*, double>>{
-           {"grid_spacing_m", c.calibration.grid_spacing_m},
-           {"dynamics_sigma", c.calibration.dynamics_sigma},
-           {"roughness_sigma_m", c.calibration.roughness_sigma_m},
-           {"initial_bridge_sigma_m", c.calibration.initial_bridge_sigma_m}}) {
-    if (!(value > 0.0)) more << "calibration." << name << " must be > 0, found " << value << "\n";
-  }
-  const std::vector<std::string> parameter_names = ModelParameterNames();
-  std::string all_names, vehicle_names;
-  for (const std::string& name : parameter_names) {
-    all_names += (all_names.empty() ? "" : ", ") + name;
-    if (IsVehicleParameter(*ParameterNamed(name)))
-      vehicle_names += (vehicle_names.empty() ? "" : ", ") + name;
-  }
-  for (const std::string& name : c.calibration.parameters) {
-    if (!ParameterNamed(name)) {
-      more << "calibration.parameters expected names among " << all_names << ", found '" << name
-           << "' (did you mean '" << NearestName(name, parameter_names) << "'?)\n";
-    }
-    if (std::count(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) > 1 &&
-        &name ==
-            &*std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name)) {
-      more << "calibration.parameters lists '" << name << "' more than once\n";
-    }
-  }
-  for (const std::string& name : c.calibration.per_crossing) {
-    const std::optional<ModelParameter> p = ParameterNamed(name);
-    if (!p || !IsVehicleParameter(*p)) {
-      more << "calibration.per_crossing expected vehicle parameters among " << vehicle_names
-           << " (the bridge is the same for every crossing), found '" << name << "'\n";
-    } else if (std::find(c.calibration.parameters.begin(), c.calibration.parameters.end(), name) ==
-               c.calibration.parameters.end()) {
-      more << "calibration.per_crossing lists '" << name
-           << "', which calibration.parameters does not (only a calibrated parameter can "
-              "differ between crossings)\n";
-    }
-    if (std::count(c.calibration.per_crossing.begin(), c.calibration.per_crossing.end(), name) >
-            1 &&
-        &name == &*std::find(c.calibration.per_crossing.begin(), c.calibration.per_crossing.end(),
-                             name)) {
-      more << "calibration.per_crossing lists '" << name << "' more than once\n";
-    }
-  }
-  for (const auto& [name, prior] : c.calibration.prior_sigma) {
-    if (!(prior > 0.0)) {
-      more << "calibration.prior_sigma." << name << " must be > 0, found " << prior << "\n";
-    }
-  }
-  if (c.calibration.max_iterations < 1) {
-    more << "calibration.max_iterations must be >= 1, found " << c.calibration.max_iterations
-         << "\n";
-  }
-  if (!(c.calibration.huber_scale >= 0.0)) {
-    more << "calibration.huber_scale must be >= 0 (0: no robust loss), found "
-         << c.calibration.huber_scale << "\n";
-  }
-  if (!(c.measurement.odometer_scale > 0.5 && c.measurement.odometer_scale < 2.0)) {
-    more << "measurement.odometer_scale: expected a ratio of measured to true distance in "
-            "(0.5, 2), found "
-         << c.measurement.odometer_scale << "\n";
-  }
-  if (!(c.measurement.max_gap_s > 0.0)) {
-    more << "measurement.max_gap_s must be > 0, found " << c.measurement.max_gap_s << "\n";
-  }
-  if (!(c.calibration.measured_huber_scale >= 0.0)) {
-    more << "calibration.measured_huber_scale must be >= 0 (0: no robust loss), found "
-         << c.calibration.measured_huber_scale << "\n";
-  }
-  if (c.calibration.formulation != "weak" && c.calibration.formulation != "strong") {
-    more << "calibration.formulation expected weak or strong, found '" << c.calibration.formulation
-         << "'\n";
-  }
-  if (c.calibration.substeps < 1 || c.calibration.substeps > 16) {
-    more << "calibration.substeps expected 1 to 16, found " << c.calibration.substeps << "\n";
-  }
-  if (c.calibration.modes_per_span < 0) {
-    more << "calibration.modes_per_span must be >= 0 (0: the estimator's), found "
-         << c.calibration.modes_per_span << "\n";
-  }
-  if (c.calibration.coarse_modes_per_span < 0) {
-    more << "calibration.coarse_modes_per_span must be >= 0 (0: no coarse stage), found "
-         << c.calibration.coarse_modes_per_span << "\n";
-  }
-  if (!c.evaluate.range_m.empty() &&
-      (c.evaluate.range_m.size() != 2 || !(c.evaluate.range_m[1] > c.evaluate.range_m[0]))) {
-    more << "evaluate.range_m expected [] or [x0, x1] with x1 > x0, found a list of "
-         << c.evaluate.range_m.size() << "\n";
-  }
-  if (!(c.evaluate.shortest_wavelength_m > 0.0)) {
-    more << "evaluate.shortest_wavelength_m must be > 0, found " << c.evaluate.shortest_wavelength_m
-         << "\n";
-  }
-  if (!(c.evaluate.grid_spacing_m > 0.0)) {
-    more << "evaluate.grid_spacing_m must be > 0, found " << c.evaluate.grid_spacing_m << "\n";
-  }
-  if (!(c.output.profile_spacing_m > 0.0)) {
-    more << "output.profile_spacing_m must be > 0, found " << c.output.profile_spacing_m << "\n";
   }
   messages.push_back(more.str());
   // Each message line starts with its key path; put the key's file position in front of it.

@@ -18,6 +18,7 @@
 #include "railvbi/io/smoother_files.h"
 #include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
 
@@ -34,11 +35,6 @@ ParameterVector Values(const VehicleParams& v, const BridgeParams& b) {
   p(kBridgeMassMb) = b.mass_per_length_kgpm;
   p(kPitchInertiaJc) = v.body_pitch_inertia_kgm2;
   return p;
-}
-
-ModelParameter CalibratedNamed(const std::string& name) {
-  if (const std::optional<ModelParameter> p = ParameterNamed(name)) return *p;
-  throw InputError("calibration.parameters: unknown parameter '" + name + "'");
 }
 
 // The report's calibrated parameters as the figure takes them (SI units).
@@ -345,18 +341,8 @@ ParameterVector TrueParameterValues(const Config& config) {
 
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings) {
-  SmootherOptions options = SmootherOptionsFrom(config);
+  SmootherOptions options = SmootherOptionsOf(config.calibration);
   options.huber_scale = EffectiveHuberScale(config, crossings);
-  for (const std::string& name : config.calibration.parameters) {
-    options.calibrated.push_back(CalibratedNamed(name));
-  }
-  for (const std::string& name : config.calibration.per_crossing) {
-    options.per_crossing.push_back(CalibratedNamed(name));
-  }
-  for (int p = 0; p < kNumModelParameters; ++p) {
-    options.prior_sigma(p) =
-        config.calibration.prior_sigma.at(ModelParameterName(static_cast<ModelParameter>(p)));
-  }
   const int modes = config.calibration.modes_per_span;
   CalibrationOutcome out;
   if (modes > 0 && modes != config.estimator.modes_per_span) {

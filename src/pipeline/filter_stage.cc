@@ -9,6 +9,7 @@
 #include "railvbi/estimate/noise_level.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/estimate_files.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/estimator_model.h"
 
 namespace railvbi {
@@ -63,11 +64,7 @@ MeasurementNoise ResolveMeasurementNoise(const Config& config,
 std::vector<MethodEstimate> RunFilterMethods(const Config& config, const Crossing& crossing,
                                              const Eigen::Matrix2d& measurement_covariance,
                                              std::vector<std::string>* notes) {
-  UnknownInputFilterOptions options;
-  options.innovation = config.filter.innovation;
-  options.start = config.filter.start;
-  options.process_noise = config.filter.process_noise;
-  options.initial_covariance = config.filter.initial_covariance;
+  UnknownInputFilterOptions options = FilterOptionsOf(config.filter);
   options.measurement_covariance = measurement_covariance;
 
   std::vector<MethodEstimate> out;

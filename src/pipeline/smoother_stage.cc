@@ -4,22 +4,11 @@
 #include <limits>
 
 #include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/smoother_start.h"
 
 namespace railvbi {
-
-SmootherOptions SmootherOptionsFrom(const Config& config) {
-  SmootherOptions options;
-  options.grid_spacing_m = config.calibration.grid_spacing_m;
-  options.dynamics_sigma = config.calibration.dynamics_sigma;
-  options.roughness_sigma_m = config.calibration.roughness_sigma_m;
-  options.initial_bridge_sigma_m = config.calibration.initial_bridge_sigma_m;
-  options.max_iterations = config.calibration.max_iterations;
-  options.huber_scale = config.calibration.huber_scale;
-  options.profile_std = config.calibration.profile_std;
-  return options;
-}
 
 SolverReport SolveProblem(CrossingProblem* problem) {
   SolverReport r;
@@ -89,7 +78,9 @@ std::vector<CrossingInput> CrossingInputs(const Config& config,
 }
 
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
-  SmootherOptions options = SmootherOptionsFrom(config);
+  SmootherOptions options = SmootherOptionsOf(config.calibration);
+  options.calibrated.clear();  // the smoother: every parameter at its nominal value
+  options.per_crossing.clear();
   options.huber_scale = EffectiveHuberScale(config, crossings);
   CrossingProblem problem(MakeEstimatorModel(config, true), CrossingInputs(config, crossings),
                           options);

@@ -15,6 +15,7 @@
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/smoother_stage.h"
 
 namespace railvbi {
@@ -52,7 +53,7 @@ struct SmallProblem {
     const MethodEstimate filter = RunFilterMethods(config, sim.measured, P, &notes).front();
     crossings = {{"", sim.measured, P, filter, true}};
     inputs = CrossingInputs(config, crossings);  // points into `crossings`
-    options = SmootherOptionsFrom(config);
+    options = SmootherOptionsOf(config.calibration);
     options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
   }
   Config config;

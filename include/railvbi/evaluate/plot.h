@@ -82,8 +82,9 @@ struct Figure {
 };
 
 // Renders the figure with PLplot's svg device into `path` (width_px wide; the SVG declares its
-// size in px), written to a temporary file beside it and then renamed, so a failure leaves no
-// partial file. The same figure gives the same bytes. Throws InputError if the file cannot be
+// size in px); on a failure the file is removed. Outputs go through OutputFolder::WriteFile,
+// which gives `path` as its temporary and renames it into place on Commit, so a command never
+// leaves a partial figure. The same figure gives the same bytes. Throws InputError if the file cannot be
 // created or written. Calls are serialised (PLplot keeps global state) and PLplot prints
 // nothing. No panels, a series whose x and y differ in length, a reversed span and an empty,
 // reversed or (on a log axis) non-positive range are programmer errors (CHECK). A panel

@@ -46,6 +46,9 @@ struct RunOptions {
     }
     return false;
   }
+
+  // Ranges and consistency; each problem a line starting with its key (as Ceres' options).
+  bool IsValid(std::string* why) const;
 };
 
 // measurement.*: sampling and noise of the simulated measurements, and where the bridge lies in
@@ -69,6 +72,9 @@ struct MeasurementOptions {
   // file uses for it, its unit from its suffix ("": the contract's stem with a unit suffix;
   // ReadCrossingCsv).
   std::map<std::string, std::string> columns = ContractColumnNames();
+
+  // As RunOptions::IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // estimator.parameter_factors: multipliers of the truth that the estimators' model uses.
@@ -87,6 +93,9 @@ struct EstimatorOptions {
   int modes_per_span = 5;
   Fidelity fidelity = Fidelity::kPaper;
   ParameterFactors parameter_factors;
+
+  // As RunOptions::IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // filter.measurement_sigma_source.
@@ -109,6 +118,9 @@ struct FilterConfig {
   // (ResolveMeasurementNoise, docs/measured-data.md).
   MeasurementSigmaSource measurement_sigma_source = MeasurementSigmaSource::kAuto;
   double baseline_highpass_wavelength_m = 60.0;  // the baselines' drift remedy
+
+  // The names and the noise here; the numbers by FilterOptionsOf(*this).IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // calibration.*: the batch smoother (docs/calibration.md).
@@ -167,6 +179,9 @@ struct CalibrationConfig {
     for (const std::string& name : ModelParameterNames()) sigma[name] = 0.25;
     return sigma;
   }();
+
+  // The names and the config's own keys here; the numbers by SmootherOptionsOf(*this).IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // evaluate.*: how `compare` scores estimates against the truth.
@@ -175,11 +190,17 @@ struct EvaluateOptions {
   std::vector<double> range_m;
   double shortest_wavelength_m = 2.0;  // the band-limited metrics' low-pass
   double grid_spacing_m = 0.05;        // common grid of estimate and truth
+
+  // As RunOptions::IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // output.*: what the commands write besides the fixed files.
 struct OutputOptions {
   double profile_spacing_m = 0.05;  // x step of profile_truth.csv
+
+  // As RunOptions::IsValid.
+  bool IsValid(std::string* why) const;
 };
 
 // One resolved config: every value set, defaults filled in.

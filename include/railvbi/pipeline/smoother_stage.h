@@ -13,9 +13,6 @@
 
 namespace railvbi {
 
-// The smoother's settings from calibration.* (the parameters left fixed).
-SmootherOptions SmootherOptionsFrom(const Config& config);
-
 // Solves `problem`: Ceres for the smoother, variable projection when it calibrates.
 SolverReport SolveProblem(CrossingProblem* problem);
 

@@ -1,0 +1,22 @@
+#ifndef RAILVBI_IO_SOLVER_OPTIONS_H_
+#define RAILVBI_IO_SOLVER_OPTIONS_H_
+
+#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/estimate/unknown_input_filter.h"
+#include "railvbi/io/config.h"
+
+namespace railvbi {
+
+// The filter's options from filter.* (the measurement covariance left at I: the pipeline sets
+// it per crossing, ResolveMeasurementNoise).
+UnknownInputFilterOptions FilterOptionsOf(const FilterConfig& filter);
+
+// The smoother's and the calibrator's options from calibration.*: the numbers, the calibrated
+// and per-crossing parameters (names that are not parameters are left out: CalibrationConfig::
+// IsValid reports them) and their priors. huber_scale is calibration.huber_scale; the pipeline
+// raises it for measured crossings (EffectiveHuberScale).
+SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration);
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_IO_SOLVER_OPTIONS_H_
