@@ -43,6 +43,20 @@ if(RAILVBI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+option(RAILVBI_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(RAILVBI_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAILVBI_BUILD_FUZZERS needs clang (libFuzzer), found "
+                        "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer and the sanitizers in the library; whatever links it (the fuzzers,
+  # the app) links the sanitizers' runtimes.
+  target_compile_options(railvbi PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -g)
+  target_link_options(railvbi INTERFACE -fsanitize=address,undefined)
+  add_subdirectory(fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

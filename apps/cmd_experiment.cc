@@ -90,7 +90,9 @@ int WriteResults(const Sweep& sweep, const std::vector<SweepCase>& cases,
   folder.Write("results.csv", [&](std::ostream& o) { o << ResultTableCsv(table); });
   folder.Write("results.md", [&](std::ostream& o) { o << ResultsMarkdown(sweep, table); });
   for (const auto& [name, figure] : figures) {
-    folder.WriteFile(name, [&](const std::string& path) { WriteFigureSvg(figure, path); });
+    folder.WriteFile(name, [&figure = figure](const std::string& path) {
+      WriteFigureSvg(figure, path);
+    });
   }
   folder.Commit();
   return CountFailedCases(table);

@@ -66,6 +66,13 @@ bool MeasurementOptions::IsValid(std::string* why) const {
             "(0.5, 2), found "
          << odometer_scale << "\n";
   }
+  const std::vector<double>& r = odometer_scale_range;
+  if (!r.empty() && (r.size() != 2 || !(r[0] > 0.5 && r[0] < odometer_scale &&
+                                         odometer_scale < r[1] && r[1] < 2.0))) {
+    more << "measurement.odometer_scale_range expected [] or [lo, hi] with 0.5 < lo < "
+            "odometer_scale ("
+         << odometer_scale << ") < hi < 2, found a list of " << r.size() << "\n";
+  }
   if (!(max_gap_s > 0.0)) more << "measurement.max_gap_s must be > 0, found " << max_gap_s << "\n";
   return Done(more, why);
 }

@@ -1,6 +1,7 @@
 #include "railvbi/io/config_yaml.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -98,6 +99,7 @@ void VisitMeasurement(V& v, MeasurementOptions& p) {
   v.Value("seed", &p.seed);
   v.Value("bridge_start_x_m", &p.bridge_start_x_m);
   v.Value("odometer_scale", &p.odometer_scale);
+  v.Value("odometer_scale_range", &p.odometer_scale_range);
   v.Value("allow_gaps", &p.allow_gaps);
   v.Value("max_gap_s", &p.max_gap_s);
   v.Section("columns", [&p](V& s) {
@@ -216,12 +218,14 @@ struct ReadContext {
   }
 };
 
+// No setting takes .nan or .inf: a NaN slips through every range check (a comparison with it
+// is false), so it is refused here, for every key at once.
 bool Convert(const YAML::Node& n, double* out, std::string* expected) {
-  *expected = "a number";
+  *expected = "a finite number";
   if (!n.IsScalar()) return false;
   try {
     *out = n.as<double>();
-    return true;
+    return std::isfinite(*out);
   } catch (const YAML::Exception&) {
     return false;
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "railvbi/core/input_error.h"
@@ -192,6 +193,17 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
   const std::optional<Eigen::VectorXd> wheel[4] = {
       bridged("wheel_f_dd_mps2"), bridged("wheel_r_dd_mps2"), bridged("stroke_f_m"),
       bridged("stroke_r_m")};
+  // Finite fields can still give a non-finite speed or acceleration (steps of 1e-320 s).
+  for (const auto& [name, y] : {std::pair<const char*, const Eigen::VectorXd*>{"x_front_m", &c.x_front_m},
+                                {"v_mps", &c.v_mps}, {"a_mps2", &c.a_mps2}}) {
+    for (Eigen::Index i = 0; i < y->size(); ++i) {
+      if (!std::isfinite((*y)(i))) {
+        throw InputError(path + ": data row " + std::to_string(i + 1) + ": " + name +
+                         " (as read or derived from t_s and the position or speed): expected a "
+                         "finite number, found " + std::to_string((*y)(i)));
+      }
+    }
+  }
   if (wheel[0] && wheel[1] && wheel[2] && wheel[3]) {
     c.wheel_f_dd_mps2 = *wheel[0];
     c.wheel_r_dd_mps2 = *wheel[1];

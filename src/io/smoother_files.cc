@@ -56,6 +56,12 @@ std::string SolverJson(const SolverReport& r) {
     }
   }
   out << "  \"missing_samples\": " << r.missing_samples << ",\n";
+  if (const auto& o = r.odometer_scale) {
+    out << "  \"odometer_scale\": {\"estimate\": " << JsonNumber(o->estimate)
+        << ", \"curvature_std\": " << JsonNumber(o->std) << ", \"range\": [" << JsonNumber(o->range[0])
+        << ", " << JsonNumber(o->range[1]) << "], \"calibrations\": " << o->calibrations
+        << ", \"at_bound\": " << (o->at_bound ? "true" : "false") << "},\n";
+  }
   if (r.downweighted_samples >= 0)
     out << "  \"downweighted_samples\": " << r.downweighted_samples << ",\n";
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";

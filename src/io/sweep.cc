@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -226,10 +227,11 @@ class SweepReader {
     draw.key = ConfigKey(key_node, "uniform");
     const bool ok = range.IsSequence() && range.size() == 2 &&
                     YAML::convert<double>::decode(range[0], draw.min) &&
-                    YAML::convert<double>::decode(range[1], draw.max) && draw.min <= draw.max;
+                    YAML::convert<double>::decode(range[1], draw.max) && std::isfinite(draw.min) &&
+                    std::isfinite(draw.max) && draw.min <= draw.max;
     if (!ok) {
       Problem(range, "uniform." + draw.key,
-              "expected [min, max] with min <= max, found " + FlowText(range));
+              "expected [min, max], finite, with min <= max, found " + FlowText(range));
       return;
     }
     sweep->uniform.push_back(draw);

@@ -75,7 +75,10 @@ void WriteComparison(const ComparisonReport& report, OutputFolder* folder) {
   folder->Write("metrics.json", [&](std::ostream& out) { out << MetricsJson(report.metrics); });
   folder->Write("metrics.md", [&](std::ostream& out) { out << MetricsMarkdown(report.metrics); });
   for (const auto& [name, figure] : report.figures) {
-    folder->WriteFile(name, [&](const std::string& path) { WriteFigureSvg(figure, path); });
+    // (A structured binding is captured by an init-capture: C++17 cannot name it in a lambda.)
+    folder->WriteFile(name, [&figure = figure](const std::string& path) {
+      WriteFigureSvg(figure, path);
+    });
   }
   folder->Commit();
 }

@@ -161,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"zero_speed.yaml", Reader::kConfig, {"run.speed_kmh: must be > 0, found 0"}},
         BadFile{"nan_value.yaml",
                 Reader::kConfig,
-                {"bridge.youngs_modulus_Pa: must be > 0, found nan"}},
+                {"bridge.youngs_modulus_Pa: expected a finite number, found '.nan'"}},
         BadFile{"malformed.yaml",
                 Reader::kConfig,
                 {"malformed.yaml:3:", "not valid YAML", "end of sequence flow not found"}},

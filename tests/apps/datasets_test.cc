@@ -23,9 +23,13 @@ using railvbi::testing_support::RunRailvbi;
 struct Dataset {
   const char* folder;  // under datasets/
   const char* config;  // relative to the source tree
+  const char* sets = "";  // more --set flags
+  const char* name = "";  // the case's name when a folder is used twice
 };
 
-std::ostream& operator<<(std::ostream& out, const Dataset& d) { return out << d.folder; }
+std::ostream& operator<<(std::ostream& out, const Dataset& d) {
+  return out << (*d.name ? d.name : d.folder);
+}
 
 class Datasets : public ::testing::TestWithParam<Dataset> {
  protected:
@@ -39,7 +43,8 @@ TEST_P(Datasets, CalibratesWithinThreePercentAndEstimatesTheNoiseWithinTenPercen
   const fs::path folder = fs::path(source) / "datasets" / GetParam().folder;
   const Result r = RunRailvbi("calibrate --config " + source + "/" + GetParam().config +
                               " --measurements " + (folder / "crossing.csv").string() + " --out " +
-                              dir_.string() + " --set calibration.profile_intervals=false");
+                              dir_.string() + " --set calibration.profile_intervals=false " +
+                              GetParam().sets);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const YAML::Node expected = YAML::LoadFile((folder / "expected.yaml").string());
   const railvbi::ParameterFields p =
@@ -68,11 +73,26 @@ TEST_P(Datasets, CalibratesWithinThreePercentAndEstimatesTheNoiseWithinTenPercen
   EXPECT_EQ(solver["missing_samples"].as<int>(),
             expected["lost_samples"] ? expected["lost_samples"].as<int>() : 0);
   EXPECT_THAT(r.output, ::testing::HasSubstr("model fit: consistent"));
+  if (solver["odometer_scale"]) {  // within 0.5% of the truth's
+    const double scale = solver["odometer_scale"]["estimate"].as<double>();
+    std::printf("odometer scale %.5f (truth %g)\n", scale, expected["odometer_scale"].as<double>());
+    EXPECT_NEAR(scale / expected["odometer_scale"].as<double>(), 1.0, 0.005);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Datasets,
                          ::testing::Values(Dataset{"bare_250kmh", "configs/measured_example.yaml"},
                                            Dataset{"recorder_200kmh",
-                                                   "datasets/recorder_200kmh/config.yaml"}));
+                                                   "datasets/recorder_200kmh/config.yaml"},
+                                           // The odometer's scale not given but estimated.
+                                           Dataset{"recorder_200kmh",
+                                                   "datasets/recorder_200kmh/config.yaml",
+                                                   "--set measurement.odometer_scale=1 --set "
+                                                   "measurement.odometer_scale_range=[0.97,1.03]",
+                                                   "recorder_200kmh_scale_estimated"}),
+                         [](const ::testing::TestParamInfo<Dataset>& param_info) {
+                           return std::string(*param_info.param.name ? param_info.param.name
+                                                                : param_info.param.folder);
+                         });
 
 }  // namespace

@@ -111,7 +111,7 @@ TEST_F(RailvbiCli, UnknownKeyIsBadInputNamingTheNearestKey) {
 TEST_F(RailvbiCli, WrongTypeIsBadInput) {
   EXPECT_THAT(SimulateFails(Config("run:\n  speed_kmh: fast\n")),
               AllOf(HasSubstr("config.yaml:2:"), HasSubstr("run.speed_kmh"),
-                    HasSubstr("expected a number"), HasSubstr("found 'fast'")));
+                    HasSubstr("expected a finite number"), HasSubstr("found 'fast'")));
 }
 
 TEST_F(RailvbiCli, NonPositiveMassLengthOrStiffnessIsBadInput) {

@@ -114,7 +114,12 @@ TEST(ConfigYaml, SetValuesAreLocatedAsTheirSet) {
 TEST(ConfigYaml, WrongTypesNameExpectedAndFound) {
   EXPECT_THAT(ErrorOf("bridge:\n  span_length_m: long\n"),
               AllOf(HasSubstr("test.yaml:2:"), HasSubstr("bridge.span_length_m"),
-                    HasSubstr("expected a number"), HasSubstr("found 'long'")));
+                    HasSubstr("expected a finite number"), HasSubstr("found 'long'")));
+  // NaN passes every range check, so no key takes it (found by the config fuzzer).
+  EXPECT_THAT(ErrorOf("measurement: {bridge_start_x_m: .nan}\n"),
+              HasSubstr("measurement.bridge_start_x_m: expected a finite number, found '.nan'"));
+  EXPECT_THAT(ErrorOf("run: {acceleration_mps2: -.inf}\n"),
+              HasSubstr("run.acceleration_mps2: expected a finite number, found '-.inf'"));
   EXPECT_THAT(
       ErrorOf("bridge: {spans: 2.5}\n"),
       AllOf(HasSubstr("bridge.spans"), HasSubstr("expected an integer"), HasSubstr("found '2.5'")));

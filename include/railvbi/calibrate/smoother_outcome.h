@@ -43,6 +43,15 @@ struct SolverReport {
   int downweighted_samples = -1;
   // Samples lost in the measurements' gaps, left out of the solve (every crossing's).
   int missing_samples = 0;
+  // measurement.odometer_scale when it was estimated (SearchOdometerScale).
+  struct OdometerScale {
+    double estimate = 1.0;
+    double std = 0.0;  // the cost's curvature alone: not the estimate's error (see the search)
+    double range[2] = {1.0, 1.0};
+    int calibrations = 0;
+    bool at_bound = false;  // the minimum is at the range's edge
+  };
+  std::optional<OdometerScale> odometer_scale;
 };
 
 // The smoother's identified profile at its knots, with standard deviations.

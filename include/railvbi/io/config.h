@@ -63,6 +63,9 @@ struct MeasurementOptions {
   // A measured file's distances over the true ones (an odometer reading 1% long: 1.01): its
   // positions from the bridge's start, speeds and accelerations are divided by it on reading.
   double odometer_scale = 1.0;
+  // [lo, hi]: estimate the scale within it from the data (`calibrate`; SearchOdometerScale),
+  // odometer_scale the start. Empty: odometer_scale is taken as known.
+  std::vector<double> odometer_scale_range;
   // Gaps in a measured file (NaN in its fields, or a time step over 1.5x the median step): bad
   // input unless allowed; then their samples are left out of the measurements (Crossing::missing)
   // as long as no gap is longer than max_gap_s.

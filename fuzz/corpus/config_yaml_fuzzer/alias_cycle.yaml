@@ -1,0 +1,2 @@
+run: &r {stages: *r}
+filter: &m [*m]

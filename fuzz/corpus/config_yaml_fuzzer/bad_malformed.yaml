@@ -1,0 +1,3 @@
+bridge:
+  spans: [2, 3
+  span_length_m: 32

@@ -1,0 +1,2 @@
+bridge:
+  youngs_modulus_Pa: .nan

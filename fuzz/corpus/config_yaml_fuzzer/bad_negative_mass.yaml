@@ -1,0 +1,2 @@
+vehicle:
+  body_mass_kg: -4.18e4

@@ -1,0 +1,3 @@
+bridge:
+  spans: 2
+  span_lenght_m: 32.0

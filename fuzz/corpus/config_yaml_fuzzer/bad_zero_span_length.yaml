@@ -1,0 +1,2 @@
+bridge:
+  span_length_m: 0

@@ -1,0 +1,2 @@
+run:
+  speed_kmh: 0

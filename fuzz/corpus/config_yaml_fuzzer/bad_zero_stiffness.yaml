@@ -1,0 +1,2 @@
+vehicle:
+  spring_front_Npm: 0

@@ -1,0 +1,6 @@
+track:
+  spectrum: |
+    german_low
+  file: >-
+    a
+    b

@@ -1,0 +1,2 @@
+﻿bridge:
+  spans: 3

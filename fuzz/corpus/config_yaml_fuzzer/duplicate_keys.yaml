@@ -1,0 +1,4 @@
+bridge:
+  spans: 2
+bridge:
+  spans: 3

@@ -1,0 +1,11 @@
+vehicle:
+bridge:
+track:
+run:
+measurement:
+estimator:
+filter:
+calibration:
+evaluate:
+output:
+provenance:

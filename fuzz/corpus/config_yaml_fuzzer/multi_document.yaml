@@ -1,0 +1,6 @@
+bridge:
+  spans: 2
+---
+bridge:
+  spans: 3
+...

@@ -1,0 +1,4 @@
+#set bridge=~
+#set track={profile: sinusoid}
+bridge:
+  spans: 2

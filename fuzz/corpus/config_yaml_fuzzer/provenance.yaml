@@ -1,0 +1,5 @@
+provenance:
+  command: simulate
+  anything: [1, {a: b}]
+bridge:
+  spans: 2

@@ -1,0 +1,3 @@
+track:
+  spectrum: 'german''s'
+  file: "a\tb\u00e9\x41"

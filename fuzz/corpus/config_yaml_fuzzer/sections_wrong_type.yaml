@@ -1,0 +1,5 @@
+vehicle: 1
+bridge: [1, 2]
+track: text
+run: {}
+measurement: ~

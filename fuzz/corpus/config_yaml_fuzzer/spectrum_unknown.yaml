@@ -1,0 +1,3 @@
+track:
+  profile: spectrum
+  spectrum: german_hihg

@@ -1,0 +1,4 @@
+base: default.yaml
+methods: [filter]
+repeat: 0
+seed: -1

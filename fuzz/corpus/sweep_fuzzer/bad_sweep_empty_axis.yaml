@@ -1,0 +1,4 @@
+base: ../../../configs/default.yaml
+methods: [filter]
+axes:
+  run.speed_kmh: []

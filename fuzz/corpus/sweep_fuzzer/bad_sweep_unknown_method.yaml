@@ -1,0 +1,2 @@
+base: ../../../configs/default.yaml
+methods: [kalman]

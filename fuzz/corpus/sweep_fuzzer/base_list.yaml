@@ -1,0 +1,2 @@
+base: [a, b]
+methods: []

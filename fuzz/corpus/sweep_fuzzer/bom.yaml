@@ -1,0 +1,2 @@
+﻿base: default.yaml
+methods: [filter]

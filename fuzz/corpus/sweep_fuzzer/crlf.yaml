@@ -1,0 +1,5 @@
+base: ../default.yaml
+methods: [filter, calibrate]
+repeat: 2
+axes:
+  run.speed_kmh: [200, 250]

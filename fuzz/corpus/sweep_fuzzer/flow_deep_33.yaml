@@ -1,0 +1,4 @@
+base: default.yaml
+methods: [filter]
+set:
+  track.file: [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]

@@ -1,0 +1,5 @@
+base: default.yaml
+methods: [filter]
+axes:
+  filter.methods: [[vbi]]
+  run.stages: [[filter]]

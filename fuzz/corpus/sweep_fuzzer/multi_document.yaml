@@ -1,0 +1,5 @@
+base: default.yaml
+methods: [filter]
+---
+base: other.yaml
+methods: [calibrate]

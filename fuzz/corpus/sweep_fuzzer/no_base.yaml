@@ -1,0 +1,1 @@
+methods: [filter, filter, kalman, [x]]

@@ -1,0 +1,2 @@
+base: ../../../../../../../..//./x/../default.yaml
+methods: [smoother]

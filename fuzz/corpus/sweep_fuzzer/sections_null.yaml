@@ -1,0 +1,6 @@
+base: default.yaml
+methods: [filter]
+axes:
+zip:
+set:
+uniform:

@@ -1,0 +1,6 @@
+base: default.yaml
+methods: [filter]
+zip:
+  - {run.speed_kmh: [1, 2], track.seed: [1]}
+  - {}
+  - 5

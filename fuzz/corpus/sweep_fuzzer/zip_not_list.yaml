@@ -1,0 +1,3 @@
+base: default.yaml
+methods: [filter]
+zip: {run.speed_kmh: [1]}
