@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "railvbi/core/constants.h"
+#include "railvbi/model/mode_subset_basis.h"
 
 namespace railvbi {
 namespace {
@@ -68,6 +69,13 @@ VbiModel::VbiModel(const VehicleParams& vehicle, std::shared_ptr<const ModalBasi
       basis_(std::move(bridge_basis)),
       fidelity_(fidelity),
       num_modes_(basis_ ? basis_->num_modes() : 0) {}
+
+VbiModel VbiModel::OnModes(std::vector<int> modes) const {
+  CHECK(basis_ != nullptr || modes.empty()) << "a model without a bridge has no modes";
+  if (!basis_) return *this;
+  return VbiModel(vehicle_, std::make_shared<ModeSubsetBasis>(basis_, std::move(modes)),
+                  fidelity_);
+}
 
 void VbiModel::Assemble(const VehicleKinematics& kin, VbiMatrices* out) const {
   ZeroMatrices(num_dofs(), kAll, out);

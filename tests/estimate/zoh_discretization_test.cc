@@ -78,6 +78,30 @@ TEST(ZohDiscretization, MatchesAFineStepIntegrationOfTheFrozenVbiModel) {
   }
 }
 
+// ZohStep (the exponential's action, no Phi) gives Phi x + gamma + Omega R of DiscretizeZoh to
+// rounding, from a step where the fastest mode turns by 0.4 rad to one where it turns by 8 (the
+// series then split into several steps): 8 modes per span on the paper's spans, both fidelities.
+TEST(ZohDiscretization, StepByTheExponentialsActionEqualsTheDiscretizedStep) {
+  const auto basis = std::make_shared<ModalBasisSine>(BridgeParams(), 8);
+  const double fastest = basis->omega_radps().maxCoeff();
+  for (Fidelity fidelity : {Fidelity::kPaper, Fidelity::kFull}) {
+    const VbiModel model(VehicleParams(), basis, fidelity);
+    VbiMatrices system;
+    model.Assemble({40.0, 60.0, 1.0}, &system);
+    const ContinuousStateSpace s = MakeStateSpace(system);
+    for (double turn : {0.4, 1.5, 8.0}) {
+      const double dt = turn / fastest;
+      const DiscreteStep step = DiscretizeZoh(s, dt);
+      Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(s.A.rows(), -1e-3, 2e-3);
+      x.tail(s.A.rows() / 2) *= 50.0;  // velocities
+      const Eigen::Vector2d R(2e-3, -1e-3);
+      const Eigen::VectorXd expected = step.Phi * x + step.gamma + step.Omega * R;
+      const Eigen::VectorXd action = ZohStep(s, dt, x, R);
+      EXPECT_LT((action - expected).norm(), 1e-12 * expected.norm()) << "omega dt = " << turn;
+    }
+  }
+}
+
 // y = H x + G f + D R equals the car-body rows of q'' from the equations of motion.
 TEST(ZohDiscretization, ObservationIsTheCarBodyAcceleration) {
   const auto basis = std::make_shared<ModalBasisSine>(BridgeParams(), 2);

@@ -29,6 +29,8 @@ ContinuousStateSpace MakeStateSpace(const VbiMatrices& system);
 //   gamma = int_0^dt e^(A s) ds b,  Omega = int_0^dt e^(A s) ds E,
 // from one Van Loan block exponential exp([[A, b, E], [0, 0, 0]] dt), never through
 // A^-1 (e^(A dt) - I), which loses accuracy when A dt is small or A badly conditioned.
+// The block is balanced first (BalancingScales): its norm is then about the fastest mode's
+// omega dt instead of omega^2 dt, which spares the exponential most of its squarings.
 struct DiscreteStep {
   Eigen::MatrixXd Phi;
   Eigen::VectorXd gamma;
@@ -36,6 +38,19 @@ struct DiscreteStep {
 };
 
 DiscreteStep DiscretizeZoh(const ContinuousStateSpace& model, double dt_s);
+
+// The same step's result Phi x + gamma + Omega R without forming Phi: the action of the Van
+// Loan exponential on [x; 1; R], summed as a Taylor series of the balanced block (split into
+// steps of norm <= 2, each series stopped when its terms fall below the sum's rounding). It
+// costs about 25 products of the state matrix with a vector instead of about ten products of
+// matrices, and agrees with DiscretizeZoh to rounding (tested).
+Eigen::VectorXd ZohStep(const ContinuousStateSpace& model, double dt_s, const Eigen::VectorXd& x,
+                        const Eigen::Vector2d& R);
+
+// The diagonal similarity t that balances A (A_ij t_j / t_i): 1 for each displacement and, for
+// each velocity, its degree of freedom's frequency sqrt(|(M^-1 K)_ii|) (at least 1 rad/s), so
+// that an oscillator's block [[0, 1], [-w^2, -2 z w]] becomes [[0, w], [-w, -2 z w]].
+Eigen::VectorXd BalancingScales(const Eigen::MatrixXd& A);
 
 }  // namespace railvbi
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "railvbi/model/fidelity.h"
 #include "railvbi/model/modal_basis.h"
@@ -78,6 +79,10 @@ class VbiModel {
   Fidelity fidelity() const { return fidelity_; }
   const VehicleParams& vehicle() const { return vehicle_; }
   const ModalBasis* bridge_basis() const { return basis_.get(); }
+
+  // The same vehicle on the same bridge with only the given bridge modes (indices into this
+  // model's modes, in that order): q = [yc, theta, those modes' coordinates].
+  VbiModel OnModes(std::vector<int> modes) const;
 
   // M, C, K, f, F (and the derivative routes) at the given instant.
   void Assemble(const VehicleKinematics& kinematics, VbiMatrices* out) const;
