@@ -49,23 +49,24 @@ void BM_FilterDefault(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterDefault)->Unit(benchmark::kMillisecond);
 
-// The batch smoother with parameters fixed on example 2 (build and solve).
-void BM_SmootherExample2(benchmark::State& state) {
-  Config config = Load("paper/example2.yaml");
+// The batch smoother with parameters fixed (build, solve, the profile's standard deviations)
+// as `smooth` runs it (RunSmoother: CrossingProblem::Smooth): argument 0 on example 2 (the parameters true),
+// 1 on the default job (8 modes per span, k, mc, E off: J_z^T J_z numerically singular, a
+// ridge). Ceres' path (CrossingProblem::Solve) is the tests' reference.
+void BM_Smoother(benchmark::State& state) {
+  Config config = Load(state.range(0) == 0 ? "paper/example2.yaml" : "default.yaml");
   config.filter.methods = {"vbi"};
   const SimulatedCrossing sim = SimulateFromConfig(config);
   std::vector<std::string> notes;
   const Eigen::Matrix2d P = Covariance(sim);
-  const MethodEstimate filter = RunFilterMethods(config, sim.measured, P, &notes).front();
-  const VbiModel model = MakeEstimatorModel(config, true);
-  const SmootherStart start =
-      StartFromFilter(filter, model.num_dofs(), config.vehicle.axle_spacing_m());
-  for (auto _ : state) {
-    CrossingProblem problem(model, sim.measured, P, SmootherOptions(), start);
-    benchmark::DoNotOptimize(problem.Solve());
-  }
+  const std::vector<SmoothingCrossing> inputs = {
+      {"", sim.measured, P, RunFilterMethods(config, sim.measured, P, &notes).front(), true}};
+  for (auto _ : state) benchmark::DoNotOptimize(RunSmoother(config, inputs));
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
 }
-BENCHMARK(BM_SmootherExample2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Smoother)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Issue 4's acceptance 11: the calibrator on example-2 crossings at 1 kHz with 8 estimator
 // modes per span (the default job with k 0.8, mc 1.2, E 0.85 in the estimator), from the

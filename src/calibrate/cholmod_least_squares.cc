@@ -65,10 +65,25 @@ bool CholmodLeastSquares::Factorize(const SparseMatrix& J_z_t, const SparseMatri
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       permuted[slot_[k]] = value[k] * scale_(row[k]) * scale_(j);
   }
-  cholmod_sparse A = SymmetricView(permuted_);
-  cholmod_factorize(&A, factor_, &common_);
   trailing_block_.resize(0, 0);
-  return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
+  ridge_ = 0.0;
+  const auto factorize = [this] {
+    cholmod_sparse A = SymmetricView(permuted_);
+    const int quiet = common_.print;
+    common_.print = 0;  // a failed pivot is an answer here, not a warning to print
+    cholmod_factorize(&A, factor_, &common_);
+    common_.print = quiet;
+    return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
+  };
+  if (factorize()) return true;
+  // Each column's first entry is its diagonal (rows sorted), 1 after the scaling.
+  const int* permuted_outer = permuted_.outerIndexPtr();
+  for (double ridge = 1e-14; ridge <= max_ridge_ * (1.0 + 1e-9); ridge *= 100.0) {
+    for (int j = 0; j < n; ++j) permuted[permuted_outer[j]] += ridge - ridge_;
+    ridge_ = ridge;
+    if (factorize()) return true;
+  }
+  return false;
 }
 
 Eigen::MatrixXd CholmodLeastSquares::FitResiduals(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) {

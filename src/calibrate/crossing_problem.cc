@@ -256,6 +256,22 @@ void CrossingProblem::PrepareCalibration() {
   calibrator_ = std::make_unique<VariableProjection>(problem_.get(), theta_.data(), options);
 }
 
+VariableProjectionSummary CrossingProblem::Smooth(bool verbose) {
+  CHECK(!calibrating());
+  VariableProjectionOptions options;
+  // No parameter steps: the iterations are the robust loss's reweighting passes (one solve
+  // without a robust loss).
+  options.max_inner_iterations = options_.max_iterations;
+  // The long profile waves against the dynamics' stiffness can put J_z^T J_z beyond double
+  // precision (the default job's 8 modes per span): a ridge there, as Ceres' damping would.
+  options.max_ridge = 1e-8;
+  if (options_.profile_std) options.variance_of = KnotValues();
+  VariableProjectionSummary summary =
+      SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
+  if (options_.profile_std) profile_variance_ = summary.variance;
+  return summary;
+}
+
 VariableProjectionSummary CrossingProblem::Calibrate(bool verbose) {
   if (calibrator_ == nullptr) PrepareCalibration();
   VariableProjectionSummary summary = calibrator_->Solve(verbose);

@@ -57,7 +57,9 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 struct VariableProjection::Workspace {
   Workspace(ceres::Problem* problem, double* nonlinear_block, VariableProjectionOptions o)
-      : options(std::move(o)), separable(problem, nonlinear_block) {}
+      : options(std::move(o)), separable(problem, nonlinear_block) {
+    inner.set_max_ridge(options.max_ridge);
+  }
   VariableProjectionOptions options;
   SeparableProblem separable;
   CholmodLeastSquares inner;
@@ -66,10 +68,11 @@ struct VariableProjection::Workspace {
 
 bool VariableProjectionOptions::IsValid(std::string* why) const {
   if (max_iterations < 1 || max_inner_iterations < 1 || !(step_tolerance > 0.0) ||
-      !(cost_tolerance > 0.0) || !(min_gain_ratio >= 0.0 && min_gain_ratio < 1.0)) {
+      !(cost_tolerance > 0.0) || !(min_gain_ratio >= 0.0 && min_gain_ratio < 1.0) ||
+      !(max_ridge >= 0.0)) {
     *why =
         "variable projection: expected max_iterations and max_inner_iterations >= 1, positive "
-        "tolerances and min_gain_ratio in [0, 1)";
+        "tolerances, min_gain_ratio in [0, 1) and max_ridge >= 0";
     return false;
   }
   return true;
@@ -117,6 +120,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
   // z <- argmin over z at the current theta; returns the cost there. Linear in z: one solve.
   // With a robust loss: reweighted least squares until the cost stops falling.
   // Infinite when the inner problem cannot be solved there.
+  bool inner_settled = true;  // the last project()'s reweighting stopped falling in time
   const auto project = [&]() {
     // Linear in z: J_z, and so the factorization, stays that of the first linearization, and
     // only the residuals and J_theta are evaluated again at the new z.
@@ -124,6 +128,7 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     const Derivatives again =
         separable.linear_in_z() ? Derivatives::kTheta : Derivatives::kJacobianAndNormal;
     double cost = separable.Linearize(&r, &J_theta, Derivatives::kJacobianAndNormal);
+    inner_settled = separable.linear_in_z();
     for (int pass = 0; pass < options.max_inner_iterations; ++pass) {
       if (!std::isfinite(cost) || !inner.Factorize(J_z_t, normal))
         return std::numeric_limits<double>::infinity();
@@ -132,7 +137,10 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       separable.SetZ(separable.GetZ() + step);
       const double previous = cost;
       cost = separable.Linearize(&r, &J_theta, again);
-      if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) break;
+      if (separable.linear_in_z() || previous - cost <= 1e-12 * previous) {
+        inner_settled = true;
+        break;
+      }
     }
     if (!separable.linear_in_z() && !inner.Factorize(J_z_t, normal))  // at the final weights
       return std::numeric_limits<double>::infinity();
@@ -171,8 +179,13 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
     if (factorization_at_theta) D = inner.FitResiduals(J_theta, &X);
     summary.reduced_information = D.transpose() * D;
     if (separable.num_theta() == 0) {  // nothing but the inner solve
-      summary.termination = "CONVERGENCE";
-      summary.message = "no free parameters: the inner solve only";
+      summary.termination = inner_settled ? "CONVERGENCE" : "NO_CONVERGENCE";
+      summary.message = inner_settled ? "no free parameters: the inner solve only"
+                                      : "no free parameters: the robust loss's reweighting was "
+                                        "still lowering the cost after " +
+                                            std::to_string(options.max_inner_iterations) +
+                                            " passes";
+      break;
     }
     const Eigen::VectorXd gradient = D.transpose() * r;
     if (S.size() == 0) S.setZero(gradient.size(), gradient.size());
@@ -268,6 +281,13 @@ VariableProjectionSummary VariableProjection::Solve(bool verbose) {
       Variances(separable, options.variance_of, X, summary.reduced_information, &inner);
   summary.variance_time_s = Seconds(variance_start);
   summary.final_cost = cost;
+  summary.ridge = inner.ridge();
+  if (summary.ridge > 0.0) {
+    std::ostringstream note;
+    note << "; J_z^T J_z numerically singular: factorized with a ridge of " << summary.ridge
+         << " (of its Jacobi-scaled diagonal)";
+    summary.message += note.str();
+  }
   summary.time_s = elapsed();
   return summary;
 }

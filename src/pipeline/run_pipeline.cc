@@ -47,7 +47,7 @@ PipelineResult RunPipeline(const Config& config,
     const std::string over =
         joint.size() == 1 ? "" : ", " + std::to_string(joint.size()) + " crossings";
     if (config.run.HasStage("smoother")) {
-      tell("smooth (Ceres, parameters fixed" + over + ")");
+      tell("smooth (parameters fixed" + over + ")");
       result.smoother = RunSmoother(config, joint);
     }
     if (config.run.HasStage("calibrate")) {

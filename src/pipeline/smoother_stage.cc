@@ -14,27 +14,18 @@ SolverReport SolveProblem(CrossingProblem* problem) {
   SolverReport r;
   r.num_parameters = problem->problem().NumParameters();
   r.num_residuals = problem->problem().NumResiduals();
-  if (problem->calibrating()) {
-    const VariableProjectionSummary summary = problem->Calibrate(/*verbose=*/true);
-    r.termination = summary.termination;
-    r.converged = summary.converged();
-    r.iterations = summary.iterations;
-    r.initial_cost = summary.initial_cost;
-    r.final_cost = summary.final_cost;
-    r.solve_time_s = summary.time_s - summary.variance_time_s;
-    r.covariance_time_s = summary.variance_time_s;
-    r.linear_solver = "VARIABLE_PROJECTION (CHOLMOD normal Cholesky)";
-    r.message = summary.message;
-    return r;
-  }
-  const ceres::Solver::Summary summary = problem->Solve(/*verbose=*/true);
-  r.termination = ceres::TerminationTypeToString(summary.termination_type);
-  r.converged = summary.termination_type == ceres::CONVERGENCE;
-  r.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  const bool calibrating = problem->calibrating();
+  const VariableProjectionSummary summary =
+      calibrating ? problem->Calibrate(/*verbose=*/true) : problem->Smooth(/*verbose=*/true);
+  r.termination = summary.termination;
+  r.converged = summary.converged();
+  r.iterations = summary.iterations;
   r.initial_cost = summary.initial_cost;
   r.final_cost = summary.final_cost;
-  r.solve_time_s = summary.total_time_in_seconds;
-  r.linear_solver = ceres::LinearSolverTypeToString(summary.linear_solver_type_used);
+  r.solve_time_s = summary.time_s - summary.variance_time_s;
+  r.covariance_time_s = summary.variance_time_s;
+  r.linear_solver =
+      calibrating ? "VARIABLE_PROJECTION (CHOLMOD normal Cholesky)" : "CHOLMOD normal Cholesky";
   r.message = summary.message;
   return r;
 }

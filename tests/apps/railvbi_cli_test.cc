@@ -336,7 +336,7 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   EXPECT_THAT(ReadFile(dir_ / "s" / "smoother" / "profile.csv"), HasSubstr("x_m,R_m,R_std_m\n"));
   const std::string solver = ReadFile(dir_ / "s" / "smoother" / "solver.json");
   EXPECT_THAT(solver, AllOf(HasSubstr("\"termination\": \"CONVERGENCE\""),
-                            HasSubstr("\"linear_solver\": \"SPARSE_NORMAL_CHOLESKY\"")));
+                            HasSubstr("\"linear_solver\": \"CHOLMOD normal Cholesky\"")));
 
   // Two crossings at their own speeds in one problem, the filter run inside smooth.
   const std::string dir2 = (dir_ / "s2").string();
@@ -350,9 +350,12 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   EXPECT_THAT(both.output, HasSubstr("2 crossings"));
   EXPECT_THAT(ReadFile(dir_ / "s2" / "smoother" / "solver.json"), HasSubstr("\"converged\": true"));
 
+  // Without a robust loss the smoother is one linear solve; under one its iterations are the
+  // reweighting passes, and one pass leaves the Huber weights unsettled.
   const Result stopped =
       RunRailvbi("smooth --config " + config + " --measurements " + dir + " --init " + dir +
-                 " --out " + dir + " --force --set calibration.max_iterations=1");
+                 " --out " + dir +
+                 " --force --set calibration.max_iterations=1 --set calibration.huber_scale=1");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_THAT(stopped.output, HasSubstr("did not converge"));
   EXPECT_THAT(ReadFile(dir_ / "s" / "smoother" / "solver.json"), HasSubstr("\"converged\": false"));

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -221,6 +222,35 @@ TEST(ExactSmoother, EqualsADirectSparseSolveOfTheSameLinearSystem) {
   std::printf("one measurement moved by one sigma: |x_ceres - x_qr'| / |x_qr| = %.3e\n",
               relative_moved);
   EXPECT_GT(relative_moved, 1e3 * 1e-8);
+}
+
+// Issue 11's smoother: CrossingProblem::Smooth (the calibrator's inner solve: one CHOLMOD
+// factorization of the fixed pattern, what `smooth` runs) lands where Ceres' Levenberg-Marquardt
+// does on the same problem, within 1e-8 relative over all unknowns and over the profile alone,
+// and the profile's standard deviations it reads from that factor are those computed after
+// Ceres' solve.
+TEST(ExactSmoother, TheInnerSolveEqualsCeresSmoother) {
+  const std::unique_ptr<SmallProblem> by_ceres = MakeSmallProblem();
+  const std::unique_ptr<SmallProblem> by_cholmod = MakeSmallProblem();
+  ceres::Problem& a = by_ceres->smoother->problem();
+  ceres::Problem& b = by_cholmod->smoother->problem();
+  const ceres::Solver::Summary ceres_summary = by_ceres->smoother->Solve();
+  ASSERT_EQ(ceres_summary.termination_type, ceres::CONVERGENCE);
+  const VariableProjectionSummary summary = by_cholmod->smoother->Smooth();
+  EXPECT_TRUE(summary.converged()) << summary.message;
+  const Eigen::VectorXd x_ceres = Gather(a, FreeBlocks(a)), x = Gather(b, FreeBlocks(b));
+  const int knots = by_ceres->smoother->grid().num_knots();
+  const double relative = (x - x_ceres).norm() / x_ceres.norm();
+  const double relative_profile = (x - x_ceres).tail(knots).norm() / x_ceres.tail(knots).norm();
+  std::printf("|x - x_ceres| / |x_ceres| = %.3e (profile %.3e); cost %.9e vs Ceres' %.9e\n",
+              relative, relative_profile, summary.final_cost, ceres_summary.final_cost);
+  EXPECT_LE(relative, 1e-8);
+  EXPECT_LE(relative_profile, 1e-8);
+  EXPECT_NEAR(summary.final_cost, ceres_summary.final_cost, 1e-9 * ceres_summary.final_cost);
+  const std::optional<Eigen::VectorXd> std_ceres = by_ceres->smoother->ProfileStdAtKnots();
+  const std::optional<Eigen::VectorXd> std_m = by_cholmod->smoother->ProfileStdAtKnots();
+  ASSERT_TRUE(std_ceres && std_m);
+  EXPECT_LE((*std_m - *std_ceres).norm(), 1e-8 * std_ceres->norm());
 }
 
 }  // namespace

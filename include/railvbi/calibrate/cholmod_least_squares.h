@@ -38,6 +38,14 @@ class CholmodLeastSquares {
   // caller treats the point as unusable.
   bool Factorize(const SparseMatrix& J_z_t, const SparseMatrix& normal);
 
+  // > 0: when J_z^T J_z is numerically not positive definite (its condition number, the square
+  // of J_z's, beyond double precision), Factorize retries with delta I added to its
+  // Jacobi-scaled form, delta = 1e-14, 1e-12, ... up to this; FitResiduals' refinement on the
+  // exact residuals then recovers the directions the ridge damps as far as they are determined.
+  void set_max_ridge(double max_ridge) { max_ridge_ = max_ridge; }
+  // The ridge of the last factorization (0: none).
+  double ridge() const { return ridge_; }
+
   // The residuals B - J_z X of the least-squares fit X of B's columns by J_z's (factorized
   // last), and X. J_z^T J_z is ill conditioned (long profile waves against the dynamics'
   // stiffness), so the normal equations' solution is refined on the residuals, which are
@@ -78,6 +86,8 @@ class CholmodLeastSquares {
   const SparseMatrix* J_z_t_ = nullptr;
   Eigen::VectorXd scale_;
   std::vector<int> trailing_;   // z indices ordered last
+  double max_ridge_ = 0.0;
+  double ridge_ = 0.0;
   bool trailing_last_ = false;  // ... and the analysis kept them there
   Eigen::MatrixXd trailing_block_;
 };

@@ -102,7 +102,13 @@ class CrossingProblem {
   bool calibrating() const { return !options_.calibrated.empty(); }
   const SmootherOptions& options() const { return options_; }
 
-  // The smoother (parameters fixed): Ceres with sparse normal Cholesky (SuiteSparse); the
+  // The smoother (parameters fixed) by the calibrator's inner solve: with the parameters held
+  // the problem is linear in the states and the profile, and this is its least-squares solution
+  // from one sparse Cholesky factorization (CHOLMOD, the calibrator's fixed pattern and
+  // ordering; reweighted under a robust loss), the profile's variances read from the same
+  // factor. What `smooth` runs; Solve() is the reference it is tested against.
+  VariableProjectionSummary Smooth(bool verbose = false);
+  // The smoother by Ceres' Levenberg-Marquardt with sparse normal Cholesky (SuiteSparse); the
   // summary says whether it converged. With parameters free this is the joint Gauss-Newton
   // iteration, which stalls in the mc-E valley: calibrate with Calibrate().
   ceres::Solver::Summary Solve(bool verbose = false);

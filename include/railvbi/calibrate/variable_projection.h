@@ -30,6 +30,9 @@ struct VariableProjectionOptions {
   // A trial step is taken when its gain ratio (actual over predicted decrease of the cost)
   // exceeds this.
   double min_gain_ratio = 1e-3;
+  // > 0: the inner factorization may add a ridge up to this (CholmodLeastSquares::set_max_ridge)
+  // where J_z^T J_z is numerically singular; 0: such a point is unusable. The smoother uses it.
+  double max_ridge = 0.0;
 
   bool IsValid(std::string* why) const;
 };
@@ -47,6 +50,7 @@ struct VariableProjectionSummary {
   double time_s = 0.0;           // all of it, the set-up (VariableProjection's constructor) too
   double variance_time_s = 0.0;  // of which the variances of options.variance_of
   std::string message;
+  double ridge = 0.0;  // the inner factorization's ridge at the solution (max_ridge)
   // The Gauss-Newton information of the free parameters at the solution, with the inner
   // unknowns eliminated (the Schur complement D^T D, D = P_perp J_theta): its inverse is the
   // parameters' marginal covariance.
