@@ -3,12 +3,12 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "case_pool.h"
 #include "command.h"
 #include "flags.h"
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/thread_count.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/io/experiment_files.h"
 #include "railvbi/io/output_folder.h"
@@ -107,9 +107,7 @@ int RunSweep() {
   for (const SweepCase& c : all) case_yaml[c.name] = ConfigToYaml(ResolveCase(sweep, c));
   const auto [shard, num_shards] = FLAGS_shard.empty() ? std::pair{1, 1} : ParseShard(FLAGS_shard);
   const std::vector<SweepCase> mine = ShardCases(all, shard, num_shards);
-  const int parallel = FLAGS_jobs > 0
-                           ? FLAGS_jobs
-                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int parallel = ThreadCount(FLAGS_jobs);
   const fs::path out(FLAGS_out);
   if (fs::exists(out) && !fs::is_directory(out))
     throw InputError("--out " + FLAGS_out + ": expected a folder, found a file");

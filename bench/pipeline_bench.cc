@@ -72,9 +72,9 @@ BENCHMARK(BM_Smoother)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTi
 // modes per span (the default job with k 0.8, mc 1.2, E 0.85 in the estimator), from the
 // filter's start to the parameters with their covariance and the profile with its standard
 // deviations: coarse stage, fine stage, covariances and (second argument 1) the
-// profile-likelihood intervals. First argument: the number of crossings (speeds spread over
-// 150-250 km/h, each with its own noise). The peak resident memory is the
-// process's: run one argument per process (--benchmark_filter=.../3$) for its own figure.
+// profile-likelihood intervals, on `threads` threads (third argument; 0: the hardware's). First
+// argument: the number of crossings (speeds spread over 150-250 km/h, each with its own noise).
+// The peak resident memory is the process's: run one argument per process for its own figure.
 // The default job with the estimator's k 0.8, mc 1.2, E 0.85 and the paper's filter only.
 Config WrongStartJob() {
   Config config = Load("default.yaml");
@@ -88,6 +88,7 @@ Config WrongStartJob() {
 void BM_CalibrateExample2(benchmark::State& state) {
   Config config = WrongStartJob();
   config.calibration.profile_intervals = state.range(1) != 0;
+  config.calibration.threads = static_cast<int>(state.range(2));
   const int crossings = static_cast<int>(state.range(0));
   std::vector<SmoothingCrossing> inputs;
   int samples = 0;
@@ -116,11 +117,12 @@ void BM_CalibrateExample2(benchmark::State& state) {
   state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
 }
 BENCHMARK(BM_CalibrateExample2)
-    ->ArgNames({"crossings", "intervals"})
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({3, 1})
-    ->Args({10, 1})
+    ->ArgNames({"crossings", "intervals", "threads"})
+    ->Args({1, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 1, 1})
+    ->Args({3, 1, 0})
+    ->Args({10, 1, 0})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -28,6 +28,9 @@ bool SmootherOptions::IsValid(std::string* why) const {
   positive("roughness_sigma_m", roughness_sigma_m);
   positive("gauge_sigma_m", gauge_sigma_m);
   positive("initial_bridge_sigma_m", initial_bridge_sigma_m);
+  if (num_threads < 0)
+    problems << "calibration.threads must be >= 0 (0: the hardware's), found " << num_threads
+             << "\n";
   for (int p = 0; p < kNumModelParameters; ++p) {
     if (!(prior_sigma(p) > 0.0)) {
       problems << "calibration.prior_sigma." << ModelParameterName(static_cast<ModelParameter>(p))
@@ -251,6 +254,7 @@ std::vector<LinearCombination> CrossingProblem::KnotValues() const {
 void CrossingProblem::PrepareCalibration() {
   CHECK(calibrating());
   VariableProjectionOptions options;
+  options.num_threads = options_.num_threads;
   options.max_iterations = options_.max_iterations;
   if (options_.profile_std) options.variance_of = KnotValues();
   calibrator_ = std::make_unique<VariableProjection>(problem_.get(), theta_.data(), options);
@@ -259,6 +263,7 @@ void CrossingProblem::PrepareCalibration() {
 VariableProjectionSummary CrossingProblem::Smooth(bool verbose) {
   CHECK(!calibrating());
   VariableProjectionOptions options;
+  options.num_threads = options_.num_threads;
   // No parameter steps: the iterations are the robust loss's reweighting passes (one solve
   // without a robust loss).
   options.max_inner_iterations = options_.max_iterations;
@@ -289,6 +294,7 @@ std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
     // The smoother: the same factorization with theta held, no parameter step (the inner
     // solve repeats Ceres' solution of the same linear problem).
     VariableProjectionOptions options;
+  options.num_threads = options_.num_threads;
     options.variance_of = KnotValues();
     profile_variance_ = SolveByVariableProjection(problem_.get(), theta_.data(), options).variance;
   }

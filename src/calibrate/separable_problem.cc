@@ -10,6 +10,8 @@
 #include <thread>
 #include <utility>
 
+#include "railvbi/core/thread_count.h"
+
 namespace railvbi {
 namespace {
 
@@ -20,9 +22,7 @@ constexpr int kTheta = -1, kConstant = -2;
 SeparableProblem::SeparableProblem(ceres::Problem* problem, double* theta, int num_threads)
     : problem_(problem),
       theta_(theta),
-      num_threads_(num_threads > 0
-                       ? num_threads
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
+      num_threads_(ThreadCount(num_threads)) {
   std::vector<double*> all;
   problem->GetParameterBlocks(&all);
   std::map<const double*, int>& offset = inner_offset_;

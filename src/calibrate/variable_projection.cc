@@ -57,7 +57,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 struct VariableProjection::Workspace {
   Workspace(ceres::Problem* problem, double* nonlinear_block, VariableProjectionOptions o)
-      : options(std::move(o)), separable(problem, nonlinear_block) {
+      : options(std::move(o)), separable(problem, nonlinear_block, options.num_threads) {
     inner.set_max_ridge(options.max_ridge);
   }
   VariableProjectionOptions options;

@@ -151,6 +151,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Enum("reported_profile_prior", &p.reported_profile_prior, kReportedProfilePriorNames);
   v.Value("coarse_modes_per_span", &p.coarse_modes_per_span);
   v.Value("profile_std", &p.profile_std);
+  v.Value("threads", &p.threads);
   v.Value("parameters", &p.parameters);
   v.Value("per_crossing", &p.per_crossing);
   v.Section("prior_sigma", [&p](V& s) {

@@ -23,6 +23,7 @@ SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration) {
   options.max_iterations = calibration.max_iterations;
   options.huber_scale = calibration.huber_scale;
   options.profile_std = calibration.profile_std;
+  options.num_threads = calibration.threads;
   for (const std::string& name : calibration.parameters)
     if (const std::optional<ModelParameter> p = ParameterNamed(name)) options.calibrated.push_back(*p);
   for (const std::string& name : calibration.per_crossing)

@@ -13,6 +13,7 @@
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/thread_count.h"
 #include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/parameters_files.h"
 #include "railvbi/io/smoother_files.h"
@@ -89,10 +90,11 @@ void ReadEstimates(const Problem& problem, const Config& config, CalibrationOutc
 }
 
 // Each free parameter's profile-likelihood intervals: its two one-sided scans, all 2 x free of
-// them spread over the hardware's threads (each point re-minimizes the others from the
+// them spread over `num_threads` (0: the hardware's) (each point re-minimizes the others from the
 // solution, which it only reads).
 std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& problem,
-                                                    const Eigen::VectorXd& theta_std) {
+                                                    const Eigen::VectorXd& theta_std,
+                                                    int num_threads) {
   const int scans = 2 * static_cast<int>(theta_std.size());
   const double at_solution = problem.cost();
   std::vector<LikelihoodInterval> sides(scans);
@@ -108,8 +110,7 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
       sides[s] = ScanProfileLikelihood(rise, theta_std(j), {}, s % 2 == 0 ? +1 : -1);
     }
   };
-  const int threads =
-      std::max(1, std::min(static_cast<int>(std::thread::hardware_concurrency()), scans));
+  const int threads = std::min(ThreadCount(num_threads), scans);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
   for (std::thread& t : pool) t.join();
@@ -278,7 +279,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   ReadEstimates(problem, config, &out);
   ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)
-    AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std), &*out.report);
+    AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std, options.num_threads), &*out.report);
   r.covariance_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -292,9 +293,12 @@ CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
     return CalibrateOutputError(config, model, inputs, options);
   CalibrationOutcome out;
   // The full problem and its calibrator's set-up do not depend on theta: built in a second
-  // thread while the coarse stage runs (single-threaded but for its residual evaluations). An
-  // error in either surfaces once both are done (the future's destructor waits).
-  auto building = std::async(std::launch::async, [&model, &inputs, &options] {
+  // thread (given more than one) while the coarse stage runs (single-threaded but for its
+  // residual evaluations). An error in either surfaces once both are done (the future's
+  // destructor waits).
+  const auto policy =
+      ThreadCount(options.num_threads) > 1 ? std::launch::async : std::launch::deferred;
+  auto building = std::async(policy, [&model, &inputs, &options] {
     auto built = std::make_unique<CrossingProblem>(model, inputs, options);
     if (built->calibrating()) built->PrepareCalibration();
     return built;

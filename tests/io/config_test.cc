@@ -32,7 +32,9 @@ TEST(ConfigValidators, TheSolversRulesAreReachedThroughTheConfigs) {
   CalibrationConfig calibration;
   calibration.roughness_sigma_m = 0.0;
   calibration.prior_sigma["E"] = -1.0;
+  calibration.threads = -2;
   EXPECT_FALSE(calibration.IsValid(&why));
+  EXPECT_THAT(why, HasSubstr("calibration.threads must be >= 0 (0: the hardware's), found -2\n"));
   EXPECT_THAT(why, HasSubstr("calibration.roughness_sigma_m must be > 0, found 0\n"));
   EXPECT_THAT(why, HasSubstr("calibration.prior_sigma.E must be > 0, found -1\n"));
   FilterConfig filter;

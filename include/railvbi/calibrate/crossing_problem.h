@@ -40,6 +40,8 @@ struct SmootherOptions {
   ParameterVector prior_sigma = ParameterVector::Constant(0.25);
   double huber_scale = 0.0;  // > 0: Huber loss on the whitened measurement residuals
   int max_iterations = 50;
+  // Threads of the residual evaluations and of the profile-likelihood scans (0: the hardware's).
+  int num_threads = 0;
   bool profile_std = true;  // the calibrator computes the profile's variances
   // The output-error calibrator's recurrence steps per measurement interval: its Newmark
   // recurrence errs by O(dt^2), which biased E by +0.05% at 1 kHz (docs/calibration.md). The

@@ -33,6 +33,8 @@ struct VariableProjectionOptions {
   // > 0: the inner factorization may add a ridge up to this (CholmodLeastSquares::set_max_ridge)
   // where J_z^T J_z is numerically singular; 0: such a point is unusable. The smoother uses it.
   double max_ridge = 0.0;
+  // Threads of the residual evaluations (SeparableProblem; 0: the hardware's).
+  int num_threads = 0;
 
   bool IsValid(std::string* why) const;
 };

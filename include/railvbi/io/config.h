@@ -138,6 +138,9 @@ struct CalibrationConfig {
   // a free vibration that fits the noise and ripples the cost in E (docs/calibration.md).
   double initial_bridge_sigma_m = 1e-7;
   int max_iterations = 50;
+  // Threads of the smoother's and calibrator's residual evaluations, of the weak calibrator's
+  // overlapped set-up and of the profile-likelihood scans (0: the hardware's).
+  int threads = 0;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
   // The Huber scale for measured crossings (none with a recorded covariance) when huber_scale
