@@ -127,6 +127,34 @@ BENCHMARK(BM_CalibrateExample2)
     ->Iterations(1)
     ->UseRealTime();
 
+// The default job's calibration (k, mc, E from 0.8, 1.2, 0.85, with the covariance, without
+// the intervals) on a bridge of `spans` default spans: how its cost grows with the bridge's
+// length (issue 11). The truth is simulated with the estimator's modes per span, not twice
+// them, so that 8 spans simulate in seconds.
+void BM_CalibrateSpans(benchmark::State& state) {
+  Config config = WrongStartJob();
+  config.bridge.spans = static_cast<int>(state.range(0));
+  config.run.modes_per_span = config.estimator.modes_per_span;
+  config.calibration.profile_intervals = false;
+  const SimulatedCrossing sim = SimulateFromConfig(config);
+  std::vector<std::string> notes;
+  const Eigen::Matrix2d P = Covariance(sim);
+  const std::vector<SmoothingCrossing> inputs = {
+      {"", sim.measured, P, RunFilterMethods(config, sim.measured, P, &notes).front(), true}};
+  for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["samples"] = sim.measured.num_samples();
+  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+}
+BENCHMARK(BM_CalibrateSpans)
+    ->ArgName("spans")
+    ->Arg(2)
+    ->Arg(8)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
 // Issue 9's comparison of outer loops on the default job's fine problem (4 modes per span, two
 // substeps, k 0.8, mc 1.2, E 0.85 in the estimator, no coarse stage): argument 0 the
 // hand-written Levenberg-Marquardt of OutputErrorProblem::Calibrate, 1 Ceres' (the reduced cost

@@ -74,6 +74,10 @@ bool MeasurementOptions::IsValid(std::string* why) const {
          << odometer_scale << ") < hi < 2, found a list of " << r.size() << "\n";
   }
   if (!(max_gap_s > 0.0)) more << "measurement.max_gap_s must be > 0, found " << max_gap_s << "\n";
+  if (!(speed_window_s >= 0.0)) {
+    more << "measurement.speed_window_s must be >= 0 (0: central differences), found "
+         << speed_window_s << "\n";
+  }
   return Done(more, why);
 }
 

@@ -102,6 +102,7 @@ void VisitMeasurement(V& v, MeasurementOptions& p) {
   v.Value("odometer_scale_range", &p.odometer_scale_range);
   v.Value("allow_gaps", &p.allow_gaps);
   v.Value("max_gap_s", &p.max_gap_s);
+  v.Value("speed_window_s", &p.speed_window_s);
   v.Section("columns", [&p](V& s) {
     for (auto& [name, column] : p.columns) s.Value(name.c_str(), &column);
   });

@@ -9,6 +9,7 @@
 
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/interpolation.h"
+#include "railvbi/core/local_quadratic_fit.h"
 #include "railvbi/io/csv_reader.h"
 
 namespace railvbi {
@@ -123,7 +124,8 @@ std::map<std::string, std::string> ContractColumnNames() {
 }
 
 Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
-                         const std::map<std::string, std::string>& names, bool gaps_allowed) {
+                         const std::map<std::string, std::string>& names, bool gaps_allowed,
+                         double speed_window_s) {
   const CsvTable table = CsvTable::Read(path, [gaps_allowed](const std::string&) {
     return gaps_allowed;
   });
@@ -176,7 +178,13 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
                      ": expected a column x_front_m or v_mps (the train's position or "
                      "speed), found neither");
   }
-  if (x) {
+  std::optional<Eigen::VectorXd> a = bridged("a_mps2");
+  if (x && !v && speed_window_s > 0.0 && c.t_s.size() >= 3) {
+    const LocalQuadraticFit fit = FitLocalQuadratics(c.t_s, *x, speed_window_s);
+    c.x_front_m = fit.value;
+    c.v_mps = fit.slope;
+    if (!a) a = fit.curvature;
+  } else if (x) {
     c.x_front_m = *x;
     c.v_mps = v ? *v : Derivative(c.x_front_m, c.t_s);
   } else {
@@ -188,7 +196,6 @@ Crossing ReadCrossingCsv(const std::string& path, double start_x_m,
           c.x_front_m(i - 1) + 0.5 * (c.v_mps(i) + c.v_mps(i - 1)) * (c.t_s(i) - c.t_s(i - 1));
     }
   }
-  const std::optional<Eigen::VectorXd> a = bridged("a_mps2");
   c.a_mps2 = a ? *a : Derivative(c.v_mps, c.t_s);
   const std::optional<Eigen::VectorXd> wheel[4] = {
       bridged("wheel_f_dd_mps2"), bridged("wheel_r_dd_mps2"), bridged("stroke_f_m"),

@@ -50,7 +50,7 @@ MeasuredCrossing LoadMeasuredCrossing(const Config& config, const std::string& p
   MeasuredCrossing out;
   Crossing& c = out.crossing;
   const MeasurementOptions& m = config.measurement;
-  c = ReadCrossingCsv(path, config.run.start_x_m, m.columns, m.allow_gaps);
+  c = ReadCrossingCsv(path, config.run.start_x_m, m.columns, m.allow_gaps, m.speed_window_s);
   const double scale = config.measurement.odometer_scale;
   c.x_front_m = (c.x_front_m.array() - config.measurement.bridge_start_x_m) / scale;
   c.v_mps /= scale;

@@ -71,6 +71,10 @@ struct MeasurementOptions {
   // as long as no gap is longer than max_gap_s.
   bool allow_gaps = false;
   double max_gap_s = 0.1;
+  // A measured file with the position but no speed: the speed, the acceleration (unless given)
+  // and the position from local quadratic fits of the position over this window (s), so that
+  // an odometer's coarse steps do not become a rough speed; 0: central differences.
+  double speed_window_s = 0.5;
   // Per contract column (t_s, x_front_m, ..., yc_dd_mps2, theta_dd_radps2) the name a measured
   // file uses for it, its unit from its suffix ("": the contract's stem with a unit suffix;
   // ReadCrossingCsv).
