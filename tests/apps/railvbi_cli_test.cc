@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -397,12 +398,15 @@ TEST_F(RailvbiCli, CalibrateWritesParametersWithTheirStandardDeviations) {
 // The contract's six columns of a simulation's measurements.csv (t_s, x_front_m, v_mps, a_mps2
 // and the two car-body channels), with every field but t_s of the data rows [lost_begin,
 // lost_end) written "nan": a logger's lost records.
+// With odometer_step_m > 0: no speed nor acceleration column, and the position counted in steps
+// of that length (an odometer's wheel pulses).
 void WriteBareCrossing(const fs::path& measurements, const fs::path& bare, int lost_begin = 0,
-                       int lost_end = 0) {
+                       int lost_end = 0, double odometer_step_m = 0.0) {
   std::ifstream in(measurements);
   std::ofstream out(bare);
-  const std::vector<std::string> keep = {"t_s",    "x_front_m",  "v_mps",
-                                         "a_mps2", "yc_dd_mps2", "theta_dd_radps2"};
+  std::vector<std::string> keep = {"t_s",    "x_front_m",  "v_mps",
+                                   "a_mps2", "yc_dd_mps2", "theta_dd_radps2"};
+  if (odometer_step_m > 0.0) keep = {"t_s", "x_front_m", "yc_dd_mps2", "theta_dd_radps2"};
   std::string line;
   std::vector<int> columns;
   for (int row = 0; std::getline(in, line); ++row) {
@@ -415,6 +419,10 @@ void WriteBareCrossing(const fs::path& measurements, const fs::path& bare, int l
             static_cast<int>(std::find(cells.begin(), cells.end(), name) - cells.begin()));
     }
     const bool lost = row >= lost_begin && row < lost_end;
+    if (row > 0 && odometer_step_m > 0.0) {
+      const double x = std::stod(cells.at(columns[1]));
+      cells.at(columns[1]) = std::to_string(odometer_step_m * std::floor(x / odometer_step_m));
+    }
     for (size_t i = 0; i < columns.size(); ++i)
       out << (i ? "," : "") << (lost && i > 0 ? "nan" : cells.at(columns[i]));
     out << "\n";
@@ -483,6 +491,26 @@ TEST_F(RailvbiCli, NanRowsAreLeftOutOfTheCalibrationWhenGapsAreAllowed) {
   const std::string solver = ReadFile(dir_ / "cal" / "calibrate" / "solver.json");
   EXPECT_THAT(solver, HasSubstr("\"missing_samples\": 40,"));
   EXPECT_THAT(solver, HasSubstr("40 samples lost in 1 gap(s), the longest 0.04 s"));
+  ExpectDefaultJobsParametersWithinThreePercent(dir_ / "cal" / "calibrate");
+}
+
+// A coarse odometer (issue 10): positions counted in 0.1 m steps, no speed column. Central
+// differences of the steps give zero speeds between pulses (bad input); the speed from local
+// quadratic fits over measurement.speed_window_s calibrates as well as the exact positions.
+TEST_F(RailvbiCli, ACoarseOdometerCalibratesWithTheSmoothedSpeed) {
+  const fs::path sim = dir_ / "sim", bare = dir_ / "coarse.csv";
+  ASSERT_EQ(RunRailvbi("simulate --config " + Shipped("default.yaml") + " --out " + sim.string())
+                .exit_code,
+            0);
+  WriteBareCrossing(sim / "measurements.csv", bare, 0, 0, 0.1);
+  const std::string calibrate = "calibrate --config " + Shipped("measured_example.yaml") +
+                                " --measurements " + bare.string() + " --out " +
+                                (dir_ / "cal").string() + kNominalOff;
+  const Result raw = RunRailvbi(calibrate + " --set measurement.speed_window_s=0");
+  EXPECT_EQ(raw.exit_code, 2);
+  EXPECT_THAT(raw.output, HasSubstr("expected the train moving forwards"));
+  const Result r = RunRailvbi(calibrate);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   ExpectDefaultJobsParametersWithinThreePercent(dir_ / "cal" / "calibrate");
 }
 
