@@ -251,26 +251,29 @@ std::vector<LinearCombination> CrossingProblem::KnotValues() const {
   return values;
 }
 
-void CrossingProblem::PrepareCalibration() {
-  CHECK(calibrating());
+VariableProjectionOptions CrossingProblem::InnerSolveOptions(bool with_variances) const {
   VariableProjectionOptions options;
   options.num_threads = options_.num_threads;
   options.max_iterations = options_.max_iterations;
-  if (options_.profile_std) options.variance_of = KnotValues();
+  if (with_variances) options.variance_of = KnotValues();
+  return options;
+}
+
+void CrossingProblem::PrepareCalibration() {
+  CHECK(calibrating());
+  const VariableProjectionOptions options = InnerSolveOptions(options_.profile_std);
   calibrator_ = std::make_unique<VariableProjection>(problem_.get(), theta_.data(), options);
 }
 
 VariableProjectionSummary CrossingProblem::Smooth(bool verbose) {
   CHECK(!calibrating());
-  VariableProjectionOptions options;
-  options.num_threads = options_.num_threads;
+  VariableProjectionOptions options = InnerSolveOptions(options_.profile_std);
   // No parameter steps: the iterations are the robust loss's reweighting passes (one solve
   // without a robust loss).
   options.max_inner_iterations = options_.max_iterations;
   // The long profile waves against the dynamics' stiffness can put J_z^T J_z beyond double
   // precision (the default job's 8 modes per span): a ridge there, as Ceres' damping would.
   options.max_ridge = 1e-8;
-  if (options_.profile_std) options.variance_of = KnotValues();
   VariableProjectionSummary summary =
       SolveByVariableProjection(problem_.get(), theta_.data(), options, verbose);
   if (options_.profile_std) profile_variance_ = summary.variance;
@@ -291,12 +294,10 @@ namespace railvbi {
 
 std::optional<Eigen::VectorXd> CrossingProblem::ProfileStdAtKnots() {
   if (!profile_variance_) {
-    // The smoother: the same factorization with theta held, no parameter step (the inner
-    // solve repeats Ceres' solution of the same linear problem).
-    VariableProjectionOptions options;
-  options.num_threads = options_.num_threads;
-    options.variance_of = KnotValues();
-    profile_variance_ = SolveByVariableProjection(problem_.get(), theta_.data(), options).variance;
+    // After Ceres' Solve(): the same factorization with theta held, no parameter step (the
+    // inner solve repeats Ceres' solution of the same linear problem).
+    profile_variance_ =
+        SolveByVariableProjection(problem_.get(), theta_.data(), InnerSolveOptions(true)).variance;
   }
   if (!profile_variance_->allFinite()) return std::nullopt;
   return profile_variance_->cwiseMax(0.0).cwiseSqrt();

@@ -152,6 +152,9 @@ class CrossingProblem {
   void AddCrossing(int c, const CrossingInput& input);
   // The profile's value at every knot as a combination of the coefficients.
   std::vector<LinearCombination> KnotValues() const;
+  // The inner solver's options from the smoother's: threads, iterations and, when asked, the
+  // knots' variances.
+  VariableProjectionOptions InnerSolveOptions(bool with_variances) const;
 
   SmootherOptions options_;
   std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
