@@ -43,6 +43,7 @@ int RunCalibrateCommand(const RepeatedFlags& repeated) {
       crossings.front().simulated ? std::optional<ParameterVector>(TrueParameterValues(config))
                                   : std::nullopt;
   WriteCalibrationOutputs(outcome, truth, ConfigToYaml(config), &folder);
+  folder.Commit();
   progress.Done();
   std::printf("%s", ParameterTable(outcome, truth).c_str());
   return FinishSolve(

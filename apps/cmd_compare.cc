@@ -37,6 +37,7 @@ int RunCompareCommand(const RepeatedFlags& repeated) {
       config, {truth.x_m, truth.R_m}, has_measurements ? &measured : nullptr, estimates);
   progress.Stage("write " + FLAGS_out);
   WriteComparison(report, &folder);
+  folder.Commit();
   progress.Done();
   std::printf("%s", MetricsMarkdown(report.metrics).c_str());
   std::printf("\nwrote %s/{metrics.json, metrics.md, plots/}\n", FLAGS_out.c_str());

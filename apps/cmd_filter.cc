@@ -39,6 +39,9 @@ int RunFilterCommand(const RepeatedFlags& repeated) {
   const std::vector<MethodEstimate> estimates = RunFilterMethods(config, crossing, P, &notes);
   progress.Stage("write " + FLAGS_out);
   WriteFilterOutputs(estimates, ConfigToYaml(config), folders);
+  std::vector<OutputFolder*> outputs;
+  for (const auto& folder : folders) outputs.push_back(folder.get());
+  CommitAll(outputs);
   progress.Done();
   if (!measured.note.empty()) notes.insert(notes.begin(), measured.note);
   for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());

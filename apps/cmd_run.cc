@@ -53,24 +53,26 @@ int RunPipeline(const RepeatedFlags& repeated) {
   const PipelineResult result =
       RunPipeline(config, [&progress](const std::string& what) { progress.Stage(what); });
   progress.Stage("write " + FLAGS_out);
+  // Every folder written, then all committed at once: a run that fails or is stopped while
+  // writing leaves none of its outputs. A folder this run did not write (no smoother, say)
+  // loses an earlier run's files at the commit.
+  std::vector<OutputFolder*> outputs = {&smoother_folder, &calibrate_folder, &compare_folder};
   for (size_t i = 0; i < result.crossings.size(); ++i) {
     const CrossingRun& crossing = result.crossings[i];
     WriteSimulationFiles(crossing.config, crossing.simulated, simulation_folders[i].get());
     WriteFilterOutputs(crossing.estimates, ConfigToYaml(crossing.config), filter_folders[i]);
+    outputs.push_back(simulation_folders[i].get());
+    for (const auto& folder : filter_folders[i]) outputs.push_back(folder.get());
   }
   if (result.smoother) {
     WriteSmootherOutputs(*result.smoother, ConfigToYaml(config), &smoother_folder);
-    smoother_folder.Commit();
-  } else {
-    smoother_folder.RemoveEarlierOutputs();
   }
   const ParameterVector truth = TrueParameterValues(config);
   if (result.calibration) {
     WriteCalibrationOutputs(*result.calibration, truth, ConfigToYaml(config), &calibrate_folder);
-  } else {
-    calibrate_folder.RemoveEarlierOutputs();
   }
   WriteComparison(result.report, &compare_folder);
+  CommitAll(outputs);
   progress.Done();
 
   for (const std::string& note : result.notes) std::printf("note: %s\n", note.c_str());

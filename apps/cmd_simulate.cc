@@ -21,6 +21,7 @@ int RunSimulate(const RepeatedFlags& repeated) {
   const SimulatedCrossing crossing = SimulateFromConfig(config);
   progress.Stage("write " + FLAGS_out);
   WriteSimulationFiles(config, crossing, &folder);
+  folder.Commit();
   progress.Done();
 
   const Crossing& m = crossing.measured;

@@ -129,8 +129,9 @@ void RequireFlag(const Command& command, const char* name, const std::string& va
 }
 
 // SIGINT and SIGTERM: the uncommitted outputs removed, then the signal's own end (so the
-// caller sees the process killed by it).
+// caller sees the process killed by it); during the outputs' commit, after it.
 extern "C" void OnStopSignal(int signal_number) {
+  if (DeferStopSignal(signal_number)) return;
   RemoveRecordedOnSignal();
   struct sigaction fallback {};
   fallback.sa_handler = SIG_DFL;

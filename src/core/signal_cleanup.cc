@@ -1,5 +1,6 @@
 #include "railvbi/core/signal_cleanup.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -20,6 +21,12 @@ RecordedPath g_paths[kMaxPaths];
 std::atomic<int> g_count{0};
 std::mutex g_mutex;  // writers from several threads
 
+// One hold at a time (the commits run on the main thread); lock-free atomics are
+// async-signal-safe.
+std::atomic<bool> g_held{false};
+std::atomic<int> g_deferred{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
 }  // namespace
 
 void RemoveOnSignal(const std::string& path, bool is_directory) {
@@ -37,6 +44,21 @@ void RemoveRecordedOnSignal() {
     if (!g_paths[i].is_directory) ::unlink(g_paths[i].path);
   for (int i = n - 1; i >= 0; --i)
     if (g_paths[i].is_directory) ::rmdir(g_paths[i].path);
+}
+
+StopSignalHold::StopSignalHold() { g_held.store(true); }
+
+StopSignalHold::~StopSignalHold() {
+  g_held.store(false);
+  // A signal after the store above runs its handler in full; one before it was deferred.
+  const int deferred = g_deferred.exchange(0);
+  if (deferred != 0) raise(deferred);
+}
+
+bool DeferStopSignal(int signal_number) {
+  if (!g_held.load()) return false;
+  g_deferred.store(signal_number);
+  return true;
 }
 
 }  // namespace railvbi

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -73,19 +74,32 @@ void OutputFolder::Write(const std::string& name, const std::function<void(std::
   if (!out) throw InputError(path + ": writing failed (disk full?)");
 }
 
-void OutputFolder::RemoveEarlierOutputs() {
-  std::error_code ignored;
-  for (const std::string& name : files_) fs::remove(fs::path(dir_) / name, ignored);
-  if (fs::is_directory(dir_, ignored) && fs::is_empty(dir_, ignored)) fs::remove(dir_, ignored);
-}
-
-void OutputFolder::Commit() {
+void OutputFolder::MoveIntoPlace() {
   for (const std::string& name : written_) {
     std::error_code error;
     fs::rename(TemporaryPath(name), fs::path(dir_) / name, error);
     if (error) throw InputError((fs::path(dir_) / name).string() + ": " + error.message());
   }
   committed_ = true;
+  std::error_code ignored;
+  for (const std::string& name : files_) {
+    if (std::find(written_.begin(), written_.end(), name) != written_.end()) continue;
+    if (!fs::remove(fs::path(dir_) / name, ignored)) continue;
+    // The folders that removal emptied, up to this one ("plots/", then the folder itself).
+    for (fs::path p = (fs::path(dir_) / name).parent_path(); fs::is_directory(p, ignored) &&
+                                                             fs::is_empty(p, ignored);
+         p = p.parent_path()) {
+      fs::remove(p, ignored);
+      if (p == fs::path(dir_)) break;
+    }
+  }
+}
+
+void OutputFolder::Commit() { CommitAll({this}); }
+
+void CommitAll(const std::vector<OutputFolder*>& folders) {
+  const StopSignalHold hold;
+  for (OutputFolder* folder : folders) folder->MoveIntoPlace();
 }
 
 }  // namespace railvbi

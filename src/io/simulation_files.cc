@@ -85,7 +85,6 @@ void WriteSimulationFiles(const Config& config, const SimulatedCrossing& crossin
   });
   folder->Write("run.yaml",
                 [&](std::ostream& out) { out << ConfigToYaml(config, Provenance(crossing)); });
-  folder->Commit();
 }
 
 }  // namespace railvbi

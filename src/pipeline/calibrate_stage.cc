@@ -379,7 +379,6 @@ void WriteCalibrationOutputs(const CalibrationOutcome& outcome,
       WriteFigureSvg(ParameterFigure(FigureData(outcome, *outcome.report, truth)), path);
     });
   }
-  folder->Commit();
 }
 
 }  // namespace railvbi

@@ -80,7 +80,6 @@ void WriteComparison(const ComparisonReport& report, OutputFolder* folder) {
       WriteFigureSvg(figure, path);
     });
   }
-  folder->Commit();
 }
 
 }  // namespace railvbi

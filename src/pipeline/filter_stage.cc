@@ -107,21 +107,9 @@ std::vector<std::unique_ptr<OutputFolder>> MakeFilterOutputFolders(const std::st
 
 void WriteFilterOutputs(const std::vector<MethodEstimate>& estimates, const std::string& run_yaml,
                         const std::vector<std::unique_ptr<OutputFolder>>& folders) {
-  std::vector<OutputFolder*> written;
   for (const MethodEstimate& e : estimates) {
     for (size_t i = 0; i < std::size(kMethodFolders); ++i) {
-      if (e.method == kMethodFolders[i]) {
-        WriteMethodEstimate(e, run_yaml, folders[i].get());
-        written.push_back(folders[i].get());
-      }
-    }
-  }
-  for (OutputFolder* folder : written) folder->Commit();
-  // The folders of methods this run did not produce: refused before the work unless --force,
-  // so here their files are an earlier run's, which compare must not score beside these.
-  for (const auto& folder : folders) {
-    if (std::find(written.begin(), written.end(), folder.get()) == written.end()) {
-      folder->RemoveEarlierOutputs();
+      if (e.method == kMethodFolders[i]) WriteMethodEstimate(e, run_yaml, folders[i].get());
     }
   }
 }

@@ -1,7 +1,9 @@
 // A run stopped midway (SIGINT, SIGTERM) leaves its output folder as it was before the run
 // (issue 10): `simulate` (19 MB of output at 10 kHz) is stopped at delays spread over its run
 // time; after each stop the folder is as before: absent for a fresh run, the earlier complete
-// outputs, byte for byte, for a forced rerun, and never a temporary file.
+// outputs, byte for byte, for a forced rerun, and never a temporary file. A stop that lands
+// after the commit (the outputs renamed into place, the process still ending: slow under a
+// sanitizer) leaves the complete outputs; never some of them.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -76,7 +78,7 @@ TEST(Interrupt, AStoppedRunLeavesTheOutputFolderAsItWas) {
   const std::chrono::duration<double> whole = std::chrono::steady_clock::now() - start;
   const std::map<std::string, std::string> complete = Contents(dir / "complete");
   ASSERT_EQ(complete.size(), 4u);
-  int stopped = 0;
+  int stopped = 0, stopped_before_commit = 0;
   for (const int signal_number : {SIGINT, SIGTERM}) {
     for (int step = 1; step <= 6; ++step) {
       const auto delay = whole * (0.15 * step);
@@ -89,8 +91,11 @@ TEST(Interrupt, AStoppedRunLeavesTheOutputFolderAsItWas) {
       if (WIFSIGNALED(status)) {
         ++stopped;
         EXPECT_EQ(WTERMSIG(status), signal_number);
-        EXPECT_FALSE(fs::exists(fresh))
-            << "a stopped fresh run left " << Contents(fresh).size() << " files";
+        if (fs::exists(fresh)) {
+          EXPECT_EQ(Contents(fresh), complete) << "a stopped fresh run left some outputs";
+        } else {
+          ++stopped_before_commit;
+        }
       } else {
         EXPECT_EQ(Contents(fresh), complete);
       }
@@ -102,8 +107,13 @@ TEST(Interrupt, AStoppedRunLeavesTheOutputFolderAsItWas) {
       fs::remove_all(dir / "forced");
     }
   }
-  std::printf("%d of 24 runs stopped by the signal (the others had finished)\n", stopped);
-  EXPECT_GE(stopped, 6);  // the stops land inside the runs: the test can fail
+  std::printf(
+      "%d of 24 runs stopped by the signal (the others had finished), %d of the 12 fresh ones "
+      "before their commit\n",
+      stopped, stopped_before_commit);
+  // The stops land inside the runs, and the cleanup runs: the test can fail.
+  EXPECT_GE(stopped, 6);
+  EXPECT_GE(stopped_before_commit, 4);
   fs::remove_all(dir);
 }
 

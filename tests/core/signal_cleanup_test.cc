@@ -4,6 +4,7 @@
 #include "railvbi/core/signal_cleanup.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,32 @@ TEST(SignalCleanup, RemovesTheRecordedFilesAndTheirEmptyFoldersOnly) {
   EXPECT_FALSE(fs::exists(made));
   EXPECT_TRUE(fs::exists(kept / "metrics.json"));
   fs::remove_all(dir);
+}
+
+// A handler in the manner of the program's: deferred while held, counted otherwise.
+volatile sig_atomic_t g_handled = 0;
+extern "C" void CountUnlessDeferred(int signal_number) {
+  if (DeferStopSignal(signal_number)) return;
+  g_handled = g_handled + 1;
+}
+
+TEST(SignalCleanup, AHeldSignalIsRaisedAgainAtTheHoldsEnd) {
+  struct sigaction action {}, previous{};
+  action.sa_handler = CountUnlessDeferred;
+  sigemptyset(&action.sa_mask);
+  ASSERT_EQ(sigaction(SIGUSR1, &action, &previous), 0);
+  g_handled = 0;
+  raise(SIGUSR1);
+  EXPECT_EQ(g_handled, 1);  // no hold: handled at once
+  {
+    const StopSignalHold hold;
+    raise(SIGUSR1);
+    EXPECT_EQ(g_handled, 1);  // held
+  }
+  EXPECT_EQ(g_handled, 2);  // raised again at the hold's end
+  { const StopSignalHold hold; }
+  EXPECT_EQ(g_handled, 2);  // a hold without a signal raises nothing
+  sigaction(SIGUSR1, &previous, nullptr);
 }
 
 }  // namespace

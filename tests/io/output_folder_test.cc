@@ -56,6 +56,30 @@ TEST_F(OutputFolderTest, AFailureHalfWayLeavesTheOldFilesAndNoTemporaries) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
+TEST_F(OutputFolderTest, ACommitRemovesTheEarlierFilesItDidNotWrite) {
+  fs::create_directories(dir_ / "plots");
+  std::ofstream(dir_ / "a.csv") << "old";
+  std::ofstream(dir_ / "plots" / "b.svg") << "old";
+  std::ofstream(dir_ / "notes.txt") << "the user's";  // not an output: stays
+  OutputFolder folder(dir_.string(), {"a.csv", "plots/b.svg"}, true);
+  folder.Write("a.csv", [](std::ostream& out) { out << "new"; });
+  folder.Commit();
+  EXPECT_EQ(Read(dir_ / "a.csv"), "new");
+  EXPECT_FALSE(fs::exists(dir_ / "plots"));  // emptied by the removal
+  EXPECT_EQ(Read(dir_ / "notes.txt"), "the user's");
+}
+
+TEST_F(OutputFolderTest, AnUnwrittenFolderCommitsToNothing) {
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "a.csv") << "old";
+  OutputFolder written((dir_ / "written").string(), {"a.csv"}, true);
+  OutputFolder unwritten(dir_.string(), {"a.csv"}, true);
+  written.Write("a.csv", [](std::ostream& out) { out << "new"; });
+  CommitAll({&written, &unwritten});
+  EXPECT_EQ(Read(dir_ / "written" / "a.csv"), "new");
+  EXPECT_FALSE(fs::exists(dir_ / "a.csv"));
+}
+
 TEST_F(OutputFolderTest, RefusesToReplaceWithoutForce) {
   fs::create_directories(dir_);
   std::ofstream(dir_ / "a.csv") << "old";

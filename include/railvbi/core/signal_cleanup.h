@@ -17,6 +17,21 @@ void RemoveOnSignal(const std::string& path, bool is_directory);
 // was renamed into place since is no longer there and is not touched.
 void RemoveRecordedOnSignal();
 
+// While a StopSignalHold lives, a stop is deferred: a handler that calls DeferStopSignal first
+// returns at once, and the hold's end raises the signal again. For a group of renames that must
+// not be cut in two (OutputFolder's commit): a stop lands before all of them or after.
+class StopSignalHold {
+ public:
+  StopSignalHold();
+  ~StopSignalHold();  // raises the signal deferred meanwhile, if any
+  StopSignalHold(const StopSignalHold&) = delete;
+  StopSignalHold& operator=(const StopSignalHold&) = delete;
+};
+
+// For a signal handler (async-signal-safe): true when a StopSignalHold lives, in which case
+// `signal_number` is recorded for the hold's end and the handler should return.
+bool DeferStopSignal(int signal_number);
+
 }  // namespace railvbi
 
 #endif  // RAILVBI_CORE_SIGNAL_CLEANUP_H_

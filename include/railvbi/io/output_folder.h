@@ -12,7 +12,8 @@ namespace railvbi {
 // folder first, and only Commit() renames them into place, so a failure half-way leaves the
 // old outputs (or none) and no partial file. Refuses to replace existing outputs unless `force`.
 // Its temporary files and the folders made for them are recorded for RemoveRecordedOnSignal, so
-// that a run stopped by a signal leaves the folder as it was.
+// that a run stopped by a signal leaves the folder as it was; the commit holds stop signals
+// (StopSignalHold), so a stop lands before every rename or after them all.
 class OutputFolder {
  public:
   // Checks `dir` (created at the first Write, so a failure before any output leaves no
@@ -29,15 +30,16 @@ class OutputFolder {
   // subfolder ("plots/profile.svg").
   void WriteFile(const std::string& name,
                  const std::function<void(const std::string& path)>& write);
-  // Moves every written file into place.
+  // Moves every written file into place and removes the files of the constructor's list that
+  // were not written (an earlier run's: a forced run leaves no stale output beside new ones),
+  // and the folder if that empties it. Throws InputError if a rename fails.
   void Commit();
-  // Removes this folder's files from an earlier run (and the folder, if that empties it): for
-  // a forced run that does not produce them, so that no stale output is left beside new ones.
-  void RemoveEarlierOutputs();
 
   const std::string& dir() const { return dir_; }
 
  private:
+  friend void CommitAll(const std::vector<OutputFolder*>& folders);
+  void MoveIntoPlace();  // Commit() without the signal hold
   std::string TemporaryPath(const std::string& name) const;
   std::string PrepareTemporary(const std::string& name);  // makes folders, records the name
 
@@ -46,6 +48,10 @@ class OutputFolder {
   std::vector<std::string> written_;
   bool committed_ = false;
 };
+
+// Commits several folders as one: a command's outputs, under one hold of the stop signals, so
+// that a stop never leaves some of them new and the others as before.
+void CommitAll(const std::vector<OutputFolder*>& folders);
 
 }  // namespace railvbi
 

@@ -14,7 +14,7 @@ namespace railvbi {
 std::vector<std::string> SimulationFileNames();
 
 // Writes measurements.csv, truth.csv, profile_truth.csv and run.yaml (the resolved config plus
-// a provenance section with the noise covariance) into `folder` and commits them. Make the
+// a provenance section with the noise covariance) into `folder`, uncommitted. Make the
 // folder with SimulationFileNames() before the simulation, so that a folder that would be
 // refused is refused before the work.
 void WriteSimulationFiles(const Config& config, const SimulatedCrossing& crossing,

@@ -31,7 +31,7 @@ CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings);
 
 // Writes the calibrator's folder (profile.csv, solver.json, run.yaml, parameters.json and, when
-// the covariance was computed, plots/parameters.svg) and commits it. `truth`: the true
+// the covariance was computed, plots/parameters.svg), uncommitted. `truth`: the true
 // parameter values of a simulated crossing.
 void WriteCalibrationOutputs(const CalibrationOutcome& outcome,
                              const std::optional<ParameterVector>& truth,

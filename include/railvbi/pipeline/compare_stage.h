@@ -36,7 +36,7 @@ std::vector<NamedProfile> FindEstimates(const std::vector<std::string>& dirs);
 // The files of `compare`.
 std::vector<std::string> CompareFileNames();
 
-// Writes metrics.json, metrics.md and the figures into `folder`, and commits.
+// Writes metrics.json, metrics.md and the figures into `folder`, uncommitted.
 void WriteComparison(const ComparisonReport& report, OutputFolder* folder);
 
 }  // namespace railvbi

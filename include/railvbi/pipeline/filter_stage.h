@@ -43,7 +43,9 @@ std::vector<MethodEstimate> RunFilterMethods(const Config& config, const Crossin
 std::vector<std::unique_ptr<OutputFolder>> MakeFilterOutputFolders(const std::string& out_dir,
                                                                    bool force);
 
-// Writes every estimate into its folder (estimate.csv, profile.csv, run.yaml) and commits.
+// Writes every estimate into its folder (estimate.csv, profile.csv, run.yaml), uncommitted. The
+// folders of methods not run stay unwritten: their commit removes an earlier run's files, which
+// compare must not score beside these.
 void WriteFilterOutputs(const std::vector<MethodEstimate>& estimates, const std::string& run_yaml,
                         const std::vector<std::unique_ptr<OutputFolder>>& folders);
 
