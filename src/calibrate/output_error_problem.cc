@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <random>
 
 #include "railvbi/calibrate/refined_kinematics.h"
@@ -42,18 +43,18 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
+// Its rows and columns are in the staircase order of StaircaseQR (the constructor's row_position_
+// and KnotColumn, QIndex).
 struct OutputErrorProblem::Linearization {
   Eigen::VectorXd theta;
-  Eigen::MatrixXd A;
-  Eigen::VectorXd b;
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  StaircaseQR qr;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
-  // Per crossing and interior sample: the recurrence's Jacobians in q_{k-1}, q_k and the LU of
-  // the one in q_{k+1} (they depend on theta only).
-  std::vector<std::vector<Eigen::MatrixXd>> J_previous, J_current;
-  std::vector<std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>>> J_next;
+  // Per crossing and step, the recurrence solved for q_{k+1} (it depends on theta only):
+  // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), the three n x n
+  // blocks side by side, [T_previous, T_current, J_next^-1] for each step.
+  std::vector<Eigen::MatrixXd> transitions;
   // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free).
   Eigen::MatrixXd reduced_jacobian, coupling;
 };
@@ -103,6 +104,37 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
   rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
+  OrderRowsAsAStaircase();
+}
+
+void OutputErrorProblem::OrderRowsAsAStaircase() {
+  // Each row's first nonzero column, the rows in Linearize's order: a measurement row reads the
+  // states, which depend on the knots the axles have reached (their largest index so far), the
+  // roughness rows three knots, the gauge rows every knot, the start rows one state.
+  std::vector<Eigen::Index> first;
+  for (int c = 0; c < num_crossings(); ++c) {
+    int reached = 0;
+    for (size_t k = 0; k < residuals_[c].size(); ++k) {
+      for (const int knot : residuals_[c][k]->knots()) reached = std::max(reached, knot);
+      if ((k + 1) % substeps_ == 0) first.insert(first.end(), 2, KnotColumn(reached));
+    }
+  }
+  for (int i = 1; i + 1 < num_coefficients_; ++i) first.push_back(KnotColumn(i + 1));
+  first.insert(first.end(), 2, 0);
+  for (int c = 0; c < num_crossings(); ++c)
+    for (int s = 0; s < 2; ++s)
+      for (int j = 2; j < n_; ++j) first.push_back(QIndex(c, s) + j);
+  CHECK_EQ(static_cast<Eigen::Index>(first.size()), rows_);
+  std::vector<Eigen::Index> order(rows_);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
+  row_position_.resize(rows_);
+  first_column_.resize(rows_);
+  for (Eigen::Index position = 0; position < rows_; ++position) {
+    row_position_[order[position]] = position;
+    first_column_[position] = first[order[position]];
+  }
 }
 
 OutputErrorProblem::~OutputErrorProblem() = default;
@@ -118,30 +150,35 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   auto lin = std::make_unique<Linearization>();
   Linearization& L = *lin;
   L.theta = theta;
-  L.A = Eigen::MatrixXd::Zero(rows_, nz_);
-  L.b = Eigen::VectorXd::Zero(rows_);
-  const Eigen::Index coefficient0 = nz_ - num_coefficients_;
-  const int n = n_;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows_, nz_);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
+  const int n = n_, K = num_coefficients_;
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
-  const std::vector<double> zero_c(num_coefficients_, 0.0);
+  const std::vector<double> zero_c(K, 0.0);
 
-  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0.
-  Eigen::Index row = 0;
-  L.J_previous.resize(num_crossings());
-  L.J_current.resize(num_crossings());
-  L.J_next.resize(num_crossings());
+  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
+  // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
+  // only its trailing `active` columns are carried.
+  Eigen::Index row = 0;  // in Linearize's order; row_position_ places it
+  L.transitions.resize(num_crossings());
   for (int c = 0; c < num_crossings(); ++c) {
     const CrossingDynamics& dynamics = *dynamics_[c];
     const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
     const Eigen::Vector2d& w = measurement_info_[c];
-    Eigen::MatrixXd Phi[3] = {Eigen::MatrixXd::Zero(n, nz_), Eigen::MatrixXd::Zero(n, nz_),
-                              Eigen::MatrixXd::Zero(n, nz_)};
+    Eigen::MatrixXd knots_of[3] = {Eigen::MatrixXd::Zero(n, K), Eigen::MatrixXd::Zero(n, K),
+                                   Eigen::MatrixXd::Zero(n, K)};
+    Eigen::MatrixXd starts_of[3] = {Eigen::MatrixXd::Zero(n, 2 * n), Eigen::MatrixXd::Zero(n, 2 * n),
+                                    Eigen::MatrixXd::Zero(n, 2 * n)};
     Eigen::VectorXd phi[3] = {zero_q, zero_q, zero_q};
-    Phi[0].middleCols(QIndex(c, 0), n).setIdentity();
-    Phi[1].middleCols(QIndex(c, 1), n).setIdentity();
+    starts_of[0].leftCols(n).setIdentity();
+    starts_of[1].rightCols(n).setIdentity();
+    Eigen::Index active = 0;
     RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
-    for (const auto& residual : residuals_[c]) {
-      const std::vector<int>& knots = residual->knots();
+    Eigen::MatrixXd& transitions = L.transitions[c];
+    transitions.resize(n, 3 * n * static_cast<Eigen::Index>(residuals_[c].size()));
+    for (size_t k = 0; k < residuals_[c].size(); ++k) {
+      const DynamicsResidual& residual = *residuals_[c][k];
+      const std::vector<int>& knots = residual.knots();
       std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
                                                theta.data()};
       for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
@@ -151,70 +188,93 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots.col(i).data());
       Eigen::VectorXd r0(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual->Evaluate(parameters.data(), r0.data(), jacobians.data())) return nullptr;
-      // Phi_{k+1} = -J_next^-1 (J_previous Phi_{k-1} + J_current Phi_k + J_c), likewise phi.
-      Eigen::MatrixXd rhs = J_blocks[0] * Phi[0] + J_blocks[1] * Phi[1];
-      for (size_t i = 0; i < knots.size(); ++i) rhs.col(coefficient0 + knots[i]) += J_knots.col(i);
-      const Eigen::VectorXd rhs_phi = J_blocks[0] * phi[0] + J_blocks[1] * phi[1] + r0;
-      Eigen::PartialPivLU<Eigen::MatrixXd> lu{Eigen::MatrixXd(J_blocks[2])};
-      Phi[2] = -lu.solve(rhs);
-      phi[2] = -lu.solve(rhs_phi);
+      if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return nullptr;
+      // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi.
+      auto T = transitions.middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
+      T.rightCols(n) = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(J_blocks[2])).inverse();
+      T.leftCols(n).noalias() = -T.rightCols(n) * J_blocks[0];
+      T.middleCols(n, n).noalias() = -T.rightCols(n) * J_blocks[1];
+      const auto T_previous = T.leftCols(n), T_current = T.middleCols(n, n),
+                 J_next_inverse = T.rightCols(n);
+      for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
+      const Eigen::Index first = K - active;
+      knots_of[2].rightCols(active).noalias() = T_previous * knots_of[0].rightCols(active);
+      knots_of[2].rightCols(active).noalias() += T_current * knots_of[1].rightCols(active);
+      for (size_t i = 0; i < knots.size(); ++i)
+        knots_of[2].col(KnotColumn(knots[i])).noalias() -= J_next_inverse * J_knots.col(i);
+      starts_of[2].noalias() = T_previous * starts_of[0];
+      starts_of[2].noalias() += T_current * starts_of[1];
+      phi[2].noalias() = T_previous * phi[0];
+      phi[2].noalias() += T_current * phi[1];
+      phi[2].noalias() -= J_next_inverse * r0;
       // The car-body accelerations measured at sample k are the second differences of the
       // states at steps j - 1, j, j + 1, for j = k * substeps.
-      const int j = static_cast<int>(L.J_next[c].size()) + 1;
+      const int j = static_cast<int>(k) + 1;
       if (j % substeps_ == 0) {
         const double weight = sqrt_weights_[c](j / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row) {
-          const double wd = weight * w(d);
-          L.A.row(row) = wd * inv_dt2 * (Phi[2].row(d) - 2.0 * Phi[1].row(d) + Phi[0].row(d));
-          L.b(row) = wd * (measured_[c](j / substeps_, d) -
-                           inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+          const double wd = weight * w(d) * inv_dt2;
+          const Eigen::Index at = row_position_[row];
+          A.row(at).segment(first, active) =
+              wd * (knots_of[2].row(d).tail(active) - 2.0 * knots_of[1].row(d).tail(active) +
+                    knots_of[0].row(d).tail(active));
+          A.row(at).segment(QIndex(c, 0), 2 * n) =
+              wd * (starts_of[2].row(d) - 2.0 * starts_of[1].row(d) + starts_of[0].row(d));
+          b(at) = weight * w(d) * measured_[c](j / substeps_, d) -
+                  wd * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
-      L.J_previous[c].push_back(J_blocks[0]);
-      L.J_current[c].push_back(J_blocks[1]);
-      L.J_next[c].push_back(std::move(lu));
-      std::swap(Phi[0], Phi[1]);
-      std::swap(Phi[1], Phi[2]);
+      for (Eigen::MatrixXd* rotated : {knots_of, starts_of}) {
+        std::swap(rotated[0], rotated[1]);
+        std::swap(rotated[1], rotated[2]);
+      }
       std::swap(phi[0], phi[1]);
       std::swap(phi[1], phi[2]);
     }
   }
   // The priors on z: roughness, gauge, the bridge at its start state.
   const double inv_roughness = 1.0 / options_.roughness_sigma_m;
-  for (int i = 1; i + 1 < num_coefficients_; ++i, ++row) {
-    L.A(row, coefficient0 + i - 1) = inv_roughness;
-    L.A(row, coefficient0 + i) = -2.0 * inv_roughness;
-    L.A(row, coefficient0 + i + 1) = inv_roughness;
+  for (int i = 1; i + 1 < K; ++i, ++row) {
+    const Eigen::Index at = row_position_[row];
+    A(at, KnotColumn(i - 1)) = inv_roughness;
+    A(at, KnotColumn(i)) = -2.0 * inv_roughness;
+    A(at, KnotColumn(i + 1)) = inv_roughness;
   }
   const double inv_gauge = 1.0 / options_.gauge_sigma_m;
-  const double mid = 0.5 * (num_coefficients_ - 1);
+  const double mid = 0.5 * (K - 1);
   double s2 = 0.0;
-  for (int i = 0; i < num_coefficients_; ++i) s2 += (i - mid) * (i - mid);
-  for (int i = 0; i < num_coefficients_; ++i) {
-    L.A(row, coefficient0 + i) = inv_gauge / num_coefficients_;
-    L.A(row + 1, coefficient0 + i) = inv_gauge * num_coefficients_ * (i - mid) / s2;
+  for (int i = 0; i < K; ++i) s2 += (i - mid) * (i - mid);
+  const Eigen::Index mean_row = row_position_[row], slope_row = row_position_[row + 1];
+  for (int i = 0; i < K; ++i) {
+    A(mean_row, KnotColumn(i)) = inv_gauge / K;
+    A(slope_row, KnotColumn(i)) = inv_gauge * K * (i - mid) / s2;
   }
-  L.b(row) = inv_gauge * gauge_mean_;
-  L.b(row + 1) = inv_gauge * num_coefficients_ * gauge_slope_;
+  b(mean_row) = inv_gauge * gauge_mean_;
+  b(slope_row) = inv_gauge * K * gauge_slope_;
   row += 2;
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
       for (int j = 2; j < n; ++j, ++row) {
-        L.A(row, QIndex(c, s) + j) = inv_bridge;
-        L.b(row) = inv_bridge * start(j);
+        const Eigen::Index at = row_position_[row];
+        A(at, QIndex(c, s) + j) = inv_bridge;
+        b(at) = inv_bridge * start(j);
       }
     }
   }
   CHECK_EQ(row, rows_);
 
-  L.qr.compute(L.A);
-  const Eigen::VectorXd diagonal = L.qr.matrixQR().diagonal().cwiseAbs();
+  L.qr.Compute(std::move(A), first_column_);
+  const Eigen::VectorXd diagonal = L.qr.AbsDiagonal();
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
-  L.z = L.qr.solve(L.b);
-  L.residual = L.A * L.z - L.b;
+  // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
+  Eigen::MatrixXd y = b;
+  L.qr.ApplyQTranspose(y);
+  L.z = L.qr.RBlock().triangularView<Eigen::Upper>().solve(y.topRows(nz_));
+  y.topRows(nz_).setZero();
+  L.qr.ApplyQ(y);
+  L.residual = -y;
   double prior = 0.0;
   for (const int i : free_) {
     const double e = theta(i) / options_.prior_sigma(i % kNumModelParameters);
@@ -236,7 +296,7 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   // same recurrence driven by dr_k / dtheta at the solution; E = dresidual / dtheta.
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(rows_, p);
-  const Eigen::VectorXd coefficients = L.z.tail(num_coefficients_);
+  const Eigen::VectorXd coefficients = L.z.head(num_coefficients_).reverse();
   Eigen::Index row = 0;
   for (int c = 0; c < num_crossings(); ++c) {
     const CrossingDynamics& dynamics = *dynamics_[c];
@@ -254,18 +314,22 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       for (const int knot : knots) parameters.push_back(&coefficients(knot));
       Eigen::VectorXd r(n);
       if (!residual.Evaluate(parameters.data(), r.data(), nullptr)) return false;
-      q[2] = -L.J_next[c][k].solve(r);
+      const auto T = L.transitions[c].middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
+      q[2].noalias() = -T.rightCols(n) * r;
       parameters[2] = q[2].data();
       std::vector<double*> jacobians(parameters.size(), nullptr);
       jacobians[3] = J_theta.data();
       if (!residual.Evaluate(parameters.data(), r.data(), jacobians.data())) return false;
-      Eigen::MatrixXd rhs = L.J_previous[c][k] * S[0] + L.J_current[c][k] * S[1];
-      for (Eigen::Index j = 0; j < p; ++j) rhs.col(j) += J_theta.col(free_[j]);
-      S[2] = -L.J_next[c][k].solve(rhs);
+      Eigen::MatrixXd J_free(n, p);
+      for (Eigen::Index j = 0; j < p; ++j) J_free.col(j) = J_theta.col(free_[j]);
+      S[2].noalias() = T.leftCols(n) * S[0];
+      S[2].noalias() += T.middleCols(n, n) * S[1];
+      S[2].noalias() -= T.rightCols(n) * J_free;
       if ((k + 1) % substeps_ == 0) {  // step j = k + 1 is a measured sample's
         const double weight = sqrt_weights_[c](static_cast<Eigen::Index>(k + 1) / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row)
-          E.row(row) = weight * w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+          E.row(row_position_[row]) =
+              weight * w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
       }
       std::swap(q[0], q[1]);
       std::swap(q[1], q[2]);
@@ -274,17 +338,17 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
     }
   }
   // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
-  Eigen::MatrixXd QtE = L.qr.householderQ().adjoint() * E;
-  L.coupling = L.qr.matrixQR().topLeftCorner(nz_, nz_).triangularView<Eigen::Upper>().solve(
-      QtE.topRows(nz_));
-  QtE.topRows(nz_).setZero();
-  L.reduced_jacobian = L.qr.householderQ() * QtE;
+  L.qr.ApplyQTranspose(E);
+  L.coupling = L.qr.RBlock().triangularView<Eigen::Upper>().solve(E.topRows(nz_));
+  E.topRows(nz_).setZero();
+  L.qr.ApplyQ(E);
+  L.reduced_jacobian = std::move(E);
   return true;
 }
 
 Eigen::VectorXd OutputErrorProblem::coefficients() const {
   CHECK(at_) << "the profile before a solve";
-  return at_->z.tail(num_coefficients_);
+  return at_->z.head(num_coefficients_).reverse();
 }
 
 std::optional<double> OutputErrorProblem::CostAt(const Eigen::VectorXd& theta) {
@@ -478,11 +542,10 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
   CHECK(at_) << "ProfileStdAtKnots before a solve";
   // The knot values as combinations of z.
   Eigen::MatrixXd knots_of_z = Eigen::MatrixXd::Zero(nz_, num_coefficients_);
-  knots_of_z.bottomRows(num_coefficients_) = ValuesOfCoefficients().transpose();
+  knots_of_z.topRows(num_coefficients_) = ValuesOfCoefficients().transpose().colwise().reverse();
   // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
   const Eigen::MatrixXd G =
-      at_->qr.matrixQR().topLeftCorner(nz_, nz_).triangularView<Eigen::Upper>().transpose().solve(
-          knots_of_z);
+      at_->qr.RBlock().transpose().triangularView<Eigen::Lower>().solve(knots_of_z);
   Eigen::VectorXd variance = G.colwise().squaredNorm().transpose();
   if (const auto C = ParameterCovariance()) {
     const Eigen::MatrixXd Y = at_->coupling.transpose() * knots_of_z;  // free x knots
@@ -496,12 +559,20 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   CHECK(at_) << "ProfileUnderSpectrumPrior before a solve";
   const int nc = num_coefficients_;
   // The inner problem reduced to the coefficients (the crossings' start states eliminated): its
-  // information S = R22^T R22 from the QR, and S c = h at the solution. The roughness prior's
-  // rows touch only the coefficients and have no right-hand side, so taking them out of S leaves
-  // the information of the data, the gauge and the bridge's start alone, with the same h.
-  const Eigen::MatrixXd R22 =
-      at_->qr.matrixQR().block(nz_ - nc, nz_ - nc, nc, nc).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd S = R22.transpose() * R22;
+  // information S, the Schur complement of the states' block in R^T R (the coefficients come
+  // first in R, backwards), and S c = h at the solution. The roughness prior's rows touch only
+  // the coefficients and have no right-hand side, so taking them out of S leaves the
+  // information of the data, the gauge and the bridge's start alone, with the same h.
+  const Eigen::MatrixXd R = at_->qr.RBlock().triangularView<Eigen::Upper>();
+  const Eigen::Index ns = nz_ - nc;
+  const Eigen::MatrixXd R11 = R.topLeftCorner(nc, nc), R12 = R.topRightCorner(nc, ns),
+                        R22 = R.bottomRightCorner(ns, ns);
+  const Eigen::MatrixXd states_information = R12.transpose() * R12 + R22.transpose() * R22;
+  const Eigen::MatrixXd cross = R12.transpose() * R11;  // states x coefficients
+  const Eigen::LLT<Eigen::MatrixXd> states_llt(states_information);
+  if (states_llt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::MatrixXd S =
+      (R11.transpose() * R11 - cross.transpose() * states_llt.solve(cross)).reverse();
   const Eigen::VectorXd h = S * coefficients();
   Eigen::MatrixXd M = S;
   const double w = 1.0 / (options_.roughness_sigma_m * options_.roughness_sigma_m);
@@ -525,7 +596,8 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   if (const auto C = ParameterCovariance()) {
     // The coefficients' sensitivity to the free parameters under this prior: the right-hand
     // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that.
-    const Eigen::MatrixXd Y = V * posterior->covariance * S * at_->coupling.bottomRows(nc);
+    const Eigen::MatrixXd Y =
+        V * posterior->covariance * S * at_->coupling.topRows(nc).colwise().reverse();
     covariance += Y * *C * Y.transpose();
   }
   // Relative to the least-squares line over the reference knots: T = I - B (Bw^T Bw)^-1 Bw^T.
@@ -552,7 +624,7 @@ std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
     const Eigen::Index samples = measured_[c].rows() - 2;
     Eigen::MatrixX2d r(samples, 2);
     for (Eigen::Index k = 0; k < samples; ++k, row += 2)
-      r.row(k) << residual(row), residual(row + 1);
+      r.row(k) << residual(row_position_[row]), residual(row_position_[row + 1]);
     out.push_back(std::move(r));
   }
   return out;
@@ -610,12 +682,13 @@ std::vector<std::vector<Eigen::MatrixX2d>> OutputErrorProblem::NullResiduals(int
   std::normal_distribution<double> normal;
   std::vector<std::vector<Eigen::MatrixX2d>> out;
   for (int d = 0; d < draws; ++d) {
-    Eigen::VectorXd w(rows_);
-    for (Eigen::Index i = 0; i < rows_; ++i) w(i) = normal(rng);
+    Eigen::MatrixXd w(rows_, 1);  // drawn in Linearize's row order, placed in the QR's
+    for (Eigen::Index i = 0; i < rows_; ++i) w(row_position_[i], 0) = normal(rng);
     // The least-squares residual of w: (I - Q1 Q1^T) w.
-    Eigen::VectorXd projected = at_->qr.householderQ().adjoint() * w;
-    projected.head(nz_).setZero();
-    out.push_back(MeasurementRows(at_->qr.householderQ() * projected));
+    at_->qr.ApplyQTranspose(w);
+    w.topRows(nz_).setZero();
+    at_->qr.ApplyQ(w);
+    out.push_back(MeasurementRows(w.col(0)));
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
 #include "railvbi/calibrate/spectrum_prior.h"
+#include "railvbi/calibrate/staircase_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
 
 namespace railvbi {
@@ -161,7 +162,15 @@ class OutputErrorProblem {
   Eigen::VectorXd coefficients() const;
   // The knot values as a linear map of the coefficients (knots x coefficients).
   Eigen::MatrixXd ValuesOfCoefficients() const;
-  Eigen::Index QIndex(int crossing, int sample) const { return 2 * n_ * crossing + n_ * sample; }
+  // z's layout, that of the staircase (StaircaseQR): the profile's coefficients backwards in x,
+  // then each crossing's first two states. A measurement row then starts at the last knot the
+  // axles have reached, and the rows sorted by their start (backwards in time) make a staircase.
+  Eigen::Index KnotColumn(int knot) const { return num_coefficients_ - 1 - knot; }
+  Eigen::Index QIndex(int crossing, int sample) const {
+    return num_coefficients_ + 2 * n_ * crossing + n_ * sample;
+  }
+  // Sets row_position_ and first_column_ (once: the rows' structure does not depend on theta).
+  void OrderRowsAsAStaircase();
 
   SmootherOptions options_;
   ProfileGrid grid_;
@@ -180,6 +189,9 @@ class OutputErrorProblem {
   int substeps_ = 1;
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
+  // A row's place in the staircase (by its index in Linearize's order), and each place's first
+  // nonzero column.
+  std::vector<Eigen::Index> row_position_, first_column_;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
 };
 

@@ -1,0 +1,83 @@
+#include "railvbi/calibrate/staircase_qr.h"
+
+#include <glog/logging.h>
+
+#include <Eigen/Householder>
+#include <Eigen/QR>
+#include <algorithm>
+
+namespace railvbi {
+namespace {
+
+// Wide enough for Eigen to apply a panel's reflectors as blocks (it does from 48 on), narrow
+// enough that a panel's rows follow the staircase closely.
+constexpr Eigen::Index kPanelWidth = 64;
+
+}  // namespace
+
+void StaircaseQR::Compute(Eigen::MatrixXd a, const std::vector<Eigen::Index>& first_column) {
+  const Eigen::Index m = a.rows(), n = a.cols();
+  CHECK_GE(m, n) << "StaircaseQR: fewer rows than columns";
+  CHECK_EQ(static_cast<Eigen::Index>(first_column.size()), m) << "StaircaseQR: one first per row";
+  CHECK(std::is_sorted(first_column.begin(), first_column.end()))
+      << "StaircaseQR: rows not in staircase order";
+  factors_ = std::move(a);
+  panels_.clear();
+  for (Eigen::Index j0 = 0; j0 < n; j0 += kPanelWidth) {
+    Panel panel;
+    panel.column = j0;
+    panel.width = std::min(kPanelWidth, n - j0);
+    const Eigen::Index last = j0 + panel.width - 1;
+    // The rows that reach the panel (first <= its last column), and at least down to its
+    // diagonal's end so that every column gets its reflector.
+    const Eigen::Index reach = std::upper_bound(first_column.begin(), first_column.end(), last) -
+                               first_column.begin();
+    panel.row_end = std::max(reach, std::min(m, last + 1));
+    Eigen::Ref<Eigen::MatrixXd> block =
+        factors_.block(j0, j0, panel.row_end - j0, panel.width);
+    Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(block);
+    panel.coefficients = qr.hCoeffs();
+    if (last + 1 < n) {
+      Eigen::Ref<Eigen::MatrixXd> trailing =
+          factors_.block(j0, last + 1, panel.row_end - j0, n - last - 1);
+      ApplyPanel(panel, /*transpose=*/true, &trailing);
+    }
+    panels_.push_back(std::move(panel));
+  }
+}
+
+template <typename Dest>
+void StaircaseQR::ApplyPanel(const Panel& panel, bool transpose, Dest* x) const {
+  const auto vectors =
+      factors_.block(panel.column, panel.column, panel.row_end - panel.column, panel.width);
+  const auto reflectors = Eigen::householderSequence(vectors, panel.coefficients);
+  if (transpose) {
+    reflectors.transpose().applyThisOnTheLeft(*x);
+  } else {
+    reflectors.applyThisOnTheLeft(*x);
+  }
+}
+
+void StaircaseQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
+  CHECK_EQ(x.rows(), rows()) << "StaircaseQR::ApplyQTranspose: rows";
+  for (const Panel& panel : panels_) {
+    Eigen::Ref<Eigen::MatrixXd> part = x.middleRows(panel.column, panel.row_end - panel.column);
+    ApplyPanel(panel, true, &part);
+  }
+}
+
+void StaircaseQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
+  CHECK_EQ(x.rows(), rows()) << "StaircaseQR::ApplyQ: rows";
+  for (auto it = panels_.rbegin(); it != panels_.rend(); ++it) {
+    Eigen::Ref<Eigen::MatrixXd> part = x.middleRows(it->column, it->row_end - it->column);
+    ApplyPanel(*it, false, &part);
+  }
+}
+
+Eigen::VectorXd StaircaseQR::Solve(const Eigen::VectorXd& b) const {
+  Eigen::MatrixXd y = b;
+  ApplyQTranspose(y);
+  return RBlock().triangularView<Eigen::Upper>().solve(y.topRows(cols()));
+}
+
+}  // namespace railvbi
