@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <random>
 
 #include "railvbi/calibrate/refined_kinematics.h"
+#include "railvbi/core/parallel_for.h"
+#include "railvbi/core/thread_count.h"
 #include "railvbi/core/input_error.h"
 
 namespace railvbi {
@@ -46,6 +49,15 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 // Its rows and columns are in the staircase order of StaircaseQR (the constructor's row_position_
 // and KnotColumn, QIndex).
 struct OutputErrorProblem::Linearization {
+  explicit Linearization(MatrixPool* from) : pool(from) {}
+  ~Linearization() {
+    pool->Return(qr.ReleaseStorage());
+    for (Eigen::MatrixXd& t : transitions) pool->Return(std::move(t));
+  }
+  Linearization(const Linearization&) = delete;
+  Linearization& operator=(const Linearization&) = delete;
+
+  MatrixPool* pool;  // the problem's: the large matrices come from it and go back to it
   Eigen::VectorXd theta;
   StaircaseQR qr;
   Eigen::VectorXd z;
@@ -55,6 +67,7 @@ struct OutputErrorProblem::Linearization {
   // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), the three n x n
   // blocks side by side, [T_previous, T_current, J_next^-1] for each step.
   std::vector<Eigen::MatrixXd> transitions;
+  int threads = 1;  // for the crossings' passes (Linearize's and the sensitivity's)
   // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free).
   Eigen::MatrixXd reduced_jacobian, coupling;
 };
@@ -65,10 +78,12 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     : options_(options),
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
-      theta_(Eigen::VectorXd::Zero(layout_.size())) {
+      theta_(Eigen::VectorXd::Zero(layout_.size())),
+      pool_((3 + ThreadCount(options.num_threads)) * (1 + crossings.size())) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
   substeps_ = options.substeps;
+  threads_ = ThreadCount(options.num_threads);
   std::tie(gauge_mean_, gauge_slope_) = GaugeTargets(StartCoefficients(grid_, crossings));
   for (size_t c = 0; c < crossings.size(); ++c) {
     const CrossingInput& input = crossings[c];
@@ -97,6 +112,7 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     // The start's second state one step (not one sample) after the first.
     start_q1_.push_back(start_q0_.back() +
                         (input.start.q.row(1).transpose() - start_q0_.back()) / substeps_);
+    measurement_row0_.push_back(measurement_rows_);
     measurement_rows_ += 2 * (N - 2);
     Eigen::VectorXd observed(N - 2);  // a lost sample is no measurement: weight 0
     for (int k = 1; k + 1 < N; ++k) observed(k - 1) = input.crossing->observed(k) ? 1.0 : 0.0;
@@ -146,11 +162,13 @@ void OutputErrorProblem::set_theta(const Eigen::VectorXd& theta) {
 }
 
 std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
-    const Eigen::VectorXd& theta, bool sensitivity) const {
-  auto lin = std::make_unique<Linearization>();
+    const Eigen::VectorXd& theta, bool sensitivity, int threads) const {
+  auto lin = std::make_unique<Linearization>(&pool_);
   Linearization& L = *lin;
   L.theta = theta;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows_, nz_);
+  L.threads = threads;
+  // Zero where a row may be nonzero.
+  Eigen::MatrixXd& A = L.qr.Start(nz_, first_column_, pool_.Take(rows_, nz_));
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
   const int n = n_, K = num_coefficients_;
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
@@ -158,10 +176,12 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
 
   // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
   // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
-  // only its trailing `active` columns are carried.
-  Eigen::Index row = 0;  // in Linearize's order; row_position_ places it
+  // only its trailing `active` columns are carried. The crossings' passes are independent
+  // (their own rows, their own states' columns).
   L.transitions.resize(num_crossings());
-  for (int c = 0; c < num_crossings(); ++c) {
+  std::vector<char> evaluated(num_crossings(), 0);
+  ParallelFor(num_crossings(), threads, [&](int c) {
+    Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_position_ places it
     const CrossingDynamics& dynamics = *dynamics_[c];
     const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
     const Eigen::Vector2d& w = measurement_info_[c];
@@ -175,7 +195,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     Eigen::Index active = 0;
     RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
     Eigen::MatrixXd& transitions = L.transitions[c];
-    transitions.resize(n, 3 * n * static_cast<Eigen::Index>(residuals_[c].size()));
+    transitions = pool_.Take(n, 3 * n * static_cast<Eigen::Index>(residuals_[c].size()));
     for (size_t k = 0; k < residuals_[c].size(); ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
       const std::vector<int>& knots = residual.knots();
@@ -188,7 +208,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots.col(i).data());
       Eigen::VectorXd r0(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return nullptr;
+      if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return;
       // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi.
       auto T = transitions.middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
       T.rightCols(n) = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(J_blocks[2])).inverse();
@@ -231,8 +251,11 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       std::swap(phi[0], phi[1]);
       std::swap(phi[1], phi[2]);
     }
-  }
+    evaluated[c] = 1;
+  });
+  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
   // The priors on z: roughness, gauge, the bridge at its start state.
+  Eigen::Index row = measurement_rows_;
   const double inv_roughness = 1.0 / options_.roughness_sigma_m;
   for (int i = 1; i + 1 < K; ++i, ++row) {
     const Eigen::Index at = row_position_[row];
@@ -265,7 +288,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   }
   CHECK_EQ(row, rows_);
 
-  L.qr.Compute(std::move(A), first_column_);
+  L.qr.Factorize();
   const Eigen::VectorXd diagonal = L.qr.AbsDiagonal();
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
@@ -297,8 +320,9 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(rows_, p);
   const Eigen::VectorXd coefficients = L.z.head(num_coefficients_).reverse();
-  Eigen::Index row = 0;
-  for (int c = 0; c < num_crossings(); ++c) {
+  std::vector<char> evaluated(num_crossings(), 0);
+  ParallelFor(num_crossings(), L.threads, [&](int c) {
+    Eigen::Index row = measurement_row0_[c];
     const CrossingDynamics& dynamics = *dynamics_[c];
     const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
     const Eigen::Vector2d& w = measurement_info_[c];
@@ -313,13 +337,13 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
                                                theta.data()};
       for (const int knot : knots) parameters.push_back(&coefficients(knot));
       Eigen::VectorXd r(n);
-      if (!residual.Evaluate(parameters.data(), r.data(), nullptr)) return false;
+      if (!residual.Evaluate(parameters.data(), r.data(), nullptr)) return;
       const auto T = L.transitions[c].middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
       q[2].noalias() = -T.rightCols(n) * r;
       parameters[2] = q[2].data();
       std::vector<double*> jacobians(parameters.size(), nullptr);
       jacobians[3] = J_theta.data();
-      if (!residual.Evaluate(parameters.data(), r.data(), jacobians.data())) return false;
+      if (!residual.Evaluate(parameters.data(), r.data(), jacobians.data())) return;
       Eigen::MatrixXd J_free(n, p);
       for (Eigen::Index j = 0; j < p; ++j) J_free.col(j) = J_theta.col(free_[j]);
       S[2].noalias() = T.leftCols(n) * S[0];
@@ -336,7 +360,9 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       std::swap(S[0], S[1]);
       std::swap(S[1], S[2]);
     }
-  }
+    evaluated[c] = 1;
+  });
+  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
   // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
   L.qr.ApplyQTranspose(E);
   L.coupling = L.qr.RBlock().triangularView<Eigen::Upper>().solve(E.topRows(nz_));
@@ -352,7 +378,7 @@ Eigen::VectorXd OutputErrorProblem::coefficients() const {
 }
 
 std::optional<double> OutputErrorProblem::CostAt(const Eigen::VectorXd& theta) {
-  std::unique_ptr<Linearization> lin = Linearize(theta, true);
+  std::unique_ptr<Linearization> lin = Linearize(theta, true, threads_);
   if (!lin) return std::nullopt;
   theta_ = theta;
   at_ = std::move(lin);
@@ -364,7 +390,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
   CHECK(options.IsValid(&why)) << why;
   const auto start = std::chrono::steady_clock::now();
   OutputErrorSummary summary;
-  if (!at_ || at_->theta != theta_) at_ = Linearize(theta_, true);
+  if (!at_ || at_->theta != theta_) at_ = Linearize(theta_, true, threads_);
   if (!at_) {
     summary.message = "the inner least-squares problem is singular at the start";
     summary.time_s = Seconds(start);
@@ -389,7 +415,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
       return t;
     };
     Eigen::VectorXd trial = along(1.0);
-    std::unique_ptr<Linearization> next = Linearize(trial, false);
+    std::unique_ptr<Linearization> next = Linearize(trial, false, threads_);
     const double gain = next ? (at_->cost - next->cost) / predicted : -1.0;
     // Kaufman's Jacobian leaves out a curvature term that the residuals' size (the noise's)
     // makes felt: the full step can overshoot by a steady factor. The parabola through the cost
@@ -399,7 +425,7 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
       const double alpha = curvature > 0.0 ? -slope / (2.0 * curvature) : 1.0;
       if (alpha > 0.1 && alpha < 0.95) {
         const Eigen::VectorXd shorter = along(alpha);
-        std::unique_ptr<Linearization> better = Linearize(shorter, false);
+        std::unique_ptr<Linearization> better = Linearize(shorter, false, threads_);
         if (better && better->cost < next->cost) {
           next = std::move(better);
           trial = shorter;
@@ -468,7 +494,7 @@ Eigen::MatrixXd OutputErrorProblem::InformationAt(const Linearization& L) const 
 bool OutputErrorProblem::ProjectedResiduals(const Eigen::VectorXd& theta,
                                             Eigen::VectorXd* residuals,
                                             Eigen::MatrixXd* jacobian) const {
-  const std::unique_ptr<Linearization> L = Linearize(theta, jacobian != nullptr);
+  const std::unique_ptr<Linearization> L = Linearize(theta, jacobian != nullptr, threads_);
   if (!L) return false;
   const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
   residuals->resize(rows_ + p);
@@ -518,7 +544,8 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
     if (i != j) others.push_back(i);
   double estimate = 0.0;
   for (int iteration = 0; iteration < 6; ++iteration) {
-    const std::unique_ptr<Linearization> L = Linearize(theta, true);
+    // One thread: the profile scans run concurrently (LikelihoodIntervals).
+    const std::unique_ptr<Linearization> L = Linearize(theta, true, 1);
     if (!L) return std::nullopt;
     const Eigen::VectorXd g = GradientAt(*L)(others);
     const Eigen::MatrixXd H = InformationAt(*L)(others, others);

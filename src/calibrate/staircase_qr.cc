@@ -15,13 +15,26 @@ constexpr Eigen::Index kPanelWidth = 64;
 
 }  // namespace
 
-void StaircaseQR::Compute(Eigen::MatrixXd a, const std::vector<Eigen::Index>& first_column) {
-  const Eigen::Index m = a.rows(), n = a.cols();
+void StaircaseQR::Compute(const Eigen::MatrixXd& a,
+                          const std::vector<Eigen::Index>& first_column) {
+  Eigen::MatrixXd& to_fill = Start(a.cols(), first_column);
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    CHECK(a.row(i).head(first_column[i]).isZero(0.0)) << "StaircaseQR: row " << i
+                                                       << " nonzero left of its first column";
+    to_fill.row(i).tail(a.cols() - first_column[i]) = a.row(i).tail(a.cols() - first_column[i]);
+  }
+  Factorize();
+}
+
+Eigen::MatrixXd& StaircaseQR::Start(Eigen::Index cols,
+                                    const std::vector<Eigen::Index>& first_column,
+                                    Eigen::MatrixXd storage) {
+  const Eigen::Index m = static_cast<Eigen::Index>(first_column.size()), n = cols;
   CHECK_GE(m, n) << "StaircaseQR: fewer rows than columns";
-  CHECK_EQ(static_cast<Eigen::Index>(first_column.size()), m) << "StaircaseQR: one first per row";
   CHECK(std::is_sorted(first_column.begin(), first_column.end()))
       << "StaircaseQR: rows not in staircase order";
-  factors_ = std::move(a);
+  factors_ = std::move(storage);
+  factors_.resize(m, n);  // unset (kept if already m x n): only the envelope is set below
   panels_.clear();
   for (Eigen::Index j0 = 0; j0 < n; j0 += kPanelWidth) {
     Panel panel;
@@ -33,16 +46,30 @@ void StaircaseQR::Compute(Eigen::MatrixXd a, const std::vector<Eigen::Index>& fi
     const Eigen::Index reach = std::upper_bound(first_column.begin(), first_column.end(), last) -
                                first_column.begin();
     panel.row_end = std::max(reach, std::min(m, last + 1));
-    Eigen::Ref<Eigen::MatrixXd> block =
-        factors_.block(j0, j0, panel.row_end - j0, panel.width);
+    // Every later panel's rows include these: the panel's columns are read down to row_end.
+    factors_.block(0, j0, panel.row_end, panel.width).setZero();
+    panels_.push_back(std::move(panel));
+  }
+  return factors_;
+}
+
+Eigen::MatrixXd StaircaseQR::ReleaseStorage() {
+  panels_.clear();
+  return std::move(factors_);
+}
+
+void StaircaseQR::Factorize() {
+  const Eigen::Index n = cols();
+  for (Panel& panel : panels_) {
+    const Eigen::Index j0 = panel.column, end = j0 + panel.width;
+    Eigen::Ref<Eigen::MatrixXd> block = factors_.block(j0, j0, panel.row_end - j0, panel.width);
     Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(block);
     panel.coefficients = qr.hCoeffs();
-    if (last + 1 < n) {
+    if (end < n) {
       Eigen::Ref<Eigen::MatrixXd> trailing =
-          factors_.block(j0, last + 1, panel.row_end - j0, n - last - 1);
+          factors_.block(j0, end, panel.row_end - j0, n - end);
       ApplyPanel(panel, /*transpose=*/true, &trailing);
     }
-    panels_.push_back(std::move(panel));
   }
 }
 

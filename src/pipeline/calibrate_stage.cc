@@ -1,18 +1,17 @@
 #include "railvbi/pipeline/calibrate_stage.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <future>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/core/input_error.h"
+#include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
 #include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/parameters_files.h"
@@ -98,22 +97,15 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
   const int scans = 2 * static_cast<int>(theta_std.size());
   const double at_solution = problem.cost();
   std::vector<LikelihoodInterval> sides(scans);
-  std::atomic<int> next{0};
-  const auto work = [&] {
-    for (int s = next++; s < scans; s = next++) {
-      const int j = s / 2;
-      const auto rise = [&](double offset) -> std::optional<double> {
-        const std::optional<double> cost = problem.ProfiledCost(j, offset);
-        if (!cost) return std::nullopt;
-        return *cost - at_solution;
-      };
-      sides[s] = ScanProfileLikelihood(rise, theta_std(j), {}, s % 2 == 0 ? +1 : -1);
-    }
-  };
-  const int threads = std::min(ThreadCount(num_threads), scans);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  for (std::thread& t : pool) t.join();
+  ParallelFor(scans, ThreadCount(num_threads), [&](int s) {
+    const int j = s / 2;
+    const auto rise = [&](double offset) -> std::optional<double> {
+      const std::optional<double> cost = problem.ProfiledCost(j, offset);
+      if (!cost) return std::nullopt;
+      return *cost - at_solution;
+    };
+    sides[s] = ScanProfileLikelihood(rise, theta_std(j), {}, s % 2 == 0 ? +1 : -1);
+  });
   std::vector<LikelihoodInterval> intervals;
   for (int j = 0; 2 * j < scans; ++j)
     intervals.push_back(MergeSides(sides[2 * j], sides[2 * j + 1]));
@@ -261,7 +253,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   r.initial_cost = s.initial_cost;
   r.final_cost = s.final_cost;
   r.solve_time_s = s.time_s;
-  r.linear_solver = "output error: dense Householder QR of the inner problem";
+  r.linear_solver = "output error: staircase Householder QR of the inner problem";
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
   r.num_residuals = problem.num_residuals();
   r.message = s.message;

@@ -16,6 +16,7 @@
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/calibrate/staircase_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
+#include "railvbi/core/matrix_pool.h"
 
 namespace railvbi {
 
@@ -56,8 +57,10 @@ struct OutputErrorOptions {
 // parameters theta the car-body accelerations are an affine function of z = (each crossing's
 // q_0 and q_1, the profile's B-spline coefficients). The inner problem, min over z of the
 // whitened measurement residuals and the priors on z (roughness, gauge, the bridge at its start
-// state), is a dense linear least-squares problem solved by Householder QR (no normal
-// equations: the gauge and the priors span 1e12 in scale). theta takes Levenberg-Marquardt
+// state), is a linear least-squares problem solved by Householder QR (no normal equations: the
+// gauge and the priors span 1e12 in scale), in staircase form (StaircaseQR): a state depends
+// only on the knots the axles have reached, so with the rows backwards in time and the knots
+// backwards in x each row starts where its crossing's axles had got to. theta takes Levenberg-Marquardt
 // steps on the reduced cost (variable projection, Kaufman's Jacobian from the sensitivity
 // recursion of the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
@@ -154,8 +157,10 @@ class OutputErrorProblem {
   // The measurement rows of a residual vector, per crossing.
   std::vector<Eigen::MatrixX2d> MeasurementRows(const Eigen::VectorXd& residual) const;
   // Solves the inner problem at `theta`; with `sensitivity` also the reduced Jacobian of the
-  // free parameters. Nothing when the inner problem is singular.
-  std::unique_ptr<Linearization> Linearize(const Eigen::VectorXd& theta, bool sensitivity) const;
+  // free parameters; the crossings' passes on up to `threads` threads. Nothing when the inner
+  // problem is singular.
+  std::unique_ptr<Linearization> Linearize(const Eigen::VectorXd& theta, bool sensitivity,
+                                           int threads) const;
   // The reduced Jacobian of the free parameters at a solved linearization (once).
   // False when a residual cannot be evaluated (the point is then unusable).
   bool AddSensitivity(Linearization* lin) const;
@@ -187,11 +192,18 @@ class OutputErrorProblem {
   double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
   int n_ = 0;
   int substeps_ = 1;
+  int threads_ = 1;  // ThreadCount(options.num_threads)
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
+  std::vector<Eigen::Index> measurement_row0_;  // each crossing's first, in Linearize's order
   // A row's place in the staircase (by its index in Linearize's order), and each place's first
   // nonzero column.
   std::vector<Eigen::Index> row_position_, first_column_;
+  // The linearizations' large matrices, reused: as many as a calibration step holds at once
+  // (the solution, a trial and a shorter one) and the scans' (one per thread), for each of its
+  // factor and its crossings' recurrences. Before at_, which returns its matrices to it when
+  // destroyed.
+  mutable MatrixPool pool_;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
 };
 

@@ -15,13 +15,24 @@ namespace railvbi {
 // rows run backwards in time and its profile columns backwards in x (docs/calibration.md).
 class StaircaseQR {
  public:
-  // Factorizes `a` in place (rows >= cols). first_column: one per row, nondecreasing; a row
-  // may be zero to the right of its first column too (only the left side is exploited).
-  void Compute(Eigen::MatrixXd a, const std::vector<Eigen::Index>& first_column);
+  // Factorizes `a` (rows >= cols). first_column: one per row, nondecreasing; a row may be zero
+  // to the right of its first column too (only the left side is exploited).
+  void Compute(const Eigen::MatrixXd& a, const std::vector<Eigen::Index>& first_column);
+  // The same in two steps, without a copy: Start returns the matrix to fill, zero where the
+  // factorization reads it (below each panel's rows it is left unset, never read nor touched:
+  // fresh memory there costs nothing); fill only entries right of each row's first column,
+  // then Factorize.
+  // `storage` (moved in, of any size) is reused when it is already rows x cols.
+  Eigen::MatrixXd& Start(Eigen::Index cols, const std::vector<Eigen::Index>& first_column,
+                         Eigen::MatrixXd storage = {});
+  // Gives the factor's storage back (for reuse); the factorization is then empty.
+  Eigen::MatrixXd ReleaseStorage();
+  void Factorize();
 
   Eigen::Index rows() const { return factors_.rows(); }
   Eigen::Index cols() const { return factors_.cols(); }
-  // R: the upper triangle of the leading cols x cols block (below it: the reflectors).
+  // R: the upper triangle of the leading cols x cols block (below it: the reflectors, or
+  // unset entries; read it through triangularView<Upper>).
   Eigen::Block<const Eigen::MatrixXd> RBlock() const {
     return factors_.topLeftCorner(cols(), cols());
   }
@@ -36,7 +47,7 @@ class StaircaseQR {
  private:
   struct Panel {
     Eigen::Index column = 0, width = 0, row_end = 0;  // rows [column, row_end)
-    Eigen::VectorXd coefficients;                     // the reflectors' tau
+    Eigen::VectorXd coefficients;                     // the reflectors' tau, once factorized
   };
   template <typename Dest>
   void ApplyPanel(const Panel& panel, bool transpose, Dest* x) const;
