@@ -37,6 +37,12 @@ class MatrixPool {
     if (spare_.size() < capacity_) spare_.push_back(std::move(m));
   }
 
+  // How many matrices it holds.
+  size_t num_spare() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return spare_.size();
+  }
+
  private:
   const size_t capacity_;
   std::mutex mutex_;
