@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "flags.h"
+#include "huge_pages.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
 #include "railvbi/core/signal_cleanup.h"
@@ -197,4 +198,7 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace railvbi::app
 
-int main(int argc, char** argv) { return railvbi::app::Main(argc, argv); }
+int main(int argc, char** argv) {
+  railvbi::app::RestartWithTransparentHugePages(argv);
+  return railvbi::app::Main(argc, argv);
+}

@@ -1,0 +1,18 @@
+#ifndef RAILVBI_APPS_HUGE_PAGES_H_
+#define RAILVBI_APPS_HUGE_PAGES_H_
+
+namespace railvbi::app {
+
+// Restarts the process (same program, same arguments, same pid) with glibc's malloc asking the
+// kernel for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1; glibc >= 2.35), then
+// returns there; returns at once when GLIBC_TUNABLES already names glibc.malloc.hugetlb (the
+// restarted process, or a user's own choice: =0 opts out) or when the restart fails. Why: where
+// the kernel's THP mode is `madvise` (the Debian default) every fresh 4 KiB page costs a fault,
+// 8.5-8.8 us each on the virtual machines this was measured on, and the solvers touch 0.1-2 GB
+// of fresh memory: the smoother spent 60% of its time there (docs/performance.md). Call first in
+// main, before any thread, handler or file exists.
+void RestartWithTransparentHugePages(char** argv);
+
+}  // namespace railvbi::app
+
+#endif  // RAILVBI_APPS_HUGE_PAGES_H_
