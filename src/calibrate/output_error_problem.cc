@@ -12,6 +12,7 @@
 #include <random>
 
 #include "railvbi/calibrate/refined_kinematics.h"
+#include "railvbi/calibrate/split_recurrence_step.h"
 #include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
 #include "railvbi/core/input_error.h"
@@ -194,6 +195,9 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     starts_of[1].rightCols(n).setIdentity();
     Eigen::Index active = 0;
     RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
+    SplitRecurrenceStep split;
+    // The states whose rows of knots_of have been coupled to the knots (the others are zero).
+    std::vector<char> reads_knots(n, 0);
     Eigen::MatrixXd& transitions = L.transitions[c];
     transitions = pool_.Take(n, 3 * n * static_cast<Eigen::Index>(residuals_[c].size()));
     for (size_t k = 0; k < residuals_[c].size(); ++k) {
@@ -209,21 +213,19 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       Eigen::VectorXd r0(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
       if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return;
-      // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi.
+      // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
+      // the blocks the step couples (the bridge modes of spans without an axle are free).
       auto T = transitions.middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
-      T.rightCols(n) = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(J_blocks[2])).inverse();
-      T.leftCols(n).noalias() = -T.rightCols(n) * J_blocks[0];
-      T.middleCols(n, n).noalias() = -T.rightCols(n) * J_blocks[1];
+      split.Solve(J_blocks[0], J_blocks[1], J_blocks[2], J_knots, T);
       const auto T_previous = T.leftCols(n), T_current = T.middleCols(n, n),
                  J_next_inverse = T.rightCols(n);
       for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
       const Eigen::Index first = K - active;
-      knots_of[2].rightCols(active).noalias() = T_previous * knots_of[0].rightCols(active);
-      knots_of[2].rightCols(active).noalias() += T_current * knots_of[1].rightCols(active);
+      for (const int i : split.coupled()) reads_knots[i] = 1;
+      split.Advance(knots_of[0], knots_of[1], first, active, &reads_knots, &knots_of[2]);
       for (size_t i = 0; i < knots.size(); ++i)
-        knots_of[2].col(KnotColumn(knots[i])).noalias() -= J_next_inverse * J_knots.col(i);
-      starts_of[2].noalias() = T_previous * starts_of[0];
-      starts_of[2].noalias() += T_current * starts_of[1];
+        split.SubtractSolved(J_knots.col(i), KnotColumn(knots[i]), &knots_of[2]);
+      split.Advance(starts_of[0], starts_of[1], 0, 2 * n, nullptr, &starts_of[2]);
       phi[2].noalias() = T_previous * phi[0];
       phi[2].noalias() += T_current * phi[1];
       phi[2].noalias() -= J_next_inverse * r0;

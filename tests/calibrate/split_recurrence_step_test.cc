@@ -1,0 +1,107 @@
+// SplitRecurrenceStep against the whole state's dense algebra: random steps whose Jacobians
+// couple a random subset of the states (the others diagonal, as a bridge mode of a span without
+// an axle), the transitions and the advanced matrices compared entry by entry.
+
+#include "railvbi/calibrate/split_recurrence_step.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+#include <vector>
+
+namespace railvbi {
+namespace {
+
+using RowMajorMatrix = SplitRecurrenceStep::RowMajorMatrix;
+
+struct RandomStep {
+  RowMajorMatrix J[3];
+  Eigen::MatrixXd J_knots;
+  std::vector<char> coupled;
+};
+
+// n states of which those with `coupled` set share dense blocks; a diagonally dominant J_next.
+RandomStep MakeStep(int n, int knots, double coupled_share, std::mt19937* rng) {
+  std::uniform_real_distribution<double> value(-1.0, 1.0), unit(0.0, 1.0);
+  RandomStep s;
+  s.coupled.resize(n);
+  for (int i = 0; i < n; ++i) s.coupled[i] = unit(*rng) < coupled_share;
+  for (RowMajorMatrix& J : s.J) {
+    J = RowMajorMatrix::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        if (i == j || (s.coupled[i] && s.coupled[j])) J(i, j) = value(*rng);
+      }
+    }
+  }
+  s.J[2].diagonal().array() += 3.0 * n;
+  s.J_knots = Eigen::MatrixXd::Zero(n, knots);
+  for (int i = 0; i < n; ++i) {
+    if (s.coupled[i]) {
+      for (int j = 0; j < knots; ++j) s.J_knots(i, j) = value(*rng);
+    }
+  }
+  return s;
+}
+
+TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  for (const double share : {0.0, 0.3, 0.7, 1.0}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      const int n = 3 + trial * 7, knots = 4, columns = 12, first = 3, count = 7;
+      const RandomStep s = MakeStep(n, knots, share, &rng);
+      SplitRecurrenceStep split;
+      Eigen::MatrixXd T(n, 3 * n);
+      split.Solve(s.J[0], s.J[1], s.J[2], s.J_knots, T);
+
+      const Eigen::MatrixXd J_next_inverse = Eigen::MatrixXd(s.J[2]).inverse();
+      Eigen::MatrixXd expected(n, 3 * n);
+      expected << -J_next_inverse * s.J[0], -J_next_inverse * s.J[1], J_next_inverse;
+      EXPECT_LE((T - expected).cwiseAbs().maxCoeff(), 1e-13) << "share " << share << " n " << n;
+      for (const int i : split.coupled()) EXPECT_TRUE(s.coupled[i] || share == 0.0);
+
+      // Operands zero on the rows not in use (as never-coupled states' rows of knots_of are).
+      std::vector<char> in_use(n, 1);
+      Eigen::MatrixXd previous = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
+      Eigen::MatrixXd current = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
+      for (int i = 0; i < n; i += 4) {
+        if (s.coupled[i]) continue;
+        in_use[i] = 0;
+        previous.row(i).setZero();
+        current.row(i).setZero();
+      }
+      Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n, columns);
+      split.Advance(previous, current, first, count, &in_use, &next);
+      const Eigen::VectorXd v = s.J_knots.col(2);
+      split.SubtractSolved(v, first + 1, &next);
+      Eigen::MatrixXd whole = Eigen::MatrixXd::Zero(n, columns);
+      whole.middleCols(first, count) = expected.leftCols(n) * previous.middleCols(first, count) +
+                                       expected.middleCols(n, n) * current.middleCols(first, count);
+      whole.col(first + 1) -= J_next_inverse * v;
+      EXPECT_LE((next - whole).cwiseAbs().maxCoeff(), 1e-13) << "share " << share << " n " << n;
+    }
+  }
+}
+
+// A state coupled only through its load from the profile (a nonzero row of J_knots) is coupled:
+// J_next^-1 J_knots must reach it.
+TEST(SplitRecurrenceStep, ALoadFromTheProfileCouplesAState) {
+  const int n = 4;
+  RowMajorMatrix J[3];
+  for (RowMajorMatrix& block : J) block = RowMajorMatrix::Identity(n, n);
+  J[2](0, 1) = J[2](1, 0) = 0.5;
+  Eigen::MatrixXd J_knots = Eigen::MatrixXd::Zero(n, 2);
+  J_knots(3, 1) = 2.0;
+  SplitRecurrenceStep split;
+  Eigen::MatrixXd T(n, 3 * n);
+  split.Solve(J[0], J[1], J[2], J_knots, T);
+  EXPECT_EQ(split.coupled(), (std::vector<int>{0, 1, 3}));
+  Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n, 2);
+  split.SubtractSolved(J_knots.col(1), 1, &next);
+  EXPECT_DOUBLE_EQ(next(3, 1), -2.0);
+}
+
+}  // namespace
+}  // namespace railvbi
