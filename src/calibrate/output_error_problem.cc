@@ -51,23 +51,19 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 // and KnotColumn, QIndex).
 struct OutputErrorProblem::Linearization {
   explicit Linearization(MatrixPool* from) : pool(from) {}
-  ~Linearization() {
-    pool->Return(qr.ReleaseStorage());
-    for (Eigen::MatrixXd& t : transitions) pool->Return(std::move(t));
-  }
+  ~Linearization() { pool->Return(qr.ReleaseStorage()); }
   Linearization(const Linearization&) = delete;
   Linearization& operator=(const Linearization&) = delete;
 
-  MatrixPool* pool;  // the problem's: the large matrices come from it and go back to it
+  MatrixPool* pool;  // the problem's: the factor's matrix comes from it and goes back to it
   Eigen::VectorXd theta;
   StaircaseQR qr;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
   // Per crossing and step, the recurrence solved for q_{k+1} (it depends on theta only):
-  // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), the three n x n
-  // blocks side by side, [T_previous, T_current, J_next^-1] for each step.
-  std::vector<Eigen::MatrixXd> transitions;
+  // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), in its coupled blocks.
+  std::vector<std::vector<SplitRecurrenceStep>> steps;
   int threads = 1;  // for the crossings' passes (Linearize's and the sensitivity's)
   // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free).
   Eigen::MatrixXd reduced_jacobian, coupling;
@@ -80,7 +76,7 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
       theta_(Eigen::VectorXd::Zero(layout_.size())),
-      pool_((3 + ThreadCount(options.num_threads)) * (1 + crossings.size())) {
+      pool_(3 + ThreadCount(options.num_threads)) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
   substeps_ = options.substeps;
@@ -179,7 +175,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
   // only its trailing `active` columns are carried. The crossings' passes are independent
   // (their own rows, their own states' columns).
-  L.transitions.resize(num_crossings());
+  L.steps.resize(num_crossings());
   std::vector<char> evaluated(num_crossings(), 0);
   ParallelFor(num_crossings(), threads, [&](int c) {
     Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_position_ places it
@@ -195,11 +191,11 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     starts_of[1].rightCols(n).setIdentity();
     Eigen::Index active = 0;
     RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
-    SplitRecurrenceStep split;
     // The states whose rows of knots_of have been coupled to the knots (the others are zero).
     std::vector<char> reads_knots(n, 0);
-    Eigen::MatrixXd& transitions = L.transitions[c];
-    transitions = pool_.Take(n, 3 * n * static_cast<Eigen::Index>(residuals_[c].size()));
+    SplitRecurrenceStep::Scratch scratch;
+    std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+    steps.resize(residuals_[c].size());
     for (size_t k = 0; k < residuals_[c].size(); ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
       const std::vector<int>& knots = residual.knots();
@@ -215,20 +211,17 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return;
       // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
       // the blocks the step couples (the bridge modes of spans without an axle are free).
-      auto T = transitions.middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
-      split.Solve(J_blocks[0], J_blocks[1], J_blocks[2], J_knots, T);
-      const auto T_previous = T.leftCols(n), T_current = T.middleCols(n, n),
-                 J_next_inverse = T.rightCols(n);
+      const SplitRecurrenceStep& step = steps[k] =
+          SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_knots);
       for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
       const Eigen::Index first = K - active;
-      for (const int i : split.coupled()) reads_knots[i] = 1;
-      split.Advance(knots_of[0], knots_of[1], first, active, &reads_knots, &knots_of[2]);
+      for (const int i : step.coupled()) reads_knots[i] = 1;
+      step.Advance(knots_of[0], knots_of[1], first, active, &reads_knots, &scratch, knots_of[2]);
       for (size_t i = 0; i < knots.size(); ++i)
-        split.SubtractSolved(J_knots.col(i), KnotColumn(knots[i]), &knots_of[2]);
-      split.Advance(starts_of[0], starts_of[1], 0, 2 * n, nullptr, &starts_of[2]);
-      phi[2].noalias() = T_previous * phi[0];
-      phi[2].noalias() += T_current * phi[1];
-      phi[2].noalias() -= J_next_inverse * r0;
+        step.SubtractSolved(J_knots.col(i), &scratch, knots_of[2].col(KnotColumn(knots[i])));
+      step.Advance(starts_of[0], starts_of[1], 0, 2 * n, nullptr, &scratch, starts_of[2]);
+      step.Advance(phi[0], phi[1], 0, 1, nullptr, &scratch, phi[2]);
+      step.SubtractSolved(r0, &scratch, phi[2]);
       // The car-body accelerations measured at sample k are the second differences of the
       // states at steps j - 1, j, j + 1, for j = k * substeps.
       const int j = static_cast<int>(k) + 1;
@@ -332,6 +325,7 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
     Eigen::MatrixXd S[3] = {Eigen::MatrixXd::Zero(n, p), Eigen::MatrixXd::Zero(n, p),
                             Eigen::MatrixXd::Zero(n, p)};
     RowMajor J_theta(n, layout_.size());
+    SplitRecurrenceStep::Scratch scratch;
     for (size_t k = 0; k < residuals_[c].size(); ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
       const std::vector<int>& knots = residual.knots();
@@ -340,17 +334,17 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
       for (const int knot : knots) parameters.push_back(&coefficients(knot));
       Eigen::VectorXd r(n);
       if (!residual.Evaluate(parameters.data(), r.data(), nullptr)) return;
-      const auto T = L.transitions[c].middleCols(3 * n * static_cast<Eigen::Index>(k), 3 * n);
-      q[2].noalias() = -T.rightCols(n) * r;
+      const SplitRecurrenceStep& step = L.steps[c][k];
+      q[2].setZero();
+      step.SubtractSolved(r, &scratch, q[2]);
       parameters[2] = q[2].data();
       std::vector<double*> jacobians(parameters.size(), nullptr);
       jacobians[3] = J_theta.data();
       if (!residual.Evaluate(parameters.data(), r.data(), jacobians.data())) return;
       Eigen::MatrixXd J_free(n, p);
       for (Eigen::Index j = 0; j < p; ++j) J_free.col(j) = J_theta.col(free_[j]);
-      S[2].noalias() = T.leftCols(n) * S[0];
-      S[2].noalias() += T.middleCols(n, n) * S[1];
-      S[2].noalias() -= T.rightCols(n) * J_free;
+      step.Advance(S[0], S[1], 0, p, nullptr, &scratch, S[2]);
+      step.SubtractSolved(J_free, &scratch, S[2]);
       if ((k + 1) % substeps_ == 0) {  // step j = k + 1 is a measured sample's
         const double weight = sqrt_weights_[c](static_cast<Eigen::Index>(k + 1) / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row)

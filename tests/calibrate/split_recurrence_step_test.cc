@@ -52,15 +52,14 @@ TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
     for (int trial = 0; trial < 5; ++trial) {
       const int n = 3 + trial * 7, knots = 4, columns = 12, first = 3, count = 7;
       const RandomStep s = MakeStep(n, knots, share, &rng);
-      SplitRecurrenceStep split;
-      Eigen::MatrixXd T(n, 3 * n);
-      split.Solve(s.J[0], s.J[1], s.J[2], s.J_knots, T);
+      const SplitRecurrenceStep split(s.J[0], s.J[1], s.J[2], s.J_knots);
+      const Eigen::MatrixXd T = split.Transitions();
 
       const Eigen::MatrixXd J_next_inverse = Eigen::MatrixXd(s.J[2]).inverse();
       Eigen::MatrixXd expected(n, 3 * n);
       expected << -J_next_inverse * s.J[0], -J_next_inverse * s.J[1], J_next_inverse;
       EXPECT_LE((T - expected).cwiseAbs().maxCoeff(), 1e-13) << "share " << share << " n " << n;
-      for (const int i : split.coupled()) EXPECT_TRUE(s.coupled[i] || share == 0.0);
+      for (const int i : split.coupled()) EXPECT_TRUE(s.coupled[i]) << "state " << i;
 
       // Operands zero on the rows not in use (as never-coupled states' rows of knots_of are).
       std::vector<char> in_use(n, 1);
@@ -72,15 +71,20 @@ TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
         previous.row(i).setZero();
         current.row(i).setZero();
       }
+      SplitRecurrenceStep::Scratch scratch;
       Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n, columns);
-      split.Advance(previous, current, first, count, &in_use, &next);
+      split.Advance(previous, current, first, count, &in_use, &scratch, next);
       const Eigen::VectorXd v = s.J_knots.col(2);
-      split.SubtractSolved(v, first + 1, &next);
+      split.SubtractSolved(v, &scratch, next.col(first + 1));
+      // A whole right-hand side (as the sensitivity pass's, nonzero on the free rows too).
+      const Eigen::MatrixXd rest = Eigen::MatrixXd::NullaryExpr(n, 3, [&] { return value(rng); });
+      split.SubtractSolved(rest, &scratch, next.rightCols(3));
       Eigen::MatrixXd whole = Eigen::MatrixXd::Zero(n, columns);
       whole.middleCols(first, count) = expected.leftCols(n) * previous.middleCols(first, count) +
                                        expected.middleCols(n, n) * current.middleCols(first, count);
       whole.col(first + 1) -= J_next_inverse * v;
-      EXPECT_LE((next - whole).cwiseAbs().maxCoeff(), 1e-13) << "share " << share << " n " << n;
+      whole.rightCols(3) -= J_next_inverse * rest;
+      EXPECT_LE((next - whole).cwiseAbs().maxCoeff(), 1e-12) << "share " << share << " n " << n;
     }
   }
 }
@@ -94,12 +98,11 @@ TEST(SplitRecurrenceStep, ALoadFromTheProfileCouplesAState) {
   J[2](0, 1) = J[2](1, 0) = 0.5;
   Eigen::MatrixXd J_knots = Eigen::MatrixXd::Zero(n, 2);
   J_knots(3, 1) = 2.0;
-  SplitRecurrenceStep split;
-  Eigen::MatrixXd T(n, 3 * n);
-  split.Solve(J[0], J[1], J[2], J_knots, T);
+  const SplitRecurrenceStep split(J[0], J[1], J[2], J_knots);
   EXPECT_EQ(split.coupled(), (std::vector<int>{0, 1, 3}));
+  SplitRecurrenceStep::Scratch scratch;
   Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n, 2);
-  split.SubtractSolved(J_knots.col(1), 1, &next);
+  split.SubtractSolved(J_knots.col(1), &scratch, next.col(1));
   EXPECT_DOUBLE_EQ(next(3, 1), -2.0);
 }
 

@@ -2,7 +2,6 @@
 #define RAILVBI_CALIBRATE_OUTPUT_ERROR_PROBLEM_H_
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 #include <memory>
 #include <optional>
 #include <string>
@@ -199,10 +198,9 @@ class OutputErrorProblem {
   // A row's place in the staircase (by its index in Linearize's order), and each place's first
   // nonzero column.
   std::vector<Eigen::Index> row_position_, first_column_;
-  // The linearizations' large matrices, reused: as many as a calibration step holds at once
-  // (the solution, a trial and a shorter one) and the scans' (one per thread), for each of its
-  // factor and its crossings' recurrences. Before at_, which returns its matrices to it when
-  // destroyed.
+  // The linearizations' factor matrices, reused: as many as a calibration step holds at once
+  // (the solution, a trial and a shorter one) and the scans' (one per thread). Before at_, which
+  // returns its matrix to it when destroyed.
   mutable MatrixPool pool_;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
 };
