@@ -5,12 +5,15 @@ namespace railvbi::app {
 
 // Restarts the process (same program, same arguments, same pid) with glibc's malloc asking the
 // kernel for transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1; glibc >= 2.35), then
-// returns there; returns at once when GLIBC_TUNABLES already names glibc.malloc.hugetlb (the
-// restarted process, or a user's own choice: =0 opts out) or when the restart fails. Why: where
-// the kernel's THP mode is `madvise` (the Debian default) every fresh 4 KiB page costs a fault,
-// 8.5-8.8 us each on the virtual machines this was measured on, and the solvers touch 0.1-2 GB
-// of fresh memory: the smoother spent 60% of its time there (docs/performance.md). Call first in
-// main, before any thread, handler or file exists.
+// returns there. Why: where the kernel's THP mode is `madvise` (the Debian default) every fresh
+// 4 KiB page costs a fault, 8.5-8.8 us each on the virtual machines this was measured on, and
+// the solvers touch 0.1-2 GB of fresh memory: the smoother spent 60% of its time there
+// (docs/performance.md). Returns at once, without restarting, when GLIBC_TUNABLES already names
+// glibc.malloc.hugetlb (a user's own choice: =0 opts out), in the restarted process (marked by
+// RAILVBI_RESTARTED, whatever glibc made of the tunable), in a setuid or otherwise secure
+// process, when the running executable is not this program (a launcher such as valgrind or
+// the dynamic loader runs it), and when the restart fails. Call first in main, before the
+// program's own threads, handlers or files exist.
 void RestartWithTransparentHugePages(char** argv);
 
 }  // namespace railvbi::app

@@ -1,10 +1,13 @@
 // railvbi restarts itself once with glibc's transparent huge pages for malloc
 // (apps/huge_pages.h): same pid, same arguments, the tunable added to the environment; a user's
-// own GLIBC_TUNABLES setting of it is left alone. The program is held while it reads its config
-// from a FIFO, so that its /proc entries can be read after the restart, without a race.
+// own GLIBC_TUNABLES setting of it is left alone, a restarted process does not restart again,
+// and a launcher (the dynamic loader run as a program) is not restarted in its place. The
+// program is held while it reads its config from a FIFO, so that its /proc entries can be read
+// after the restart, without a race.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,13 +40,17 @@ struct HeldRun {
 };
 
 // Runs `railvbi simulate --config FIFO --out DIR` with GLIBC_TUNABLES set to `tunables` (unset
-// when absent); once the program blocks on opening the FIFO, reads its environment and command
-// line, then feeds it a config that is bad input and collects its exit code.
-HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables) {
+// when absent) and RAILVBI_RESTARTED set when `marked`; once the program blocks on opening the
+// FIFO, reads its environment and command line, then feeds it a config that is bad input and
+// collects its exit code.
+HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables, bool marked = false) {
   const fs::path dir = railvbi::testing_support::FreshScratchDir("huge_pages");
   const fs::path fifo = dir / "config.yaml";
   const fs::path out = dir / "out";
-  EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  if (mkfifo(fifo.c_str(), 0600) != 0) {
+    ADD_FAILURE() << "mkfifo " << fifo;
+    return {};
+  }
   const pid_t pid = fork();
   if (pid == 0) {
     const int null = ::open("/dev/null", O_WRONLY);
@@ -53,6 +60,11 @@ HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables) {
       setenv("GLIBC_TUNABLES", tunables->c_str(), 1);
     } else {
       unsetenv("GLIBC_TUNABLES");
+    }
+    if (marked) {
+      setenv("RAILVBI_RESTARTED", "1", 1);
+    } else {
+      unsetenv("RAILVBI_RESTARTED");
     }
     const std::vector<const char*> argv = {RAILVBI_BINARY, "simulate", "--config", fifo.c_str(),
                                            "--out",        out.c_str(), nullptr};
@@ -69,6 +81,7 @@ HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables) {
     if (writer < 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   EXPECT_GE(writer, 0) << "railvbi never opened its config";
+  if (writer < 0) kill(pid, SIGKILL);
   run.environment = ProcFile(pid, "environ");
   run.command_line = ProcFile(pid, "cmdline");
   if (writer >= 0) {
@@ -83,7 +96,7 @@ HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables) {
   return run;
 }
 
-// Whether the raw environment holds `text`. Not parsed into entries: glibc tokenizes
+// Whether the raw environment holds `text`. Not parsed into entries: glibc 2.35-2.38 tokenizes
 // GLIBC_TUNABLES in place at start-up (a NUL at each ':'), which /proc shows.
 bool Holds(const std::string& environment, const std::string& text) {
   return environment.find(text) != std::string::npos;
@@ -110,6 +123,30 @@ TEST(HugePages, AUsersOwnSettingIsLeftAlone) {
   EXPECT_TRUE(Holds(run.environment, "GLIBC_TUNABLES=glibc.malloc.hugetlb=0"));
   EXPECT_FALSE(Holds(run.environment, "glibc.malloc.hugetlb=1"));
   EXPECT_EQ(run.exit_code, 2);
+}
+
+TEST(HugePages, ARestartedProcessDoesNotRestartAgain) {
+  // Whatever glibc made of the tunable (a secure process drops it): the marker stops a loop.
+  const HeldRun run = RunHeldOnAFifo(std::nullopt, /*marked=*/true);
+  EXPECT_FALSE(Holds(run.environment, "glibc.malloc.hugetlb"));
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+TEST(HugePages, UnderALauncherTheProgramRunsWithoutRestarting) {
+  // /proc/self/exe is then the launcher: exec'ing it would run the launcher on our arguments.
+  const char* loader = "/lib64/ld-linux-x86-64.so.2";
+  if (!fs::exists(loader)) GTEST_SKIP() << loader << " not here";
+  FILE* pipe = popen((std::string("env -u GLIBC_TUNABLES -u RAILVBI_RESTARTED ") + loader + " " +
+                      RAILVBI_BINARY + " help 2>&1")
+                         .c_str(),
+                     "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  EXPECT_NE(output.find("usage: railvbi <command>"), std::string::npos) << output;
 }
 
 }  // namespace
