@@ -6,6 +6,7 @@
 // after the restart, without a race.
 
 #include <fcntl.h>
+#include <link.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "../scratch_dir.h"
+#include "run_railvbi.h"
 
 namespace {
 
@@ -96,6 +98,24 @@ HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables, bool marked =
   return run;
 }
 
+// The program interpreter (dynamic loader) named in this executable's PT_INTERP header.
+std::string OwnInterpreter() {
+  std::string interpreter;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          if (info->dlpi_phdr[i].p_type == PT_INTERP) {
+            *static_cast<std::string*>(out) =
+                reinterpret_cast<const char*>(info->dlpi_addr + info->dlpi_phdr[i].p_vaddr);
+            return 1;
+          }
+        }
+        return 0;  // the main program comes first; go on only if it had none
+      },
+      &interpreter);
+  return interpreter;
+}
+
 // Whether the raw environment holds `text`. Not parsed into entries: glibc 2.35-2.38 tokenizes
 // GLIBC_TUNABLES in place at start-up (a NUL at each ':'), which /proc shows.
 bool Holds(const std::string& environment, const std::string& text) {
@@ -133,20 +153,15 @@ TEST(HugePages, ARestartedProcessDoesNotRestartAgain) {
 }
 
 TEST(HugePages, UnderALauncherTheProgramRunsWithoutRestarting) {
-  // /proc/self/exe is then the launcher: exec'ing it would run the launcher on our arguments.
-  const char* loader = "/lib64/ld-linux-x86-64.so.2";
-  if (!fs::exists(loader)) GTEST_SKIP() << loader << " not here";
-  FILE* pipe = popen((std::string("env -u GLIBC_TUNABLES -u RAILVBI_RESTARTED ") + loader + " " +
-                      RAILVBI_BINARY + " help 2>&1")
-                         .c_str(),
-                     "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
-  EXPECT_NE(output.find("usage: railvbi <command>"), std::string::npos) << output;
+  // The dynamic loader run as a program (the one this test runs under, named by its own
+  // PT_INTERP): /proc/self/exe is then the loader, and exec'ing it would run the loader on our
+  // arguments.
+  const std::string loader = OwnInterpreter();
+  ASSERT_FALSE(loader.empty()) << "this test binary names no program interpreter";
+  const railvbi::testing_support::Result run = railvbi::testing_support::RunShell(
+      "env -u GLIBC_TUNABLES -u RAILVBI_RESTARTED " + loader + " " + RAILVBI_BINARY + " help");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("usage: railvbi <command>"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -15,15 +15,20 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `railvbi ARGUMENTS` (the build's binary) through the shell and collects its output.
-inline Result RunRailvbi(const std::string& arguments) {
-  const std::string command = std::string(RAILVBI_BINARY) + " " + arguments + " 2>&1";
+// Runs `command` through the shell and collects its output (stderr joined in).
+inline Result RunShell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];
   while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Runs `railvbi ARGUMENTS` (the build's binary) through the shell and collects its output.
+inline Result RunRailvbi(const std::string& arguments) {
+  return RunShell(std::string(RAILVBI_BINARY) + " " + arguments);
 }
 
 }  // namespace railvbi::testing_support
