@@ -9,12 +9,20 @@ namespace {
 
 constexpr double kTimeWeight[3] = {0.25, 0.5, 0.25};  // (p_{k-1} + 2 p_k + p_{k+1}) / 4
 
-// y += w A x and Y += w A, an empty A (a member its group never has) being zero.
-void AddProduct(double w, const Eigen::MatrixXd& A, const Eigen::VectorXd& x, Eigen::VectorXd* y) {
-  if (A.size() > 0) y->noalias() += w * (A * x);
+// y += w A x and Y += w A over A's nonzeros (an empty A, a member its group never has, adds
+// nothing); written out, as Eigen's sparse products would make a temporary per call.
+void AddProduct(double w, const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x,
+                Eigen::VectorXd* y) {
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+    const double wx = w * x(j);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it)
+      (*y)(it.row()) += it.value() * wx;
+  }
 }
-void AddScaled(double w, const Eigen::MatrixXd& A, Eigen::MatrixXd* Y) {
-  if (A.size() > 0) *Y += w * A;
+void AddScaled(double w, const Eigen::SparseMatrix<double>& A, Eigen::MatrixXd* Y) {
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it)
+      (*Y)(it.row(), j) += w * it.value();
 }
 void AddColumn(double w, const Eigen::MatrixXd& A, int column, Eigen::VectorXd* y) {
   if (A.size() > 0) *y += w * A.col(column);
@@ -79,7 +87,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
   Eigen::MatrixXd r_group(n_, VbiTerms::kNumGroups);
   Eigen::VectorXd r(n_);
   for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-    const VbiMatrices& now = terms[1]->group[g];
+    const VbiTerms::Part& now = terms[1]->group[g];
     r.setZero();
     AddProduct(1.0, now.M, d2q, &r);
     AddProduct(1.0, now.C, dq, &r);
@@ -87,7 +95,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
     AddProduct(0.5, now.K, q1, &r);
     AddProduct(0.25, terms[2]->group[g].K, q2, &r);
     for (int t = 0; t < 3; ++t) {
-      const VbiMatrices& at = terms[t]->group[g];
+      const VbiTerms::Part& at = terms[t]->group[g];
       if (at.f.size() > 0) r -= kTimeWeight[t] * at.f;
       for (int j = 0; j < 2; ++j) {
         AddColumn(-kTimeWeight[t] * R[t][j][0], at.F, j, &r);
@@ -111,7 +119,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
     if (jacobians[b] == nullptr) continue;
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n_, n_);
     for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-      const VbiMatrices& now = terms[1]->group[g];
+      const VbiTerms::Part& now = terms[1]->group[g];
       AddScaled(s(g) * coefficient[b][0], now.M, &J);
       if (coefficient[b][1] != 0.0) AddScaled(s(g) * coefficient[b][1], now.C, &J);
       AddScaled(s(g) * coefficient[b][2], terms[b]->group[g].K, &J);
@@ -135,7 +143,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
       if (jac == nullptr) continue;
       Eigen::VectorXd dp = Eigen::VectorXd::Zero(n_);
       for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-        const VbiMatrices& at = terms[read.time]->group[g];
+        const VbiTerms::Part& at = terms[read.time]->group[g];
         AddColumn(s(g) * read.stencil.w[m], at.F, read.axle, &dp);
         AddColumn(s(g) * read.stencil.dw[m], at.F_slope, read.axle, &dp);
         AddColumn(s(g) * read.stencil.d2w[m], at.F_curvature, read.axle, &dp);

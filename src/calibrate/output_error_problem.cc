@@ -191,37 +191,55 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     starts_of[1].rightCols(n).setIdentity();
     Eigen::Index active = 0;
     RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
-    // The states whose rows of knots_of have been coupled to the knots (the others are zero).
-    std::vector<char> reads_knots(n, 0);
     SplitRecurrenceStep::Scratch scratch;
     std::vector<SplitRecurrenceStep>& steps = L.steps[c];
-    steps.resize(residuals_[c].size());
-    for (size_t k = 0; k < residuals_[c].size(); ++k) {
+    const size_t num_steps = residuals_[c].size();
+    steps.resize(num_steps);
+    // First every step's recurrence (its Jacobians do not depend on the states: the model is
+    // linear in them), with what the profile and the rest add at zero states.
+    std::vector<Eigen::MatrixXd> J_knots(num_steps);  // column i: d r / d c_knots[i]
+    std::vector<Eigen::VectorXd> r0(num_steps);
+    for (size_t k = 0; k < num_steps; ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
       const std::vector<int>& knots = residual.knots();
       std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
                                                theta.data()};
       for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
-      Eigen::MatrixXd J_knots(n, knots.size());  // column i: d r / d c_knots[i]
+      J_knots[k].resize(n, knots.size());
       std::vector<double*> jacobians = {J_blocks[0].data(), J_blocks[1].data(), J_blocks[2].data(),
                                         nullptr};
-      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots.col(i).data());
-      Eigen::VectorXd r0(n);
+      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots[k].col(i).data());
+      r0[k].resize(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual.Evaluate(parameters.data(), r0.data(), jacobians.data())) return;
+      if (!residual.Evaluate(parameters.data(), r0[k].data(), jacobians.data())) return;
+      steps[k] = SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_knots[k]);
+    }
+    // A state's rows matter while a later step couples it (a span's modes until the last axle
+    // has left it: then they are free vibrations no measurement reads), the car body's always.
+    std::vector<size_t> coupled_until(n, 0);  // one past the last step that couples the state
+    for (size_t k = 0; k < num_steps; ++k)
+      for (const int i : steps[k].coupled()) coupled_until[i] = k + 1;
+    coupled_until[0] = coupled_until[1] = num_steps + 1;  // the measurements read the car body
+    // The states whose rows of knots_of have been coupled to the knots (the others are zero),
+    // and of all the states those still read later.
+    std::vector<char> reads_knots(n, 0), alive(n, 1);
+    for (size_t k = 0; k < num_steps; ++k) {
+      const std::vector<int>& knots = residuals_[c][k]->knots();
+      const SplitRecurrenceStep& step = steps[k];
+      for (int i = 0; i < n; ++i) alive[i] = coupled_until[i] > k + 1;
       // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
-      // the blocks the step couples (the bridge modes of spans without an axle are free).
-      const SplitRecurrenceStep& step = steps[k] =
-          SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_knots);
+      // the blocks the step couples (the bridge modes of spans without an axle are free), on
+      // the rows still alive.
       for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
       const Eigen::Index first = K - active;
       for (const int i : step.coupled()) reads_knots[i] = 1;
+      for (int i = 0; i < n; ++i) reads_knots[i] = reads_knots[i] && alive[i];
       step.Advance(knots_of[0], knots_of[1], first, active, &reads_knots, &scratch, knots_of[2]);
       for (size_t i = 0; i < knots.size(); ++i)
-        step.SubtractSolved(J_knots.col(i), &scratch, knots_of[2].col(KnotColumn(knots[i])));
-      step.Advance(starts_of[0], starts_of[1], 0, 2 * n, nullptr, &scratch, starts_of[2]);
-      step.Advance(phi[0], phi[1], 0, 1, nullptr, &scratch, phi[2]);
-      step.SubtractSolved(r0, &scratch, phi[2]);
+        step.SubtractSolved(J_knots[k].col(i), &scratch, knots_of[2].col(KnotColumn(knots[i])));
+      step.Advance(starts_of[0], starts_of[1], 0, 2 * n, &alive, &scratch, starts_of[2]);
+      step.Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
+      step.SubtractSolved(r0[k], &scratch, phi[2]);
       // The car-body accelerations measured at sample k are the second differences of the
       // states at steps j - 1, j, j + 1, for j = k * substeps.
       const int j = static_cast<int>(k) + 1;
@@ -404,6 +422,11 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     Eigen::MatrixXd damped = H;
     damped.diagonal() += lambda * H.diagonal();
     const Eigen::VectorXd step = damped.ldlt().solve(-g);
+    const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
+    // The undamped (Gauss-Newton) step within step_tolerance stds: the minimum is here to within
+    // the tolerance, and what a step would still gain is down at the cost's rounding.
+    const bool at_minimum = (H.ldlt().solve(-g).cwiseAbs().array() <=
+                             options.step_tolerance * posterior_std.array()).all();
     const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
     const auto along = [&](double alpha) {
       Eigen::VectorXd t = theta_;
@@ -434,6 +457,15 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     // The accepted point's sensitivity (its forward pass and QR are done); a point whose
     // sensitivity cannot be evaluated is rejected like one that did not decrease the cost.
     if (!(gain > options.min_gain_ratio) || !AddSensitivity(next.get())) {
+      // A rejected step from the minimum (to within the tolerance) is the rounding's verdict,
+      // not a reason to damp: more damping would only repeat it (up to max_damping).
+      if (at_minimum) {
+        summary.termination = "CONVERGENCE";
+        summary.message = "the Gauss-Newton step is below " +
+                          std::to_string(options.step_tolerance) +
+                          " of every parameter's std and no step decreases the cost further";
+        break;
+      }
       lambda *= nu;
       nu *= 2.0;
       if (lambda > options.max_damping) {
@@ -450,7 +482,6 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     theta_ = trial;
     lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
     nu = 2.0;
-    const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
     const Eigen::VectorXd taken = (trial - theta_before)(free_);
     if ((taken.cwiseAbs().array() <= options.step_tolerance * posterior_std.array()).all() ||
         decrease <= options.cost_tolerance * previous_cost) {
@@ -594,8 +625,9 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   const Eigen::MatrixXd cross = R12.transpose() * R11;  // states x coefficients
   const Eigen::LLT<Eigen::MatrixXd> states_llt(states_information);
   if (states_llt.info() != Eigen::Success) return std::nullopt;
-  const Eigen::MatrixXd S =
-      (R11.transpose() * R11 - cross.transpose() * states_llt.solve(cross)).reverse();
+  const Eigen::MatrixXd S = (R11.triangularView<Eigen::Upper>().transpose() * R11 -
+                             cross.transpose() * states_llt.solve(cross))
+                                .reverse();
   const Eigen::VectorXd h = S * coefficients();
   Eigen::MatrixXd M = S;
   const double w = 1.0 / (options_.roughness_sigma_m * options_.roughness_sigma_m);
@@ -614,16 +646,16 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   SpectrumProfile out;
   out.Av = posterior->Av;
   out.Av_at_bound = posterior->at_bound;
-  out.values_m = V * posterior->mean;
-  Eigen::MatrixXd covariance = V * posterior->covariance * V.transpose();
-  if (const auto C = ParameterCovariance()) {
-    // The coefficients' sensitivity to the free parameters under this prior: the right-hand
-    // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that.
-    const Eigen::MatrixXd Y =
-        V * posterior->covariance * S * at_->coupling.topRows(nc).colwise().reverse();
-    covariance += Y * *C * Y.transpose();
-  }
-  // Relative to the least-squares line over the reference knots: T = I - B (Bw^T Bw)^-1 Bw^T.
+  // Only the diagonal of the knot values' covariance, relative to the reference line, is
+  // reported: it is formed from products with V (banded: a knot's value reads three
+  // coefficients) and with two columns, never as knots x knots products.
+  const Eigen::SparseMatrix<double> V_banded = V.sparseView(0.0, 0.0);
+  out.values_m = V_banded * posterior->mean;
+  const Eigen::MatrixXd VP = V_banded * posterior->covariance;  // the values' part, V P V^T
+  Eigen::VectorXd variance = VP.cwiseProduct(V).rowwise().sum();
+  // Relative to the least-squares line over the reference knots: T = I - U Bw^T with
+  // U = B (Bw^T Bw)^-1, so that diag(T Cov T^T) = diag(Cov) - 2 rowsums(U o (Cov Bw))
+  // + rowsums((U Bw^T Cov Bw) o U), o the entrywise product.
   Eigen::MatrixX2d B(nc, 2);
   Eigen::MatrixX2d Bw = Eigen::MatrixX2d::Zero(nc, 2);
   for (int i = 0; i < nc; ++i) {
@@ -633,8 +665,20 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   }
   const Eigen::Matrix2d BwBw = Bw.transpose() * Bw;
   CHECK(BwBw.determinant() > 0.0) << "ProfileUnderSpectrumPrior: fewer than two reference knots";
-  const Eigen::MatrixXd T = Eigen::MatrixXd::Identity(nc, nc) - B * BwBw.inverse() * Bw.transpose();
-  const Eigen::VectorXd variance = (T * covariance * T.transpose()).diagonal();
+  Eigen::MatrixX2d covariance_Bw = VP * (V_banded.transpose() * Bw);
+  if (const auto C = ParameterCovariance()) {
+    // The coefficients' sensitivity to the free parameters under this prior: the right-hand
+    // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that;
+    // their share of the covariance is Y C Y^T.
+    const Eigen::MatrixXd Y = V_banded * (posterior->covariance *
+                                          (S * at_->coupling.topRows(nc).colwise().reverse()));
+    variance += (Y * *C).cwiseProduct(Y).rowwise().sum();
+    covariance_Bw += Y * (*C * (Y.transpose() * Bw));
+  }
+  const Eigen::MatrixX2d U = B * BwBw.inverse();
+  const Eigen::Matrix2d line_covariance = Bw.transpose() * covariance_Bw;
+  variance -= 2.0 * U.cwiseProduct(covariance_Bw).rowwise().sum();
+  variance += (U * line_covariance).cwiseProduct(U).rowwise().sum();
   out.std_m = variance.cwiseSqrt();
   return out;
 }

@@ -56,9 +56,15 @@ void ZeroMatrices(int n, int members, VbiMatrices* s) {
 }
 
 // dst += m * src, an empty src being zero.
-template <class Matrix>
-void AddScaled(double m, const Matrix& src, Matrix* dst) {
+template <class Source, class Matrix>
+void AddScaled(double m, const Source& src, Matrix* dst) {
   if (src.size() > 0) *dst += m * src;
+}
+
+// The group's nonzero entries (exact zeros dropped, so every product skips what it would add 0
+// for, and sums keep their order and values).
+Eigen::SparseMatrix<double> NonzerosOf(const Eigen::MatrixXd& dense) {
+  return dense.sparseView(0.0, 0.0);
 }
 
 }  // namespace
@@ -83,9 +89,21 @@ void VbiModel::Assemble(const VehicleKinematics& kin, VbiMatrices* out) const {
 }
 
 void VbiModel::AssembleTerms(const VehicleKinematics& kin, VbiTerms* out) const {
-  for (int g = 0; g < VbiTerms::kNumGroups; ++g)
-    ZeroMatrices(num_dofs(), kGroupMembers[g], &out->group[g]);
-  Accumulate(kin, [out](VbiTerms::Group g) -> VbiMatrices& { return out->group[g]; });
+  // Assembled dense (the same code path as Assemble), then kept as nonzeros.
+  std::array<VbiMatrices, VbiTerms::kNumGroups> dense;
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g) ZeroMatrices(num_dofs(), kGroupMembers[g], &dense[g]);
+  Accumulate(kin, [&dense](VbiTerms::Group g) -> VbiMatrices& { return dense[g]; });
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+    VbiMatrices& from = dense[g];
+    VbiTerms::Part& to = out->group[g];
+    to.M = NonzerosOf(from.M);
+    to.C = NonzerosOf(from.C);
+    to.K = NonzerosOf(from.K);
+    to.f = std::move(from.f);
+    to.F = std::move(from.F);
+    to.F_slope = std::move(from.F_slope);
+    to.F_curvature = std::move(from.F_curvature);
+  }
 }
 
 // Adds every term to target(its group): one code path for the summed and the split forms.

@@ -199,6 +199,13 @@ TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
   EXPECT_TRUE((covariance->diagonal().array() > 0.0).all());
   const Eigen::VectorXd std_m = problem.ProfileStdAtKnots();
   EXPECT_TRUE((std_m.array() > 0.0).all());
+  // Restarted at its minimum it stops after one step, whether the rounding accepts or rejects
+  // that step (a rejection used to raise the damping step after step up to max_damping: nine
+  // wasted linearizations on 8 spans).
+  problem.set_theta(problem.theta());
+  const OutputErrorSummary again = problem.Calibrate();
+  EXPECT_EQ(again.termination, "CONVERGENCE") << again.message;
+  EXPECT_EQ(again.iterations, 1) << again.message;
 }
 
 // Issue 9's deliverable 5: Ceres' own Levenberg-Marquardt as the outer loop (the reduced cost

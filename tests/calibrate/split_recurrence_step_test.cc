@@ -89,6 +89,36 @@ TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
   }
 }
 
+// A free row left out of Advance is not written, whatever the operands hold there: the
+// output-error pass leaves the rows of a span no axle will reach again as they were (stale),
+// and the rows it does compute must not read them.
+TEST(SplitRecurrenceStep, AFreeRowLeftOutKeepsWhatItHeld) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  const int n = 12, columns = 6;
+  const RandomStep s = MakeStep(n, 3, 0.5, &rng);
+  const SplitRecurrenceStep split(s.J[0], s.J[1], s.J[2], s.J_knots);
+  const Eigen::MatrixXd previous = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
+  const Eigen::MatrixXd current = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
+  std::vector<char> in_use(n, 1);
+  for (int i = 0; i < n; ++i) in_use[i] = s.coupled[i] || i % 2 == 0;
+  Eigen::MatrixXd next = Eigen::MatrixXd::Constant(n, columns, 7.0);
+  SplitRecurrenceStep::Scratch scratch;
+  split.Advance(previous, current, 0, columns, &in_use, &scratch, next);
+  Eigen::MatrixXd all = Eigen::MatrixXd::Constant(n, columns, 7.0);
+  split.Advance(previous, current, 0, columns, nullptr, &scratch, all);
+  int left_out = 0;
+  for (int i = 0; i < n; ++i) {
+    if (in_use[i]) {
+      EXPECT_EQ(next.row(i), all.row(i)) << "row " << i;
+    } else {
+      ++left_out;
+      EXPECT_TRUE((next.row(i).array() == 7.0).all()) << "row " << i << " was written";
+    }
+  }
+  EXPECT_GT(left_out, 0);
+}
+
 // A state coupled only through its load from the profile (a nonzero row of J_knots) is coupled:
 // J_next^-1 J_knots must reach it.
 TEST(SplitRecurrenceStep, ALoadFromTheProfileCouplesAState) {

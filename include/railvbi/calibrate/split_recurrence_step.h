@@ -33,8 +33,9 @@ class SplitRecurrenceStep {
   const std::vector<int>& coupled() const { return coupled_; }
 
   // next = T_previous previous + T_current current on the columns [first, first + count): the
-  // coupled rows and, of the free ones, those with `in_use` set (nullptr: all). A free row left
-  // out must be zero on those columns in both operands (and stays zero in next).
+  // coupled rows and, of the free ones, those with `in_use` set (nullptr: all). The free rows
+  // left out are not written: next keeps what they held (zero, for a row zero in the operands
+  // from the start, or whatever an unread row held).
   void Advance(const Eigen::Ref<const Eigen::MatrixXd>& previous,
                const Eigen::Ref<const Eigen::MatrixXd>& current, Eigen::Index first,
                Eigen::Index count, const std::vector<char>* in_use, Scratch* scratch,

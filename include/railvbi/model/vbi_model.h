@@ -2,6 +2,7 @@
 #define RAILVBI_MODEL_VBI_MODEL_H_
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <array>
 #include <memory>
 #include <vector>
@@ -56,9 +57,17 @@ struct VbiTerms {
   };
   using Multipliers = Eigen::Matrix<double, kNumGroups, 1>;
 
-  // Each group's members that it never adds to (a spring has no mass) are empty, read as
-  // zero: a crossing's terms at every sample take a quarter of the memory.
-  std::array<VbiMatrices, kNumGroups> group;
+  // One group's share of VbiMatrices. M, C, K hold only their nonzero entries: a group touches
+  // the car body and the modes of the spans under the axles, or (the bridge's groups) only the
+  // diagonal, so a crossing's terms at every sample (the calibrators keep them all) grow with
+  // the modes rather than their square. The members a group never adds to (a spring has no
+  // mass) are empty, read as zero.
+  struct Part {
+    Eigen::SparseMatrix<double> M, C, K;
+    Eigen::VectorXd f;
+    Eigen::MatrixXd F, F_slope, F_curvature;
+  };
+  std::array<Part, kNumGroups> group;
 
   // sum_g multipliers(g) * group[g].
   void Combine(const Multipliers& multipliers, VbiMatrices* out) const;
