@@ -47,17 +47,17 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
-// Its rows and columns are in the staircase order of StaircaseQR (the constructor's row_position_
-// and KnotColumn, QIndex).
+// Its rows and columns are in the staircase order of GroupedStaircaseQR (the constructor's
+// row_position_ and KnotColumn, QIndex).
 struct OutputErrorProblem::Linearization {
   explicit Linearization(MatrixPool* from) : pool(from) {}
-  ~Linearization() { pool->Return(qr.ReleaseStorage()); }
+  ~Linearization() { qr.Release(pool); }
   Linearization(const Linearization&) = delete;
   Linearization& operator=(const Linearization&) = delete;
 
   MatrixPool* pool;  // the problem's: the factor's matrix comes from it and goes back to it
   Eigen::VectorXd theta;
-  StaircaseQR qr;
+  GroupedStaircaseQR qr;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
@@ -76,7 +76,7 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
       theta_(Eigen::VectorXd::Zero(layout_.size())),
-      pool_(3 + ThreadCount(options.num_threads)) {
+      pool_((crossings.size() + 1) * (3 + ThreadCount(options.num_threads))) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
   substeps_ = options.substeps;
@@ -121,32 +121,69 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
 }
 
 void OutputErrorProblem::OrderRowsAsAStaircase() {
-  // Each row's first nonzero column, the rows in Linearize's order: a measurement row reads the
-  // states, which depend on the knots the axles have reached (their largest index so far), the
-  // roughness rows three knots, the gauge rows every knot, the start rows one state.
-  std::vector<Eigen::Index> first;
-  for (int c = 0; c < num_crossings(); ++c) {
+  const int C = num_crossings(), K = num_coefficients_;
+  // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
+  // crossing's group) and first nonzero column, the rows in Linearize's order: a measurement row
+  // reads the states, which depend on the knots the axles have reached (their largest index so
+  // far), the roughness rows three knots, the gauge rows every knot, the start rows one state
+  // (its column counted from the crossing's first start state).
+  std::vector<int> crossing_of;
+  std::vector<Eigen::Index> first, start_offset;
+  const auto add = [&](int c, Eigen::Index column, Eigen::Index offset) {
+    crossing_of.push_back(c);
+    first.push_back(column);
+    start_offset.push_back(offset);
+  };
+  for (int c = 0; c < C; ++c) {
     int reached = 0;
     for (size_t k = 0; k < residuals_[c].size(); ++k) {
       for (const int knot : residuals_[c][k]->knots()) reached = std::max(reached, knot);
-      if ((k + 1) % substeps_ == 0) first.insert(first.end(), 2, KnotColumn(reached));
+      if ((k + 1) % substeps_ == 0) {
+        for (int d = 0; d < 2; ++d) add(c, KnotColumn(reached), -1);
+      }
     }
   }
-  for (int i = 1; i + 1 < num_coefficients_; ++i) first.push_back(KnotColumn(i + 1));
-  first.insert(first.end(), 2, 0);
-  for (int c = 0; c < num_crossings(); ++c)
+  for (int i = 1; i + 1 < K; ++i) add(-1, KnotColumn(i + 1), -1);
+  for (int g = 0; g < 2; ++g) add(-1, 0, -1);
+  for (int c = 0; c < C; ++c)
     for (int s = 0; s < 2; ++s)
-      for (int j = 2; j < n_; ++j) first.push_back(QIndex(c, s) + j);
+      for (int j = 2; j < n_; ++j) add(c, -1, n_ * s + j);
   CHECK_EQ(static_cast<Eigen::Index>(first.size()), rows_);
-  std::vector<Eigen::Index> order(rows_);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
+  // One group per crossing when there are several and each has as many rows as its columns.
+  const Eigen::Index local_columns = K + 2 * n_;
+  std::vector<Eigen::Index> group_rows(C, 0);
+  for (const int c : crossing_of) ++group_rows[std::max(c, 0)];
+  const bool by_crossing =
+      C > 1 && *std::min_element(group_rows.begin(), group_rows.end()) >= local_columns;
+  groups_.assign(by_crossing ? C : 1, {});
+  for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
+    groups_[g].own_column = by_crossing ? QIndex(g, 0) : K;
+    groups_[g].own_columns = by_crossing ? 2 * n_ : 2 * n_ * C;
+  }
+  row_group_.resize(rows_);
+  for (Eigen::Index i = 0; i < rows_; ++i) {
+    const int c = std::max(crossing_of[i], 0);
+    row_group_[i] = GroupOf(c);
+    if (start_offset[i] >= 0) first[i] = StartColumn(c) + start_offset[i];
+  }
+  // Each group's rows sorted by their first column: its staircase; the groups one after another.
+  row_local_.resize(rows_);
   row_position_.resize(rows_);
-  first_column_.resize(rows_);
-  for (Eigen::Index position = 0; position < rows_; ++position) {
-    row_position_[order[position]] = position;
-    first_column_[position] = first[order[position]];
+  Eigen::Index group_row = 0;
+  for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
+    std::vector<Eigen::Index> order;
+    for (Eigen::Index i = 0; i < rows_; ++i)
+      if (row_group_[i] == g) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
+    std::vector<Eigen::Index>& first_column = groups_[g].first_column;
+    first_column.resize(order.size());
+    for (size_t position = 0; position < order.size(); ++position) {
+      row_local_[order[position]] = static_cast<Eigen::Index>(position);
+      row_position_[order[position]] = group_row + static_cast<Eigen::Index>(position);
+      first_column[position] = first[order[position]];
+    }
+    group_row += static_cast<Eigen::Index>(order.size());
   }
 }
 
@@ -165,7 +202,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   L.theta = theta;
   L.threads = threads;
   // Zero where a row may be nonzero.
-  Eigen::MatrixXd& A = L.qr.Start(nz_, first_column_, pool_.Take(rows_, nz_));
+  L.qr.Start(nz_, num_coefficients_, groups_, &pool_);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
   const int n = n_, K = num_coefficients_;
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
@@ -178,7 +215,8 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   L.steps.resize(num_crossings());
   std::vector<char> evaluated(num_crossings(), 0);
   ParallelFor(num_crossings(), threads, [&](int c) {
-    Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_position_ places it
+    Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_local_ places it
+    Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(c));
     const CrossingDynamics& dynamics = *dynamics_[c];
     const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
     const Eigen::Vector2d& w = measurement_info_[c];
@@ -247,13 +285,13 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
         const double weight = sqrt_weights_[c](j / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row) {
           const double wd = weight * w(d) * inv_dt2;
-          const Eigen::Index at = row_position_[row];
+          const Eigen::Index at = row_local_[row];
           A.row(at).segment(first, active) =
               wd * (knots_of[2].row(d).tail(active) - 2.0 * knots_of[1].row(d).tail(active) +
                     knots_of[0].row(d).tail(active));
-          A.row(at).segment(QIndex(c, 0), 2 * n) =
+          A.row(at).segment(StartColumn(c), 2 * n) =
               wd * (starts_of[2].row(d) - 2.0 * starts_of[1].row(d) + starts_of[0].row(d));
-          b(at) = weight * w(d) * measured_[c](j / substeps_, d) -
+          b(row_position_[row]) = weight * w(d) * measured_[c](j / substeps_, d) -
                   wd * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
@@ -267,11 +305,12 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     evaluated[c] = 1;
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
-  // The priors on z: roughness, gauge, the bridge at its start state.
+  // The priors on z: roughness, gauge (in the first group), the bridge at its start state.
   Eigen::Index row = measurement_rows_;
+  Eigen::MatrixXd& A = L.qr.GroupMatrix(0);
   const double inv_roughness = 1.0 / options_.roughness_sigma_m;
   for (int i = 1; i + 1 < K; ++i, ++row) {
-    const Eigen::Index at = row_position_[row];
+    const Eigen::Index at = row_local_[row];
     A(at, KnotColumn(i - 1)) = inv_roughness;
     A(at, KnotColumn(i)) = -2.0 * inv_roughness;
     A(at, KnotColumn(i + 1)) = inv_roughness;
@@ -280,28 +319,27 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   const double mid = 0.5 * (K - 1);
   double s2 = 0.0;
   for (int i = 0; i < K; ++i) s2 += (i - mid) * (i - mid);
-  const Eigen::Index mean_row = row_position_[row], slope_row = row_position_[row + 1];
+  const Eigen::Index mean_row = row_local_[row], slope_row = row_local_[row + 1];
   for (int i = 0; i < K; ++i) {
     A(mean_row, KnotColumn(i)) = inv_gauge / K;
     A(slope_row, KnotColumn(i)) = inv_gauge * K * (i - mid) / s2;
   }
-  b(mean_row) = inv_gauge * gauge_mean_;
-  b(slope_row) = inv_gauge * K * gauge_slope_;
+  b(row_position_[row]) = inv_gauge * gauge_mean_;
+  b(row_position_[row + 1]) = inv_gauge * K * gauge_slope_;
   row += 2;
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
       for (int j = 2; j < n; ++j, ++row) {
-        const Eigen::Index at = row_position_[row];
-        A(at, QIndex(c, s) + j) = inv_bridge;
-        b(at) = inv_bridge * start(j);
+        L.qr.GroupMatrix(GroupOf(c))(row_local_[row], StartColumn(c) + n * s + j) = inv_bridge;
+        b(row_position_[row]) = inv_bridge * start(j);
       }
     }
   }
   CHECK_EQ(row, rows_);
 
-  L.qr.Factorize();
+  L.qr.Factorize(threads);
   const Eigen::VectorXd diagonal = L.qr.AbsDiagonal();
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].

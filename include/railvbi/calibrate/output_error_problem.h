@@ -13,7 +13,7 @@
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
 #include "railvbi/calibrate/spectrum_prior.h"
-#include "railvbi/calibrate/staircase_qr.h"
+#include "railvbi/calibrate/grouped_staircase_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/core/matrix_pool.h"
 
@@ -173,7 +173,18 @@ class OutputErrorProblem {
   Eigen::Index QIndex(int crossing, int sample) const {
     return num_coefficients_ + 2 * n_ * crossing + n_ * sample;
   }
-  // Sets row_position_ and first_column_ (once: the rows' structure does not depend on theta).
+  // The factorization's groups (GroupedStaircaseQR): with several crossings, one per crossing
+  // (its rows, its start states' prior; the first's also the roughness and gauge rows), each on
+  // the knots and its own start states; with one crossing (or a crossing with fewer rows than
+  // those columns) a single group. A crossing's rows are in group GroupOf(c), whose matrix has
+  // the crossing's first start state at column StartColumn(c).
+  bool grouped() const { return groups_.size() > 1; }
+  int GroupOf(int crossing) const { return grouped() ? crossing : 0; }
+  Eigen::Index StartColumn(int crossing) const {
+    return grouped() ? num_coefficients_ : QIndex(crossing, 0);
+  }
+  // Sets groups_, row_group_, row_local_ and row_position_ (once: the rows' structure does not
+  // depend on theta).
   void OrderRowsAsAStaircase();
 
   SmootherOptions options_;
@@ -195,11 +206,15 @@ class OutputErrorProblem {
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
   std::vector<Eigen::Index> measurement_row0_;  // each crossing's first, in Linearize's order
-  // A row's place in the staircase (by its index in Linearize's order), and each place's first
-  // nonzero column.
-  std::vector<Eigen::Index> row_position_, first_column_;
+  // The factorization's groups, and per row (by its index in Linearize's order) its group, its
+  // place in the group's staircase and its place in the whole row layout (the groups' rows one
+  // group after another).
+  std::vector<GroupedStaircaseQR::Group> groups_;
+  std::vector<int> row_group_;
+  std::vector<Eigen::Index> row_local_, row_position_;
   // The linearizations' factor matrices, reused: as many as a calibration step holds at once
-  // (the solution, a trial and a shorter one) and the scans' (one per thread). Before at_, which
+  // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
+  // group and the stacked one. Before at_, which
   // returns its matrix to it when destroyed.
   mutable MatrixPool pool_;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)

@@ -25,6 +25,8 @@ class StaircaseQR {
   // `storage` (moved in, of any size) is reused when it is already rows x cols.
   Eigen::MatrixXd& Start(Eigen::Index cols, const std::vector<Eigen::Index>& first_column,
                          Eigen::MatrixXd storage = {});
+  // The matrix Start returned, to fill before Factorize.
+  Eigen::MatrixXd& ToFill() { return factors_; }
   // Gives the factor's storage back (for reuse); the factorization is then empty.
   Eigen::MatrixXd ReleaseStorage();
   void Factorize();
