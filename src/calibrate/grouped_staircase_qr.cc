@@ -57,7 +57,9 @@ void GroupedStaircaseQR::Start(Eigen::Index cols, Eigen::Index shared, std::vect
 }
 
 void GroupedStaircaseQR::Factorize(int threads) {
-  ParallelFor(num_groups(), threads, [this](int g) { stages_[g].Factorize(); });
+  // The groups side by side, each on its share of the threads.
+  const int per_group = std::max(1, threads / num_groups());
+  ParallelFor(num_groups(), threads, [&](int g) { stages_[g].Factorize(per_group); });
   if (num_groups() == 1) return;
   Eigen::MatrixXd& B = stacked_.ToFill();
   for (int g = 0; g < num_groups(); ++g) {
@@ -73,7 +75,7 @@ void GroupedStaircaseQR::Factorize(int threads) {
       }
     }
   }
-  stacked_.Factorize();
+  stacked_.Factorize(threads);
 }
 
 void GroupedStaircaseQR::Release(MatrixPool* pool) {

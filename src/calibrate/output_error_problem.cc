@@ -76,7 +76,8 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
       theta_(Eigen::VectorXd::Zero(layout_.size())),
-      pool_((crossings.size() + 1) * (3 + ThreadCount(options.num_threads))) {
+      pool_((crossings.size() > 1 ? crossings.size() + 1 : 1) *
+            (3 + ThreadCount(options.num_threads))) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
   substeps_ = options.substeps;
@@ -210,47 +211,84 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
 
   // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
   // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
-  // only its trailing `active` columns are carried. The crossings' passes are independent
-  // (their own rows, their own states' columns).
-  L.steps.resize(num_crossings());
-  std::vector<char> evaluated(num_crossings(), 0);
-  ParallelFor(num_crossings(), threads, [&](int c) {
-    Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_local_ places it
-    Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(c));
-    const CrossingDynamics& dynamics = *dynamics_[c];
-    const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
-    const Eigen::Vector2d& w = measurement_info_[c];
-    Eigen::MatrixXd knots_of[3] = {Eigen::MatrixXd::Zero(n, K), Eigen::MatrixXd::Zero(n, K),
-                                   Eigen::MatrixXd::Zero(n, K)};
-    Eigen::MatrixXd starts_of[3] = {Eigen::MatrixXd::Zero(n, 2 * n), Eigen::MatrixXd::Zero(n, 2 * n),
-                                    Eigen::MatrixXd::Zero(n, 2 * n)};
-    Eigen::VectorXd phi[3] = {zero_q, zero_q, zero_q};
-    starts_of[0].leftCols(n).setIdentity();
-    starts_of[1].rightCols(n).setIdentity();
-    Eigen::Index active = 0;
-    RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
-    SplitRecurrenceStep::Scratch scratch;
-    std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+  // only its trailing `active` columns are carried. The crossings' passes are independent (their
+  // own rows, their own states' columns), and so, given a crossing's steps, are the columns of
+  // its pass: with more threads than crossings, each crossing's steps and then its columns are
+  // taken in `parts` pieces side by side.
+  const int C = num_crossings();
+  const int parts = std::max(1, threads / C);
+  L.steps.resize(C);
+  std::vector<std::vector<Eigen::MatrixXd>> J_knots(C);  // per step; column i: d r / d c_knots[i]
+  std::vector<std::vector<Eigen::VectorXd>> r0(C);       // per step, r at zero states and profile
+  for (int c = 0; c < C; ++c) {
     const size_t num_steps = residuals_[c].size();
-    steps.resize(num_steps);
-    // First every step's recurrence (its Jacobians do not depend on the states: the model is
-    // linear in them), with what the profile and the rest add at zero states.
-    std::vector<Eigen::MatrixXd> J_knots(num_steps);  // column i: d r / d c_knots[i]
-    std::vector<Eigen::VectorXd> r0(num_steps);
-    for (size_t k = 0; k < num_steps; ++k) {
+    L.steps[c].resize(num_steps);
+    J_knots[c].resize(num_steps);
+    r0[c].resize(num_steps);
+  }
+  // First every step's recurrence (its Jacobians do not depend on the states: the model is
+  // linear in them), with what the profile and the rest add at zero states.
+  std::vector<char> evaluated(C * parts, 1);
+  ParallelFor(C * parts, threads, [&](int task) {
+    const int c = task / parts, part = task % parts;
+    const size_t num_steps = residuals_[c].size();
+    RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
+    for (size_t k = num_steps * part / parts; k < num_steps * (part + 1) / parts; ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
       const std::vector<int>& knots = residual.knots();
       std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
                                                theta.data()};
       for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
-      J_knots[k].resize(n, knots.size());
+      Eigen::MatrixXd& J_k = J_knots[c][k];
+      J_k.resize(n, knots.size());
       std::vector<double*> jacobians = {J_blocks[0].data(), J_blocks[1].data(), J_blocks[2].data(),
                                         nullptr};
-      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_knots[k].col(i).data());
-      r0[k].resize(n);
+      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_k.col(i).data());
+      r0[c][k].resize(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual.Evaluate(parameters.data(), r0[k].data(), jacobians.data())) return;
-      steps[k] = SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_knots[k]);
+      if (!residual.Evaluate(parameters.data(), r0[c][k].data(), jacobians.data())) {
+        evaluated[task] = 0;
+        return;
+      }
+      L.steps[c][k] = SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_k);
+    }
+  });
+  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
+  // The pieces of the columns: knot column j (knot K - 1 - j) is carried from when the axles
+  // reach its knot, for about (j + 1) / K of the steps, the start states' 2n columns and phi's
+  // for all of them (the last piece's, after its knot columns).
+  std::vector<Eigen::Index> split(parts + 1, K);
+  split[0] = 0;
+  {
+    const double total = 0.5 * K * (K + 1.0) + (2.0 * n + 1.0) * K;
+    double work = 0.0;
+    int piece = 1;
+    for (Eigen::Index j = 0; j < K && piece < parts; ++j) {
+      work += j + 1.0;
+      if (work >= piece * total / parts) split[piece++] = j + 1;
+    }
+  }
+  ParallelFor(C * parts, threads, [&](int task) {
+    const int c = task / parts, part = task % parts;
+    const Eigen::Index lo = split[part], hi = split[part + 1];
+    const bool carries_starts = part + 1 == parts;
+    Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_local_ places it
+    Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(c));
+    const CrossingDynamics& dynamics = *dynamics_[c];
+    const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
+    const Eigen::Vector2d& w = measurement_info_[c];
+    const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+    const size_t num_steps = steps.size();
+    Eigen::MatrixXd knots_of[3] = {Eigen::MatrixXd::Zero(n, K), Eigen::MatrixXd::Zero(n, K),
+                                   Eigen::MatrixXd::Zero(n, K)};
+    const Eigen::Index num_starts = carries_starts ? 2 * n : 0;
+    Eigen::MatrixXd starts_of[3] = {Eigen::MatrixXd::Zero(n, num_starts),
+                                    Eigen::MatrixXd::Zero(n, num_starts),
+                                    Eigen::MatrixXd::Zero(n, num_starts)};
+    Eigen::VectorXd phi[3] = {zero_q, zero_q, zero_q};
+    if (carries_starts) {
+      starts_of[0].leftCols(n).setIdentity();
+      starts_of[1].rightCols(n).setIdentity();
     }
     // A state's rows matter while a later step couples it (a span's modes until the last axle
     // has left it: then they are free vibrations no measurement reads), the car body's always.
@@ -261,23 +299,31 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     // The states whose rows of knots_of have been coupled to the knots (the others are zero),
     // and of all the states those still read later.
     std::vector<char> reads_knots(n, 0), alive(n, 1);
+    SplitRecurrenceStep::Scratch scratch;
+    Eigen::Index active = 0;
     for (size_t k = 0; k < num_steps; ++k) {
       const std::vector<int>& knots = residuals_[c][k]->knots();
       const SplitRecurrenceStep& step = steps[k];
       for (int i = 0; i < n; ++i) alive[i] = coupled_until[i] > k + 1;
       // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
       // the blocks the step couples (the bridge modes of spans without an axle are free), on
-      // the rows still alive.
+      // the rows still alive and this piece's columns.
       for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
-      const Eigen::Index first = K - active;
+      const Eigen::Index from = std::max(K - active, lo);
       for (const int i : step.coupled()) reads_knots[i] = 1;
       for (int i = 0; i < n; ++i) reads_knots[i] = reads_knots[i] && alive[i];
-      step.Advance(knots_of[0], knots_of[1], first, active, &reads_knots, &scratch, knots_of[2]);
-      for (size_t i = 0; i < knots.size(); ++i)
-        step.SubtractSolved(J_knots[k].col(i), &scratch, knots_of[2].col(KnotColumn(knots[i])));
-      step.Advance(starts_of[0], starts_of[1], 0, 2 * n, &alive, &scratch, starts_of[2]);
-      step.Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
-      step.SubtractSolved(r0[k], &scratch, phi[2]);
+      if (from < hi)
+        step.Advance(knots_of[0], knots_of[1], from, hi - from, &reads_knots, &scratch, knots_of[2]);
+      for (size_t i = 0; i < knots.size(); ++i) {
+        const Eigen::Index column = KnotColumn(knots[i]);
+        if (column >= lo && column < hi)
+          step.SubtractSolved(J_knots[c][k].col(i), &scratch, knots_of[2].col(column));
+      }
+      if (carries_starts) {
+        step.Advance(starts_of[0], starts_of[1], 0, 2 * n, &alive, &scratch, starts_of[2]);
+        step.Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
+        step.SubtractSolved(r0[c][k], &scratch, phi[2]);
+      }
       // The car-body accelerations measured at sample k are the second differences of the
       // states at steps j - 1, j, j + 1, for j = k * substeps.
       const int j = static_cast<int>(k) + 1;
@@ -286,13 +332,16 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
         for (int d = 0; d < 2; ++d, ++row) {
           const double wd = weight * w(d) * inv_dt2;
           const Eigen::Index at = row_local_[row];
-          A.row(at).segment(first, active) =
-              wd * (knots_of[2].row(d).tail(active) - 2.0 * knots_of[1].row(d).tail(active) +
-                    knots_of[0].row(d).tail(active));
+          if (from < hi) {
+            const auto carried = Eigen::seq(from, hi - 1);
+            A.row(at)(carried) = wd * (knots_of[2].row(d)(carried) -
+                                       2.0 * knots_of[1].row(d)(carried) + knots_of[0].row(d)(carried));
+          }
+          if (!carries_starts) continue;
           A.row(at).segment(StartColumn(c), 2 * n) =
               wd * (starts_of[2].row(d) - 2.0 * starts_of[1].row(d) + starts_of[0].row(d));
           b(row_position_[row]) = weight * w(d) * measured_[c](j / substeps_, d) -
-                  wd * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
+                                  wd * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
       for (Eigen::MatrixXd* rotated : {knots_of, starts_of}) {
@@ -302,9 +351,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       std::swap(phi[0], phi[1]);
       std::swap(phi[1], phi[2]);
     }
-    evaluated[c] = 1;
   });
-  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
   // The priors on z: roughness, gauge (in the first group), the bridge at its start state.
   Eigen::Index row = measurement_rows_;
   Eigen::MatrixXd& A = L.qr.GroupMatrix(0);

@@ -6,6 +6,8 @@
 #include <Eigen/QR>
 #include <algorithm>
 
+#include "railvbi/core/parallel_for.h"
+
 namespace railvbi {
 namespace {
 
@@ -58,18 +60,23 @@ Eigen::MatrixXd StaircaseQR::ReleaseStorage() {
   return std::move(factors_);
 }
 
-void StaircaseQR::Factorize() {
+void StaircaseQR::Factorize(int threads) {
   const Eigen::Index n = cols();
   for (Panel& panel : panels_) {
     const Eigen::Index j0 = panel.column, end = j0 + panel.width;
     Eigen::Ref<Eigen::MatrixXd> block = factors_.block(j0, j0, panel.row_end - j0, panel.width);
     Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(block);
     panel.coefficients = qr.hCoeffs();
-    if (end < n) {
-      Eigen::Ref<Eigen::MatrixXd> trailing =
-          factors_.block(j0, end, panel.row_end - j0, n - end);
+    // The trailing columns take the panel's reflectors independently: in pieces of at least a
+    // panel's width, side by side.
+    const Eigen::Index width = n - end;
+    const int pieces = static_cast<int>(std::max<Eigen::Index>(
+        1, std::min<Eigen::Index>(threads, width / kPanelWidth)));
+    ParallelFor(width > 0 ? pieces : 0, pieces, [&](int piece) {
+      const Eigen::Index c0 = end + width * piece / pieces, c1 = end + width * (piece + 1) / pieces;
+      Eigen::Ref<Eigen::MatrixXd> trailing = factors_.block(j0, c0, panel.row_end - j0, c1 - c0);
       ApplyPanel(panel, /*transpose=*/true, &trailing);
-    }
+    });
   }
 }
 

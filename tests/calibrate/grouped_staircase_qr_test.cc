@@ -106,7 +106,11 @@ INSTANTIATE_TEST_SUITE_P(Shapes, GroupedStaircaseQRTest,
                          ::testing::Values(std::make_tuple(1, 80, 30, 6),    // one group: no stack
                                            std::make_tuple(2, 60, 25, 4),
                                            std::make_tuple(5, 90, 70, 8),    // panels of 64 and more
-                                           std::make_tuple(10, 50, 20, 3)));
+                                           std::make_tuple(10, 50, 20, 3),
+                                           // Wide enough for the trailing columns to be split
+                                           // between the two threads.
+                                           std::make_tuple(1, 400, 300, 10),
+                                           std::make_tuple(3, 300, 200, 8)));
 
 }  // namespace
 }  // namespace railvbi

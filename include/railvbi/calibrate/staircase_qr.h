@@ -29,7 +29,8 @@ class StaircaseQR {
   Eigen::MatrixXd& ToFill() { return factors_; }
   // Gives the factor's storage back (for reuse); the factorization is then empty.
   Eigen::MatrixXd ReleaseStorage();
-  void Factorize();
+  // On up to `threads` threads (the trailing columns of each panel split among them).
+  void Factorize(int threads = 1);
 
   Eigen::Index rows() const { return factors_.rows(); }
   Eigen::Index cols() const { return factors_.cols(); }
