@@ -548,7 +548,8 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
         summary.termination = "CONVERGENCE";
         summary.message = "the Gauss-Newton step is below " +
                           std::to_string(options.step_tolerance) +
-                          " of every parameter's std and no step decreases the cost further";
+                          " of every parameter's std and was rejected (its gain is the cost's "
+                          "rounding)";
         break;
       }
       lambda *= nu;
@@ -764,7 +765,9 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   const Eigen::Matrix2d line_covariance = Bw.transpose() * covariance_Bw;
   variance -= 2.0 * U.cwiseProduct(covariance_Bw).rowwise().sum();
   variance += (U * line_covariance).cwiseProduct(U).rowwise().sum();
-  out.std_m = variance.cwiseSqrt();
+  // Formed by subtraction: at a reference knot, where the detrended variance is near zero,
+  // rounding may leave it a hair below.
+  out.std_m = variance.cwiseMax(0.0).cwiseSqrt();
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/core/interpolation.h"
@@ -92,6 +93,67 @@ TEST_P(ProjectedGradient, MatchesFiniteDifferencesOfTheCost) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Substeps, ProjectedGradient, ::testing::Values(1, 2));
+
+// Two crossings of the same track (other noise): each factorized on its own rows and the
+// stacked triangles once more (GroupedStaircaseQR). The projected gradient against central
+// differences of the cost (the sensitivity's rows in that layout); and on one and on two
+// crossings, the same cost and residuals on one thread as on two (two threads run two crossings
+// side by side, and split one crossing's forward pass and QR between them).
+TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
+  Config second_config = SmallJob();
+  second_config.measurement.seed = 4;
+  const SmallProblem first(SmallJob()), second(second_config);
+  const std::vector<SmoothingCrossing> crossings = {first.crossings[0], second.crossings[0]};
+  const VbiModel model = MakeEstimatorModel(first.config, true);
+  // The inputs point into their crossings.
+  const std::vector<SmoothingCrossing> only_first = {crossings[0]};
+  const auto problem_on = [&](int num_crossings, int threads) {
+    SmootherOptions options = first.options;
+    options.substeps = 2;
+    options.num_threads = threads;
+    return std::make_unique<OutputErrorProblem>(
+        model, CrossingInputs(first.config, num_crossings == 1 ? only_first : crossings), options);
+  };
+  const auto theta_of = [](const OutputErrorProblem& problem) {
+    Eigen::VectorXd theta = problem.theta();
+    theta(problem.layout().Index(kSpringK, 0)) = 0.05;
+    theta(problem.layout().Index(kBodyMassMc, 0)) = -0.03;
+    theta(problem.layout().Index(kModulusE, 0)) = 0.04;
+    return theta;
+  };
+  for (const int num_crossings : {1, 2}) {
+    std::vector<double> costs;
+    std::vector<std::vector<Eigen::MatrixX2d>> residuals;
+    for (const int threads : {1, 2}) {
+      const auto problem = problem_on(num_crossings, threads);
+      const std::optional<double> cost = problem->CostAt(theta_of(*problem));
+      ASSERT_TRUE(cost.has_value());
+      costs.push_back(*cost);
+      residuals.push_back(problem->WhitenedMeasurementResiduals());
+    }
+    EXPECT_NEAR(costs[1], costs[0], 1e-12 * costs[0]) << num_crossings << " crossings";
+    for (int c = 0; c < num_crossings; ++c) {
+      EXPECT_LE((residuals[1][c] - residuals[0][c]).cwiseAbs().maxCoeff(),
+                1e-9 * residuals[0][c].cwiseAbs().maxCoeff())
+          << num_crossings << " crossings, crossing " << c;
+    }
+  }
+  const auto problem = problem_on(2, 2);
+  ASSERT_EQ(problem->num_crossings(), 2);
+  const Eigen::VectorXd theta = theta_of(*problem);
+  ASSERT_TRUE(problem->CostAt(theta).has_value());
+  const Eigen::VectorXd gradient = problem->ReducedGradient();
+  const std::vector<CalibratedParameter> free = problem->FreeParameters();
+  ASSERT_EQ(gradient.size(), static_cast<Eigen::Index>(free.size()));
+  for (size_t j = 0; j < free.size(); ++j) {
+    const double h = 1e-5;
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus(problem->layout().Index(free[j])) += h;
+    minus(problem->layout().Index(free[j])) -= h;
+    const double numeric = (*problem->CostAt(plus) - *problem->CostAt(minus)) / (2 * h);
+    EXPECT_NEAR(gradient(j), numeric, 1e-4 * std::abs(numeric) + 1e-6) << "parameter " << j;
+  }
+}
 
 // The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's
 // own modes (no truncation), a loose profile prior (5e-3: the default's 5e-5 alone leaves a
