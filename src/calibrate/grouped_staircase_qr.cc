@@ -3,7 +3,6 @@
 #include <glog/logging.h>
 
 #include <algorithm>
-#include <numeric>
 
 #include "railvbi/core/parallel_for.h"
 
@@ -16,6 +15,7 @@ void GroupedStaircaseQR::Start(Eigen::Index cols, Eigen::Index shared, std::vect
   shared_ = shared;
   groups_ = std::move(groups);
   const int G = num_groups();
+  CHECK(G > 1 || LocalColumns(0) == cols) << "GroupedStaircaseQR: one group owns every column";
   stages_.resize(G);
   group_row_.assign(G, 0);
   rows_ = 0;
@@ -24,7 +24,6 @@ void GroupedStaircaseQR::Start(Eigen::Index cols, Eigen::Index shared, std::vect
     CHECK(group.own_columns >= 0 && group.own_column >= shared &&
           group.own_column + group.own_columns <= cols)
         << "GroupedStaircaseQR: group " << g << "'s own columns outside the matrix";
-    CHECK(G > 1 || LocalColumns(0) == cols) << "GroupedStaircaseQR: one group owns every column";
     group_row_[g] = rows_;
     const Eigen::Index rows = static_cast<Eigen::Index>(group.first_column.size());
     rows_ += rows;

@@ -254,6 +254,16 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     }
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
+  // A state's rows matter while a later step couples it (a span's modes until the last axle has
+  // left it: then they are free vibrations no measurement reads), the car body's always. Per
+  // crossing, one past the last step that couples each state.
+  std::vector<std::vector<size_t>> coupled_until(C, std::vector<size_t>(n, 0));
+  for (int c = 0; c < C; ++c) {
+    for (size_t k = 0; k < L.steps[c].size(); ++k)
+      for (const int i : L.steps[c][k].coupled()) coupled_until[c][i] = k + 1;
+    // The measurements read the car body.
+    coupled_until[c][0] = coupled_until[c][1] = L.steps[c].size() + 1;
+  }
   // The pieces of the columns: knot column j (knot K - 1 - j) is carried from when the axles
   // reach its knot, for about (j + 1) / K of the steps, the start states' 2n columns and phi's
   // for all of them (the last piece's, after its knot columns).
@@ -290,12 +300,6 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       starts_of[0].leftCols(n).setIdentity();
       starts_of[1].rightCols(n).setIdentity();
     }
-    // A state's rows matter while a later step couples it (a span's modes until the last axle
-    // has left it: then they are free vibrations no measurement reads), the car body's always.
-    std::vector<size_t> coupled_until(n, 0);  // one past the last step that couples the state
-    for (size_t k = 0; k < num_steps; ++k)
-      for (const int i : steps[k].coupled()) coupled_until[i] = k + 1;
-    coupled_until[0] = coupled_until[1] = num_steps + 1;  // the measurements read the car body
     // The states whose rows of knots_of have been coupled to the knots (the others are zero),
     // and of all the states those still read later.
     std::vector<char> reads_knots(n, 0), alive(n, 1);
@@ -304,7 +308,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
     for (size_t k = 0; k < num_steps; ++k) {
       const std::vector<int>& knots = residuals_[c][k]->knots();
       const SplitRecurrenceStep& step = steps[k];
-      for (int i = 0; i < n; ++i) alive[i] = coupled_until[i] > k + 1;
+      for (int i = 0; i < n; ++i) alive[i] = coupled_until[c][i] > k + 1;
       // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
       // the blocks the step couples (the bridge modes of spans without an axle are free), on
       // the rows still alive and this piece's columns.

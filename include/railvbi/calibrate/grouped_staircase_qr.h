@@ -45,8 +45,6 @@ class GroupedStaircaseQR {
   int num_groups() const { return static_cast<int>(groups_.size()); }
   Eigen::Index rows() const { return rows_; }
   Eigen::Index cols() const { return cols_; }
-  // Where group g's rows start in the row layout.
-  Eigen::Index group_row(int g) const { return group_row_[g]; }
   // R: the upper triangle of the leading cols x cols block (read it through
   // triangularView<Upper>).
   Eigen::Block<const Eigen::MatrixXd> RBlock() const { return Final().RBlock(); }

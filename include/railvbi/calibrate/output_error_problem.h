@@ -214,8 +214,7 @@ class OutputErrorProblem {
   std::vector<Eigen::Index> row_local_, row_position_;
   // The linearizations' factor matrices, reused: as many as a calibration step holds at once
   // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
-  // group and the stacked one. Before at_, which
-  // returns its matrix to it when destroyed.
+  // group and the stacked one. Before at_, which returns its matrices to it when destroyed.
   mutable MatrixPool pool_;
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
 };
