@@ -1,0 +1,104 @@
+#ifndef RAILVBI_CALIBRATE_SWEEP_QR_H_
+#define RAILVBI_CALIBRATE_SWEEP_QR_H_
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+#include <utility>
+#include <vector>
+
+namespace railvbi {
+
+// The Householder QR of a least-squares problem min |A z - b| given in multiple-shooting form,
+// by one backward sweep over its stages: the work and memory grow with the number of stages,
+// not with their square.
+//
+// The form: the rows come in stages s = 0 .. S-1 (time intervals of a crossing). Stage s has a
+// local state x_s of size d_s (d_0 = 0: the first stage reads only z), its rows read
+// [x_s, z(columns_s)], and the next stage's state follows exactly,
+//   x_{s+1} = T_s [x_s; z(columns_s)].
+// So A's rows of stage s are rows_s [Psi_s; selection of columns_s] with Psi_s = d x_s / d z,
+// which is dense over everything the state remembers; the sweep never forms it while it runs.
+// Besides: sparse rows on z alone (priors), and a few dense rows on z (the gauge), which are
+// rotated into the factor at the end.
+//
+// The sweep, from the last stage back: the frontier (the factor of every row of the later
+// stages, over x_{s+1} and the columns those rows share with earlier ones) is carried back
+// through x_{s+1} = T_s [...] (no inverse needed), stacked with stage s's rows and the sparse
+// rows that are due, and factorized; the columns of z that no earlier stage reads are
+// eliminated there (their rows of R are final), the rest is the next frontier. A column is due
+// for elimination at the first stage that reads it; a sparse row is added at the stage where
+// its first column is eliminated. R is kept in the sweep's order of elimination, `position`.
+//
+// Row layout: the caller numbers every row (AddStage's row_index, AddRow's, AddDenseRow's);
+// ApplyQTranspose takes that layout to [R's coordinates in elimination order (cols()); the
+// rest], and ApplyQ back.
+class SweepQR {
+ public:
+  struct Stage {
+    int state_size = 0;                        // d_s (0 for the first stage)
+    std::vector<Eigen::Index> columns;         // columns_s, distinct
+    Eigen::MatrixXd rows;                      // r_s x (d_s + |columns_s|)
+    std::vector<Eigen::Index> row_index;       // r_s, the caller's numbers of those rows
+    Eigen::MatrixXd transition;                // d_{s+1} x (d_s + |columns_s|); none for the last
+  };
+
+  explicit SweepQR(Eigen::Index cols) : cols_(cols) {}
+
+  // The stages in order (0 first).
+  void AddStage(Stage stage);
+  // A sparse row on z: (column, value) pairs.
+  void AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries);
+  // A dense row on z (cols() entries).
+  void AddDenseRow(Eigen::Index row_index, Eigen::VectorXd row);
+
+  // False when a stage leaves a column without a row to eliminate it (A rank deficient).
+  bool Factorize();
+
+  Eigen::Index rows() const { return rows_; }
+  Eigen::Index cols() const { return cols_; }
+  // |R_jj| for every column (in elimination order): a rank test.
+  Eigen::VectorXd AbsDiagonal() const { return R_.diagonal().cwiseAbs(); }
+  // x <- Q^T x and x <- Q x (x has rows() rows, in the layout above).
+  void ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const;
+  void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
+  // R^-1 y for y = the first cols() rows of Q^T b: the solution, indexed by z's columns.
+  Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const;
+  // An upper-triangular R' with R'^T R' = A^T A in z's own column order (R re-triangularized;
+  // the rows' signs are arbitrary).
+  Eigen::MatrixXd UpperR() const;
+
+ private:
+  struct GlobalRow {
+    Eigen::Index row_index;
+    std::vector<std::pair<Eigen::Index, double>> entries;
+  };
+  // What the sweep did at one stage: the rows it stacked (the frontier's, then the stage's and
+  // the sparse rows'), their QR, how many of its rows became R's (`eliminated`) and the next
+  // frontier's, and the columns of its R rows.
+  struct Step {
+    Eigen::Index frontier_in = 0;               // the carried frontier's rows, on top
+    std::vector<Eigen::Index> appended;         // the caller's rows stacked below, in order
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+    Eigen::Index eliminated = 0, frontier_out = 0;
+    int state_size = 0;                         // d_s: the stacked matrix's local columns
+    // Columns of the stacked matrix: the eliminated ones (global), then d_s local, then the
+    // frontier's global ones.
+    std::vector<Eigen::Index> eliminated_columns, frontier_columns;
+  };
+
+  Eigen::Index cols_;
+  Eigen::Index rows_ = 0;
+  std::vector<Stage> stages_;
+  std::vector<GlobalRow> sparse_rows_;
+  std::vector<std::pair<Eigen::Index, Eigen::VectorXd>> dense_rows_;
+  std::vector<Step> steps_;              // steps_[s] for stage s
+  std::vector<Eigen::Index> position_;   // column of z -> its place in the elimination order
+  std::vector<Eigen::Index> column_at_;  // the inverse
+  Eigen::MatrixXd R_;                    // cols x cols, upper triangular in elimination order
+  // The dense rows' Givens rotations into R: per (position, dense row) its (c, s).
+  std::vector<std::pair<double, double>> givens_;
+};
+
+}  // namespace railvbi
+
+#endif  // RAILVBI_CALIBRATE_SWEEP_QR_H_

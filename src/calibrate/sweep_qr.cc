@@ -1,0 +1,285 @@
+#include "railvbi/calibrate/sweep_qr.h"
+
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "railvbi/calibrate/staircase_qr.h"
+
+namespace railvbi {
+
+void SweepQR::AddStage(Stage stage) {
+  CHECK_EQ(stage.rows.rows(), static_cast<Eigen::Index>(stage.row_index.size()))
+      << "SweepQR: a stage's rows and their numbers";
+  CHECK_EQ(stage.rows.cols(), stage.state_size + static_cast<Eigen::Index>(stage.columns.size()))
+      << "SweepQR: a stage's rows read its state and its columns";
+  CHECK(stage.transition.size() == 0 || stage.transition.cols() == stage.rows.cols())
+      << "SweepQR: a stage's transition reads its state and its columns";
+  if (stages_.empty()) {
+    CHECK_EQ(stage.state_size, 0) << "SweepQR: the first stage has no state of its own";
+  } else {
+    CHECK_EQ(stages_.back().transition.rows(), stage.state_size)
+        << "SweepQR: a transition gives the next stage's state";
+  }
+  rows_ += stage.rows.rows();
+  stages_.push_back(std::move(stage));
+}
+
+void SweepQR::AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries) {
+  ++rows_;
+  sparse_rows_.push_back({row_index, std::move(entries)});
+}
+
+void SweepQR::AddDenseRow(Eigen::Index row_index, Eigen::VectorXd row) {
+  CHECK_EQ(row.size(), cols_) << "SweepQR: a dense row's length";
+  ++rows_;
+  dense_rows_.emplace_back(row_index, std::move(row));
+}
+
+bool SweepQR::Factorize() {
+  CHECK(!stages_.empty()) << "SweepQR: no stage";
+  CHECK_EQ(stages_.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
+  const int S = static_cast<int>(stages_.size());
+  // Each column is eliminated at the first stage that reads it (0 when none does).
+  std::vector<int> due(cols_, S);
+  for (int s = S - 1; s >= 0; --s)
+    for (const Eigen::Index j : stages_[s].columns) due[j] = s;
+  for (int& d : due) d = d == S ? 0 : d;
+  // A sparse row joins at the stage where its first column (in the sweep's order) is due.
+  std::vector<std::vector<int>> rows_at(S);
+  for (size_t g = 0; g < sparse_rows_.size(); ++g) {
+    int at = 0;
+    for (const auto& entry : sparse_rows_[g].entries) at = std::max(at, due[entry.first]);
+    rows_at[at].push_back(static_cast<int>(g));
+  }
+
+  steps_.assign(S, {});
+  position_.assign(cols_, -1);
+  column_at_.assign(cols_, -1);
+  Eigen::Index next_position = 0;
+  std::vector<Eigen::MatrixXd> final_rows(S);  // per stage its R rows, over its stacked columns
+  Eigen::MatrixXd frontier(0, 0);              // over [x_{s+1}; frontier_columns]
+  std::vector<Eigen::Index> frontier_columns;
+  std::vector<Eigen::Index> slot(cols_, -1);   // a global column's place in the stacked matrix
+  for (int s = S - 1; s >= 0; --s) {
+    const Stage& stage = stages_[s];
+    Step& step = steps_[s];
+    const int d = stage.state_size;
+    // The stacked matrix's global columns: the frontier's, the stage's, the joining rows'.
+    std::vector<Eigen::Index> global = frontier_columns;
+    global.insert(global.end(), stage.columns.begin(), stage.columns.end());
+    for (const int g : rows_at[s])
+      for (const auto& entry : sparse_rows_[g].entries) global.push_back(entry.first);
+    if (s == 0) {  // everything left, also columns no row has reached (the dense rows' alone)
+      for (Eigen::Index j = 0; j < cols_; ++j)
+        if (position_[j] < 0) global.push_back(j);
+    }
+    std::sort(global.begin(), global.end());
+    global.erase(std::unique(global.begin(), global.end()), global.end());
+    step.eliminated_columns.clear();
+    step.frontier_columns.clear();
+    for (const Eigen::Index j : global)
+      (due[j] == s || s == 0 ? step.eliminated_columns : step.frontier_columns).push_back(j);
+    const Eigen::Index E = static_cast<Eigen::Index>(step.eliminated_columns.size());
+    const Eigen::Index width = E + d + static_cast<Eigen::Index>(step.frontier_columns.size());
+    for (Eigen::Index i = 0; i < E; ++i) slot[step.eliminated_columns[i]] = i;
+    for (size_t i = 0; i < step.frontier_columns.size(); ++i)
+      slot[step.frontier_columns[i]] = E + d + static_cast<Eigen::Index>(i);
+
+    step.state_size = d;
+    step.frontier_in = frontier.rows();
+    step.appended = stage.row_index;
+    for (const int g : rows_at[s]) step.appended.push_back(sparse_rows_[g].row_index);
+    const Eigen::Index height = step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
+    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(height, width);
+    // The frontier, carried back through x_{s+1} = T_s [x_s; z(columns_s)].
+    const auto scatter = [&](const Eigen::MatrixXd& block, Eigen::Index row0) {
+      W.block(row0, E, block.rows(), d) += block.leftCols(d);
+      for (size_t i = 0; i < stage.columns.size(); ++i)
+        W.block(row0, slot[stage.columns[i]], block.rows(), 1) += block.col(d + i);
+    };
+    if (step.frontier_in > 0) {
+      const Eigen::Index next_d = stage.transition.rows();
+      if (next_d > 0) scatter(frontier.leftCols(next_d) * stage.transition, 0);
+      for (size_t i = 0; i < frontier_columns.size(); ++i)
+        W.col(slot[frontier_columns[i]]).head(step.frontier_in) += frontier.col(next_d + i);
+    }
+    scatter(stage.rows, step.frontier_in);
+    Eigen::Index row = step.frontier_in + stage.rows.rows();
+    for (const int g : rows_at[s]) {
+      for (const auto& [j, value] : sparse_rows_[g].entries) W(row, slot[j]) += value;
+      ++row;
+    }
+    if (height < E) return false;
+    step.qr.compute(W);
+    const Eigen::Index rank_rows = std::min(height, width);
+    step.eliminated = E;
+    step.frontier_out = rank_rows - E;
+    const Eigen::MatrixXd R =
+        step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
+    final_rows[s] = R.topRows(E);
+    frontier = R.block(E, E, step.frontier_out, width - E);
+    frontier_columns = step.frontier_columns;
+    for (const Eigen::Index j : step.eliminated_columns) {
+      position_[j] = next_position;
+      column_at_[next_position++] = j;
+    }
+  }
+  CHECK_EQ(next_position, cols_) << "SweepQR: a column left uneliminated";
+
+  // R over z in elimination order: each stage's rows with x_s = Psi_s z written out (Psi_s,
+  // carried forward, reads only columns eliminated after the stage's own).
+  R_ = Eigen::MatrixXd::Zero(cols_, cols_);
+  Eigen::MatrixXd psi(0, cols_);  // d_s x cols, by position
+  for (int s = 0; s < S; ++s) {
+    const Step& step = steps_[s];
+    const Stage& stage = stages_[s];
+    const Eigen::Index E = step.eliminated;
+    const int d = step.state_size;
+    for (Eigen::Index i = 0; i < E; ++i) {
+      auto out = R_.row(position_[step.eliminated_columns[i]]);
+      for (Eigen::Index k = 0; k < E; ++k)
+        out(position_[step.eliminated_columns[k]]) += final_rows[s](i, k);
+      if (d > 0) out += final_rows[s].row(i).segment(E, d) * psi;
+      for (size_t k = 0; k < step.frontier_columns.size(); ++k)
+        out(position_[step.frontier_columns[k]]) += final_rows[s](i, E + d + k);
+    }
+    if (s + 1 < S) {
+      Eigen::MatrixXd next = stage.transition.leftCols(d) * psi;
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        next.col(position_[stage.columns[k]]) += stage.transition.col(d + k);
+      psi = std::move(next);
+    }
+  }
+  // The dense rows, rotated in column by column.
+  Eigen::MatrixXd D(dense_rows_.size(), cols_);
+  for (size_t g = 0; g < dense_rows_.size(); ++g)
+    for (Eigen::Index j = 0; j < cols_; ++j) D(g, position_[j]) = dense_rows_[g].second(j);
+  givens_.assign(cols_ * dense_rows_.size(), {1.0, 0.0});
+  for (Eigen::Index p = 0; p < cols_; ++p) {
+    for (Eigen::Index g = 0; g < D.rows(); ++g) {
+      const double a = R_(p, p), b = D(g, p);
+      if (b == 0.0) continue;
+      const double r = std::hypot(a, b), c = a / r, sn = b / r;
+      givens_[p * D.rows() + g] = {c, sn};
+      const Eigen::Index tail = cols_ - p;
+      const Eigen::VectorXd top = R_.row(p).tail(tail), bottom = D.row(g).tail(tail);
+      R_.row(p).tail(tail) = c * top + sn * bottom;
+      D.row(g).tail(tail) = -sn * top + c * bottom;
+    }
+  }
+  return true;
+}
+
+void SweepQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
+  CHECK_EQ(x.rows(), rows_) << "SweepQR::ApplyQTranspose: rows";
+  const Eigen::Index m = x.cols();
+  Eigen::MatrixXd out(rows_, m);
+  Eigen::Index rest = cols_;
+  Eigen::MatrixXd frontier(0, m);
+  for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
+    const Step& step = steps_[s];
+    Eigen::MatrixXd v(step.frontier_in + static_cast<Eigen::Index>(step.appended.size()), m);
+    v.topRows(step.frontier_in) = frontier;
+    for (size_t i = 0; i < step.appended.size(); ++i)
+      v.row(step.frontier_in + i) = x.row(step.appended[i]);
+    v.applyOnTheLeft(step.qr.householderQ().adjoint());
+    for (Eigen::Index i = 0; i < step.eliminated; ++i)
+      out.row(position_[step.eliminated_columns[i]]) = v.row(i);
+    frontier = v.middleRows(step.eliminated, step.frontier_out);
+    const Eigen::Index below = v.rows() - step.eliminated - step.frontier_out;
+    out.middleRows(rest, below) = v.bottomRows(below);
+    rest += below;
+  }
+  const Eigen::Index G = static_cast<Eigen::Index>(dense_rows_.size());
+  Eigen::MatrixXd dense(G, m);
+  for (Eigen::Index g = 0; g < G; ++g) dense.row(g) = x.row(dense_rows_[g].first);
+  for (Eigen::Index p = 0; p < cols_; ++p) {
+    for (Eigen::Index g = 0; g < G; ++g) {
+      const auto [c, sn] = givens_[p * G + g];
+      const Eigen::RowVectorXd top = out.row(p);
+      out.row(p) = c * top + sn * dense.row(g);
+      dense.row(g) = -sn * top + c * dense.row(g);
+    }
+  }
+  CHECK_EQ(rest + G, rows_);
+  out.bottomRows(G) = dense;
+  x = out;
+}
+
+void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
+  CHECK_EQ(x.rows(), rows_) << "SweepQR::ApplyQ: rows";
+  const Eigen::Index m = x.cols();
+  const Eigen::Index G = static_cast<Eigen::Index>(dense_rows_.size());
+  Eigen::MatrixXd coordinates = x.topRows(cols_);
+  Eigen::MatrixXd dense = x.bottomRows(G);
+  for (Eigen::Index p = cols_ - 1; p >= 0; --p) {
+    for (Eigen::Index g = G - 1; g >= 0; --g) {
+      const auto [c, sn] = givens_[p * G + g];
+      const Eigen::RowVectorXd top = coordinates.row(p);
+      coordinates.row(p) = c * top - sn * dense.row(g);
+      dense.row(g) = sn * top + c * dense.row(g);
+    }
+  }
+  // Where each stage's rows below its R and frontier went: after those of the later stages.
+  std::vector<Eigen::Index> rest_at(steps_.size());
+  Eigen::Index rest = cols_;
+  for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
+    const Step& step = steps_[s];
+    rest_at[s] = rest;
+    rest += step.frontier_in + static_cast<Eigen::Index>(step.appended.size()) - step.eliminated -
+            step.frontier_out;
+  }
+  Eigen::MatrixXd out(rows_, m);
+  Eigen::MatrixXd frontier(0, m);
+  for (size_t s = 0; s < steps_.size(); ++s) {
+    const Step& step = steps_[s];
+    const Eigen::Index height =
+        step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
+    Eigen::MatrixXd v(height, m);
+    for (Eigen::Index i = 0; i < step.eliminated; ++i)
+      v.row(i) = coordinates.row(position_[step.eliminated_columns[i]]);
+    v.middleRows(step.eliminated, step.frontier_out) = frontier;
+    const Eigen::Index below = height - step.eliminated - step.frontier_out;
+    v.bottomRows(below) = x.middleRows(rest_at[s], below);
+    v.applyOnTheLeft(step.qr.householderQ());
+    frontier = v.topRows(step.frontier_in);
+    for (size_t i = 0; i < step.appended.size(); ++i)
+      out.row(step.appended[i]) = v.row(step.frontier_in + i);
+  }
+  for (Eigen::Index g = 0; g < G; ++g) out.row(dense_rows_[g].first) = dense.row(g);
+  x = out;
+}
+
+Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
+  CHECK_EQ(y.rows(), cols_) << "SweepQR::SolveR: rows";
+  const Eigen::MatrixXd by_position = R_.triangularView<Eigen::Upper>().solve(y);
+  Eigen::MatrixXd out(cols_, y.cols());
+  for (Eigen::Index j = 0; j < cols_; ++j) out.row(j) = by_position.row(position_[j]);
+  return out;
+}
+
+Eigen::MatrixXd SweepQR::UpperR() const {
+  // R's columns put back in z's order, its rows sorted by their first nonzero: a staircase,
+  // nearly triangular (only the columns eliminated out of z's order reach back).
+  std::vector<Eigen::Index> first(cols_, cols_), order(cols_);
+  for (Eigen::Index p = 0; p < cols_; ++p)
+    for (Eigen::Index q = p; q < cols_; ++q)
+      if (R_(p, q) != 0.0) first[p] = std::min(first[p], column_at_[q]);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
+  Eigen::MatrixXd staircase(cols_, cols_);
+  std::vector<Eigen::Index> first_column(cols_);
+  for (Eigen::Index i = 0; i < cols_; ++i) {
+    for (Eigen::Index j = 0; j < cols_; ++j) staircase(i, j) = R_(order[i], position_[j]);
+    first_column[i] = std::min(first[order[i]], cols_ - 1);
+  }
+  StaircaseQR qr;
+  qr.Compute(staircase, first_column);
+  return qr.RBlock().triangularView<Eigen::Upper>();
+}
+
+}  // namespace railvbi

@@ -1,0 +1,162 @@
+// The sweep QR against Eigen's dense Householder QR of the whole matrix written out: random
+// problems in multiple-shooting form shaped like the calibrator's (a knot window sliding with
+// the stages and a second one behind it, states that grow and shrink, start states entering at
+// later stages with priors of their own, knots no stage reads, roughness-like rows on knot
+// triples, two dense rows, the rows numbered out of order): the same least-squares solution and
+// residual, Q orthogonal, Q^T A = [R; 0], and UpperR()^T UpperR() = A^T A.
+
+#include "railvbi/calibrate/sweep_qr.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace railvbi {
+namespace {
+
+constexpr int kRowsPerStage = 10;
+constexpr int kFirstStarts = 6, kEntering = 3;  // start states read by stage 0; stages 1-3 add 2
+
+struct Problem {
+  Eigen::MatrixXd A;  // in the caller's row numbering
+  Eigen::VectorXd b;
+  std::vector<SweepQR::Stage> stages;
+  std::vector<std::pair<Eigen::Index, std::vector<std::pair<Eigen::Index, double>>>> sparse;
+  std::vector<std::pair<Eigen::Index, Eigen::VectorXd>> dense;
+};
+
+Problem RandomProblem(int num_stages, int knots, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> state(2, 6);
+  const Eigen::Index nz = knots + kFirstStarts + 2 * kEntering;
+  const Eigen::Index rows =
+      kRowsPerStage * num_stages + (knots - 2) + (kFirstStarts + 2 * kEntering) + 2;
+  std::vector<Eigen::Index> number(rows);  // the caller's numbering: a shuffle
+  std::iota(number.begin(), number.end(), 0);
+  std::shuffle(number.begin(), number.end(), rng);
+  Problem p;
+  p.A = Eigen::MatrixXd::Zero(rows, nz);
+  p.b = Eigen::VectorXd::NullaryExpr(rows, [&] { return normal(rng); });
+  Eigen::Index next_row = 0;
+  Eigen::MatrixXd psi(0, nz);  // d x_s / d z
+  int d = 0;
+  for (int s = 0; s < num_stages; ++s) {
+    SweepQR::Stage stage;
+    stage.state_size = d;
+    // Two windows of four knots, 9 apart, moving by 3 a stage; the first 2 knots and the last
+    // few are read by no stage.
+    const int front = 11 + 3 * s, rear = front - 9;
+    for (int k = rear; k < rear + 4; ++k) stage.columns.push_back(k);
+    for (int k = std::max(front, rear + 4); k < std::min(front + 4, knots - 3); ++k)
+      stage.columns.push_back(k);
+    if (s == 0) {
+      for (int j = 0; j < kFirstStarts; ++j) stage.columns.push_back(knots + j);
+    } else if (s <= kEntering) {
+      for (int j = 0; j < 2; ++j) stage.columns.push_back(knots + kFirstStarts + 2 * (s - 1) + j);
+    }
+    const Eigen::Index width = d + static_cast<Eigen::Index>(stage.columns.size());
+    stage.rows = Eigen::MatrixXd::NullaryExpr(kRowsPerStage, width, [&] { return normal(rng); });
+    const int next = s + 1 < num_stages ? state(rng) : 0;
+    stage.transition = Eigen::MatrixXd::NullaryExpr(next, width, [&] { return normal(rng); });
+    const auto written_out = [&](const Eigen::MatrixXd& local) {
+      Eigen::MatrixXd out = local.leftCols(d) * psi;
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        out.col(stage.columns[k]) += local.col(d + k);
+      return out;
+    };
+    const Eigen::MatrixXd written = written_out(stage.rows);
+    for (Eigen::Index i = 0; i < kRowsPerStage; ++i) {
+      stage.row_index.push_back(number[next_row++]);
+      p.A.row(stage.row_index.back()) = written.row(i);
+    }
+    psi = written_out(stage.transition);
+    d = next;
+    p.stages.push_back(std::move(stage));
+  }
+  for (int i = 1; i + 1 < knots; ++i) {
+    const Eigen::Index at = number[next_row++];
+    std::vector<std::pair<Eigen::Index, double>> entries = {
+        {i - 1, normal(rng)}, {i, normal(rng)}, {i + 1, normal(rng)}};
+    for (const auto& [j, value] : entries) p.A(at, j) = value;
+    p.sparse.emplace_back(at, entries);
+  }
+  for (Eigen::Index j = knots; j < nz; ++j) {
+    const Eigen::Index at = number[next_row++];
+    p.A(at, j) = 1.0 + std::abs(normal(rng));
+    p.sparse.push_back({at, {{j, p.A(at, j)}}});
+  }
+  for (int g = 0; g < 2; ++g) {
+    const Eigen::Index at = number[next_row++];
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
+    for (int k = 0; k < knots; ++k) row(k) = g == 0 ? 1.0 : k - 0.5 * knots;
+    p.A.row(at) = row.transpose();
+    p.dense.emplace_back(at, row);
+  }
+  return p;
+}
+
+SweepQR Factorized(const Problem& p) {
+  SweepQR qr(p.A.cols());
+  for (const SweepQR::Stage& stage : p.stages) qr.AddStage(stage);
+  for (const auto& [at, entries] : p.sparse) qr.AddRow(at, entries);
+  for (const auto& [at, row] : p.dense) qr.AddDenseRow(at, row);
+  EXPECT_TRUE(qr.Factorize());
+  return qr;
+}
+
+class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
+  const auto [stages, knots] = GetParam();
+  const Problem p = RandomProblem(stages, knots, 11u + stages);
+  const SweepQR qr = Factorized(p);
+  const Eigen::Index nz = p.A.cols(), rows = p.A.rows();
+  ASSERT_EQ(qr.rows(), rows);
+  const double scale = p.A.norm();
+
+  // The least-squares solution and residual.
+  const Eigen::VectorXd expected = p.A.householderQr().solve(p.b);
+  Eigen::MatrixXd y = p.b;
+  qr.ApplyQTranspose(y);
+  const Eigen::VectorXd z = qr.SolveR(y.topRows(nz));
+  EXPECT_LT((z - expected).norm(), 1e-10 * expected.norm());
+  y.topRows(nz).setZero();
+  qr.ApplyQ(y);
+  const Eigen::VectorXd residual = p.b - p.A * expected;
+  EXPECT_LT((y.col(0) - residual).norm(), 1e-10 * p.b.norm());
+
+  // Q orthogonal.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  const Eigen::MatrixXd X = Eigen::MatrixXd::NullaryExpr(rows, 3, [&] { return normal(rng); });
+  Eigen::MatrixXd W = X;
+  qr.ApplyQTranspose(W);
+  EXPECT_NEAR(W.norm(), X.norm(), 1e-12 * X.norm());
+  qr.ApplyQ(W);
+  EXPECT_LT((W - X).norm(), 1e-12 * X.norm());
+
+  // Q^T A = [R; 0]: below R nothing is left, and R^-1 of R's rows is the identity.
+  Eigen::MatrixXd QtA = p.A;
+  qr.ApplyQTranspose(QtA);
+  EXPECT_LT(QtA.bottomRows(rows - nz).norm(), 1e-12 * scale);
+  EXPECT_LT((qr.SolveR(QtA.topRows(nz)) - Eigen::MatrixXd::Identity(nz, nz)).norm(), 1e-9);
+
+  // R in z's order.
+  const Eigen::MatrixXd U = qr.UpperR();
+  EXPECT_EQ(U.rows(), nz);
+  EXPECT_EQ(U.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 0.0);
+  const Eigen::MatrixXd AtA = p.A.transpose() * p.A;
+  EXPECT_LT((U.transpose() * U - AtA).norm(), 1e-12 * AtA.norm());
+  EXPECT_GT(qr.AbsDiagonal().minCoeff(), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, SweepQRTest,
+                         ::testing::Values(std::make_tuple(1, 20), std::make_tuple(2, 24),
+                                           std::make_tuple(6, 40), std::make_tuple(12, 60)));
+
+}  // namespace
+}  // namespace railvbi
