@@ -27,6 +27,10 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // below the profile likelihood's thresholds (0.5 and 1.92).
 constexpr double kProfiledCostTolerance = 2e-2;
 
+// The sweep's stages (InnerFactorization::kSweep), in samples: long enough that a stage's rows
+// outnumber the frontier it adds to, short enough that its pass carries few knots.
+constexpr int kSweepStageSamples = 64;
+
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -47,17 +51,39 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
-// Its rows and columns are in the staircase order of GroupedStaircaseQR (the constructor's
-// row_position_ and KnotColumn, QIndex).
+// Its columns are in z's order (KnotColumn, QIndex); its rows in the factorization's layout
+// (row_position_: GroupedStaircaseQR's staircase order, or Linearize's own for SweepQR).
 struct OutputErrorProblem::Linearization {
   explicit Linearization(MatrixPool* from) : pool(from) {}
   ~Linearization() { qr.Release(pool); }
   Linearization(const Linearization&) = delete;
   Linearization& operator=(const Linearization&) = delete;
 
+  // The factorization, either one.
+  Eigen::VectorXd AbsDiagonal() const { return sweep ? sweep->AbsDiagonal() : qr.AbsDiagonal(); }
+  void ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
+    sweep ? sweep->ApplyQTranspose(x) : qr.ApplyQTranspose(x);
+  }
+  void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const { sweep ? sweep->ApplyQ(x) : qr.ApplyQ(x); }
+  // R^-1 y for y the first nz rows of Q^T b (z's order).
+  Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const {
+    if (sweep) return sweep->SolveR(y);
+    return qr.RBlock().triangularView<Eigen::Upper>().solve(y);
+  }
+  // R (upper triangular, R^T R = A^T A) in z's order; formed once.
+  const Eigen::MatrixXd& UpperR() const {
+    if (upper_r.size() == 0) {
+      upper_r = sweep ? sweep->UpperR()
+                      : Eigen::MatrixXd(qr.RBlock().triangularView<Eigen::Upper>());
+    }
+    return upper_r;
+  }
+
   MatrixPool* pool;  // the problem's: the factor's matrix comes from it and goes back to it
   Eigen::VectorXd theta;
   GroupedStaircaseQR qr;
+  std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep)
+  mutable Eigen::MatrixXd upper_r;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
@@ -118,11 +144,27 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
   rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
-  OrderRowsAsAStaircase();
+  factorization_ =
+      num_crossings() == 1 ? InnerFactorization::kSweep : InnerFactorization::kStaircase;
+  OrderRows();
 }
 
-void OutputErrorProblem::OrderRowsAsAStaircase() {
+void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
+  CHECK(factorization == InnerFactorization::kStaircase || num_crossings() == 1)
+      << "the sweep factorization takes one crossing";
+  factorization_ = factorization;
+  OrderRows();
+  at_.reset();
+}
+
+void OutputErrorProblem::OrderRows() {
   const int C = num_crossings(), K = num_coefficients_;
+  if (factorization_ == InnerFactorization::kSweep) {  // Linearize's own order
+    groups_.clear();
+    row_position_.resize(rows_);
+    std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
+    return;
+  }
   // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
   // crossing's group) and first nonzero column, the rows in Linearize's order: a measurement row
   // reads the states, which depend on the knots the axles have reached (their largest index so
@@ -196,38 +238,35 @@ void OutputErrorProblem::set_theta(const Eigen::VectorXd& theta) {
   at_.reset();
 }
 
-std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
-    const Eigen::VectorXd& theta, bool sensitivity, int threads) const {
-  auto lin = std::make_unique<Linearization>(&pool_);
+// Per crossing and step what Linearize's passes read besides the recurrence (L.steps): the
+// recurrence's Jacobian in the profile and its rest at zero states and profile; and per crossing
+// one past the last step that couples each state (a span's modes until the last axle has left it:
+// then they are free vibrations no measurement reads; the car body's always).
+struct OutputErrorProblem::StepTerms {
+  std::vector<std::vector<Eigen::MatrixXd>> J_knots;  // per step; column i: d r / d c_knots[i]
+  std::vector<std::vector<Eigen::VectorXd>> r0;
+  std::vector<std::vector<size_t>> coupled_until;
+};
+
+bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads,
+                                       Linearization* lin, StepTerms* terms) const {
   Linearization& L = *lin;
-  L.theta = theta;
-  L.threads = threads;
-  // Zero where a row may be nonzero.
-  L.qr.Start(nz_, num_coefficients_, groups_, &pool_);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
-  const int n = n_, K = num_coefficients_;
+  const int n = n_, K = num_coefficients_, C = num_crossings();
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
   const std::vector<double> zero_c(K, 0.0);
-
-  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
-  // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
-  // only its trailing `active` columns are carried. The crossings' passes are independent (their
-  // own rows, their own states' columns), and so, given a crossing's steps, are the columns of
-  // its pass: with more threads than crossings, each crossing's steps and then its columns are
-  // taken in `parts` pieces side by side.
-  const int C = num_crossings();
   const int parts = std::max(1, threads / C);
   L.steps.resize(C);
-  std::vector<std::vector<Eigen::MatrixXd>> J_knots(C);  // per step; column i: d r / d c_knots[i]
-  std::vector<std::vector<Eigen::VectorXd>> r0(C);       // per step, r at zero states and profile
+  terms->J_knots.resize(C);
+  terms->r0.resize(C);
   for (int c = 0; c < C; ++c) {
     const size_t num_steps = residuals_[c].size();
     L.steps[c].resize(num_steps);
-    J_knots[c].resize(num_steps);
-    r0[c].resize(num_steps);
+    terms->J_knots[c].resize(num_steps);
+    terms->r0[c].resize(num_steps);
   }
-  // First every step's recurrence (its Jacobians do not depend on the states: the model is
-  // linear in them), with what the profile and the rest add at zero states.
+  // Every step's recurrence (its Jacobians do not depend on the states: the model is linear in
+  // them), with what the profile and the rest add at zero states; each crossing's steps in
+  // `parts` pieces side by side.
   std::vector<char> evaluated(C * parts, 1);
   ParallelFor(C * parts, threads, [&](int task) {
     const int c = task / parts, part = task % parts;
@@ -239,31 +278,89 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
                                                theta.data()};
       for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
-      Eigen::MatrixXd& J_k = J_knots[c][k];
+      Eigen::MatrixXd& J_k = terms->J_knots[c][k];
       J_k.resize(n, knots.size());
       std::vector<double*> jacobians = {J_blocks[0].data(), J_blocks[1].data(), J_blocks[2].data(),
                                         nullptr};
       for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_k.col(i).data());
-      r0[c][k].resize(n);
+      terms->r0[c][k].resize(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual.Evaluate(parameters.data(), r0[c][k].data(), jacobians.data())) {
+      if (!residual.Evaluate(parameters.data(), terms->r0[c][k].data(), jacobians.data())) {
         evaluated[task] = 0;
         return;
       }
       L.steps[c][k] = SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_k);
     }
   });
-  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return nullptr;
-  // A state's rows matter while a later step couples it (a span's modes until the last axle has
-  // left it: then they are free vibrations no measurement reads), the car body's always. Per
-  // crossing, one past the last step that couples each state.
-  std::vector<std::vector<size_t>> coupled_until(C, std::vector<size_t>(n, 0));
+  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
+  terms->coupled_until.assign(C, std::vector<size_t>(n, 0));
   for (int c = 0; c < C; ++c) {
     for (size_t k = 0; k < L.steps[c].size(); ++k)
-      for (const int i : L.steps[c][k].coupled()) coupled_until[c][i] = k + 1;
+      for (const int i : L.steps[c][k].coupled()) terms->coupled_until[c][i] = k + 1;
     // The measurements read the car body.
-    coupled_until[c][0] = coupled_until[c][1] = L.steps[c].size() + 1;
+    terms->coupled_until[c][0] = terms->coupled_until[c][1] = L.steps[c].size() + 1;
   }
+  return true;
+}
+
+std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
+    const Eigen::VectorXd& theta, bool sensitivity, int threads) const {
+  auto lin = std::make_unique<Linearization>(&pool_);
+  Linearization& L = *lin;
+  L.theta = theta;
+  L.threads = threads;
+  StepTerms terms;
+  if (!EvaluateSteps(theta, threads, &L, &terms)) return nullptr;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
+  if (factorization_ == InnerFactorization::kSweep) {
+    L.sweep = std::make_unique<SweepQR>(nz_);
+    FillSweep(terms, threads, &L, &b);
+  } else {
+    L.qr.Start(nz_, num_coefficients_, groups_, &pool_);  // zero where a row may be nonzero
+    FillStaircase(terms, threads, &L, &b);
+  }
+  AddPriorRows(&L, &b);
+  if (L.sweep) {
+    if (!L.sweep->Factorize()) return nullptr;
+  } else {
+    L.qr.Factorize(threads);
+  }
+  const Eigen::VectorXd diagonal = L.AbsDiagonal();
+  if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
+  // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
+  Eigen::MatrixXd y = b;
+  L.ApplyQTranspose(y);
+  L.z = L.SolveR(y.topRows(nz_));
+  y.topRows(nz_).setZero();
+  L.ApplyQ(y);
+  L.residual = -y;
+  double prior = 0.0;
+  for (const int i : free_) {
+    const double e = theta(i) / options_.prior_sigma(i % kNumModelParameters);
+    prior += e * e;
+  }
+  L.cost = 0.5 * (L.residual.squaredNorm() + prior);
+  if (!std::isfinite(L.cost)) return nullptr;
+  if (sensitivity && !AddSensitivity(&L)) return nullptr;
+  return lin;
+}
+
+
+void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
+                                       Eigen::VectorXd* b_out) const {
+  Linearization& L = *lin;
+  Eigen::VectorXd& b = *b_out;
+  const int n = n_, K = num_coefficients_, C = num_crossings();
+  const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
+  const std::vector<std::vector<Eigen::MatrixXd>>& J_knots = terms.J_knots;
+  const std::vector<std::vector<Eigen::VectorXd>>& r0 = terms.r0;
+  const std::vector<std::vector<size_t>>& coupled_until = terms.coupled_until;
+  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
+  // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
+  // only its trailing `active` columns are carried. The crossings' passes are independent (their
+  // own rows, their own states' columns), and so are the columns of a crossing's pass: with more
+  // threads than crossings, each crossing's columns are taken in `parts` pieces side by side.
+  const int parts = std::max(1, threads / C);
   // The pieces of the columns: knot column j (knot K - 1 - j) is carried from when the axles
   // reach its knot, for about (j + 1) / K of the steps, the start states' 2n columns and phi's
   // for all of them (the last piece's, after its knot columns).
@@ -356,59 +453,217 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
       std::swap(phi[1], phi[2]);
     }
   });
-  // The priors on z: roughness, gauge (in the first group), the bridge at its start state.
+}
+
+void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const {
+  Linearization& L = *lin;
+  const int K = num_coefficients_;
+  // The priors on z, each row as its entries in z and its right-hand side: roughness, gauge (in
+  // the first group; dense), the bridge at its start state.
   Eigen::Index row = measurement_rows_;
-  Eigen::MatrixXd& A = L.qr.GroupMatrix(0);
+  const auto add = [&](int crossing, std::vector<std::pair<Eigen::Index, double>> entries,
+                       double rhs, bool dense) {
+    (*b)(row_position_[row]) = rhs;
+    if (L.sweep && dense) {
+      Eigen::VectorXd whole = Eigen::VectorXd::Zero(nz_);
+      for (const auto& [j, value] : entries) whole(j) = value;
+      L.sweep->AddDenseRow(row, std::move(whole));
+    } else if (L.sweep) {
+      L.sweep->AddRow(row, std::move(entries));
+    } else {
+      Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(crossing));
+      for (const auto& [j, value] : entries) {
+        const Eigen::Index local = j < K ? j : StartColumn(crossing) + (j - QIndex(crossing, 0));
+        A(row_local_[row], local) = value;
+      }
+    }
+    ++row;
+  };
   const double inv_roughness = 1.0 / options_.roughness_sigma_m;
-  for (int i = 1; i + 1 < K; ++i, ++row) {
-    const Eigen::Index at = row_local_[row];
-    A(at, KnotColumn(i - 1)) = inv_roughness;
-    A(at, KnotColumn(i)) = -2.0 * inv_roughness;
-    A(at, KnotColumn(i + 1)) = inv_roughness;
+  for (int i = 1; i + 1 < K; ++i) {
+    add(0,
+        {{KnotColumn(i - 1), inv_roughness},
+         {KnotColumn(i), -2.0 * inv_roughness},
+         {KnotColumn(i + 1), inv_roughness}},
+        0.0, false);
   }
   const double inv_gauge = 1.0 / options_.gauge_sigma_m;
   const double mid = 0.5 * (K - 1);
   double s2 = 0.0;
   for (int i = 0; i < K; ++i) s2 += (i - mid) * (i - mid);
-  const Eigen::Index mean_row = row_local_[row], slope_row = row_local_[row + 1];
+  std::vector<std::pair<Eigen::Index, double>> mean, slope;
   for (int i = 0; i < K; ++i) {
-    A(mean_row, KnotColumn(i)) = inv_gauge / K;
-    A(slope_row, KnotColumn(i)) = inv_gauge * K * (i - mid) / s2;
+    mean.emplace_back(KnotColumn(i), inv_gauge / K);
+    slope.emplace_back(KnotColumn(i), inv_gauge * K * (i - mid) / s2);
   }
-  b(row_position_[row]) = inv_gauge * gauge_mean_;
-  b(row_position_[row + 1]) = inv_gauge * K * gauge_slope_;
-  row += 2;
+  add(0, std::move(mean), inv_gauge * gauge_mean_, true);
+  add(0, std::move(slope), inv_gauge * K * gauge_slope_, true);
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
-      for (int j = 2; j < n; ++j, ++row) {
-        L.qr.GroupMatrix(GroupOf(c))(row_local_[row], StartColumn(c) + n * s + j) = inv_bridge;
-        b(row_position_[row]) = inv_bridge * start(j);
-      }
+      for (int j = 2; j < n_; ++j) add(c, {{QIndex(c, s) + j, inv_bridge}}, inv_bridge * start(j), false);
     }
   }
   CHECK_EQ(row, rows_);
+}
 
-  L.qr.Factorize(threads);
-  const Eigen::VectorXd diagonal = L.qr.AbsDiagonal();
-  if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
-  // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
-  Eigen::MatrixXd y = b;
-  L.qr.ApplyQTranspose(y);
-  L.z = L.qr.RBlock().triangularView<Eigen::Upper>().solve(y.topRows(nz_));
-  y.topRows(nz_).setZero();
-  L.qr.ApplyQ(y);
-  L.residual = -y;
-  double prior = 0.0;
-  for (const int i : free_) {
-    const double e = theta(i) / options_.prior_sigma(i % kNumModelParameters);
-    prior += e * e;
+void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Linearization* lin,
+                                   Eigen::VectorXd* b) const {
+  Linearization& L = *lin;
+  const int n = n_;
+  const std::vector<SplitRecurrenceStep>& steps = L.steps[0];
+  const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[0];
+  const std::vector<size_t>& until = terms.coupled_until[0];
+  const size_t num_steps = steps.size();
+  const CrossingDynamics& dynamics = *dynamics_[0];
+  const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
+  const Eigen::Vector2d& w = measurement_info_[0];
+  // Each state's first coupled step (the car body's 0; a state never coupled: num_steps).
+  std::vector<size_t> first(n, num_steps);
+  for (size_t k = num_steps; k-- > 0;)
+    for (const int i : steps[k].coupled()) first[i] = k;
+  first[0] = first[1] = 0;
+  const size_t length = static_cast<size_t>(kSweepStageSamples) * substeps_;
+  const int S = static_cast<int>((num_steps + length - 1) / length);
+  const auto boundary = [&](int s) { return std::min(num_steps, s * length); };
+  // A measurement row's number (Linearize's order) from its step.
+  const auto measurement_row = [&](size_t k, int d) {
+    return measurement_row0_[0] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
+  };
+
+  // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows),
+  // carrying too, for every state first coupled after the first stage, its free vibration from
+  // z's start states until then: the map from (q_0, q_1) to its first two states in the stage
+  // it enters.
+  std::vector<int> later;
+  for (int i = 0; i < n; ++i)
+    if (first[i] >= boundary(1) && first[i] < num_steps) later.push_back(i);
+  const Eigen::Index m = static_cast<Eigen::Index>(later.size()), phi = 2 * m;
+  std::vector<Eigen::Matrix2d> free_map(n, Eigen::Matrix2d::Identity());
+  {
+    Eigen::MatrixXd q[3] = {Eigen::MatrixXd::Zero(n, phi + 1), Eigen::MatrixXd::Zero(n, phi + 1),
+                            Eigen::MatrixXd::Zero(n, phi + 1)};
+    for (Eigen::Index a = 0; a < m; ++a) {
+      q[0](later[a], 2 * a) = 1.0;
+      q[1](later[a], 2 * a + 1) = 1.0;
+    }
+    std::vector<char> alive(n);
+    SplitRecurrenceStep::Scratch scratch;
+    for (size_t k = 0; k < num_steps; ++k) {
+      for (Eigen::Index a = 0; a < m; ++a) {
+        const int i = later[a];
+        if (boundary(static_cast<int>(first[i] / length)) == k) {
+          free_map[i] << q[0](i, 2 * a), q[0](i, 2 * a + 1), q[1](i, 2 * a), q[1](i, 2 * a + 1);
+        }
+      }
+      for (int i = 0; i < n; ++i) alive[i] = until[i] > k + 1;
+      steps[k].Advance(q[0], q[1], 0, phi + 1, &alive, &scratch, q[2]);
+      steps[k].SubtractSolved(terms.r0[0][k], &scratch, q[2].col(phi));
+      if ((k + 1) % substeps_ == 0) {
+        const size_t sample = (k + 1) / substeps_;
+        const double weight = sqrt_weights_[0](sample - 1);
+        for (int d = 0; d < 2; ++d) {
+          (*b)(measurement_row(k, d)) =
+              weight * w(d) *
+              (measured_[0](sample, d) - inv_dt2 * (q[2](d, phi) - 2.0 * q[1](d, phi) + q[0](d, phi)));
+        }
+      }
+      std::swap(q[0], q[1]);
+      std::swap(q[1], q[2]);
+    }
   }
-  L.cost = 0.5 * (L.residual.squaredNorm() + prior);
-  if (!std::isfinite(L.cost)) return nullptr;
-  if (sensitivity && !AddSensitivity(&L)) return nullptr;
-  return lin;
+
+  // Each stage's rows and transition, from its own pass (the stages side by side). Its local
+  // state: the states coupled before its first step and again at or after it (the car body, the
+  // modes of the spans the axles are on or have just left), at its first two steps; a state first
+  // coupled within the stage reads z's start states through free_map; a span's modes drop out
+  // once no later step couples them; the knots its steps read are its columns of z.
+  std::vector<SweepQR::Stage> stages(S);
+  ParallelFor(S, threads, [&](int s) {
+    const size_t k0 = boundary(s), k1 = boundary(s + 1);
+    std::vector<int> local, entering, next_local;
+    for (int i = 0; i < n; ++i) {
+      if (s > 0 && first[i] < k0 && until[i] > k0) {
+        local.push_back(i);
+      } else if (first[i] < k1 && (s == 0 || first[i] >= k0)) {
+        entering.push_back(i);
+      }
+      if (s + 1 < S && first[i] < k1 && until[i] > k1) next_local.push_back(i);
+    }
+    std::vector<int> knots;
+    for (size_t k = k0; k < k1; ++k)
+      knots.insert(knots.end(), residuals[k]->knots().begin(), residuals[k]->knots().end());
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    const Eigen::Index nl = static_cast<Eigen::Index>(local.size()),
+                       ne = static_cast<Eigen::Index>(entering.size()),
+                       nk = static_cast<Eigen::Index>(knots.size());
+    // The pass's columns: the local states' first and second step, the entering states' likewise,
+    // the knots.
+    const Eigen::Index knot0 = 2 * nl + 2 * ne, width = knot0 + nk;
+    Eigen::MatrixXd q[3] = {Eigen::MatrixXd::Zero(n, width), Eigen::MatrixXd::Zero(n, width),
+                            Eigen::MatrixXd::Zero(n, width)};
+    std::vector<char> in_use(n, 0);
+    for (Eigen::Index a = 0; a < nl; ++a) {  // x_s = [q_k0; q_k0+1 - q_k0]: well apart
+      q[0](local[a], a) = q[1](local[a], a) = q[1](local[a], nl + a) = 1.0;
+      in_use[local[a]] = 1;
+    }
+    for (Eigen::Index e = 0; e < ne; ++e) {
+      q[0](entering[e], 2 * nl + e) = q[1](entering[e], 2 * nl + ne + e) = 1.0;
+      in_use[entering[e]] = 1;
+    }
+    SweepQR::Stage& stage = stages[s];
+    Eigen::MatrixXd rows(2 * static_cast<Eigen::Index>((k1 - k0) / substeps_ + 1), width);
+    Eigen::Index row = 0;
+    SplitRecurrenceStep::Scratch scratch;
+    for (size_t k = k0; k < k1; ++k) {
+      steps[k].Advance(q[0], q[1], 0, width, &in_use, &scratch, q[2]);
+      const std::vector<int>& step_knots = residuals[k]->knots();
+      for (size_t i = 0; i < step_knots.size(); ++i) {
+        const Eigen::Index column =
+            knot0 + (std::lower_bound(knots.begin(), knots.end(), step_knots[i]) - knots.begin());
+        steps[k].SubtractSolved(terms.J_knots[0][k].col(i), &scratch, q[2].col(column));
+      }
+      if ((k + 1) % substeps_ == 0) {
+        const double weight = sqrt_weights_[0]((k + 1) / substeps_ - 1);
+        for (int d = 0; d < 2; ++d, ++row) {
+          rows.row(row) = weight * w(d) * inv_dt2 * (q[2].row(d) - 2.0 * q[1].row(d) + q[0].row(d));
+          stage.row_index.push_back(measurement_row(k, d));
+        }
+      }
+      std::swap(q[0], q[1]);
+      std::swap(q[1], q[2]);
+    }
+    Eigen::MatrixXd transition(2 * next_local.size(), width);
+    for (size_t a = 0; a < next_local.size(); ++a) {
+      transition.row(a) = q[0].row(next_local[a]);
+      transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
+    }
+    // In the stage's form: [the local state; z's columns], an entering state's two columns
+    // turned into its start states' by free_map.
+    const auto in_z = [&](const Eigen::MatrixXd& pass) {
+      Eigen::MatrixXd out(pass.rows(), width);
+      out.leftCols(2 * nl) = pass.leftCols(2 * nl);
+      for (Eigen::Index e = 0; e < ne; ++e) {
+        const Eigen::Matrix2d& F = free_map[entering[e]];
+        const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
+        out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
+        out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
+      }
+      out.rightCols(nk) = pass.rightCols(nk);
+      return out;
+    };
+    stage.state_size = static_cast<int>(2 * nl);
+    for (const int i : entering) {
+      stage.columns.push_back(QIndex(0, 0) + i);
+      stage.columns.push_back(QIndex(0, 1) + i);
+    }
+    for (const int knot : knots) stage.columns.push_back(KnotColumn(knot));
+    stage.rows = in_z(rows.topRows(row));
+    stage.transition = in_z(transition);
+  });
+  for (SweepQR::Stage& stage : stages) L.sweep->AddStage(std::move(stage));
 }
 
 bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
@@ -467,10 +722,10 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
   // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
-  L.qr.ApplyQTranspose(E);
-  L.coupling = L.qr.RBlock().triangularView<Eigen::Upper>().solve(E.topRows(nz_));
+  L.ApplyQTranspose(E);
+  L.coupling = L.SolveR(E.topRows(nz_));
   E.topRows(nz_).setZero();
-  L.qr.ApplyQ(E);
+  L.ApplyQ(E);
   L.reduced_jacobian = std::move(E);
   return true;
 }
@@ -689,7 +944,7 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
   knots_of_z.topRows(num_coefficients_) = ValuesOfCoefficients().transpose().colwise().reverse();
   // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
   const Eigen::MatrixXd G =
-      at_->qr.RBlock().transpose().triangularView<Eigen::Lower>().solve(knots_of_z);
+      at_->UpperR().transpose().triangularView<Eigen::Lower>().solve(knots_of_z);
   Eigen::VectorXd variance = G.colwise().squaredNorm().transpose();
   if (const auto C = ParameterCovariance()) {
     const Eigen::MatrixXd Y = at_->coupling.transpose() * knots_of_z;  // free x knots
@@ -707,7 +962,7 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   // first in R, backwards), and S c = h at the solution. The roughness prior's rows touch only
   // the coefficients and have no right-hand side, so taking them out of S leaves the
   // information of the data, the gauge and the bridge's start alone, with the same h.
-  const Eigen::MatrixXd R = at_->qr.RBlock().triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd& R = at_->UpperR();
   const Eigen::Index ns = nz_ - nc;
   const Eigen::MatrixXd R11 = R.topLeftCorner(nc, nc), R12 = R.topRightCorner(nc, ns),
                         R22 = R.bottomRightCorner(ns, ns);
@@ -844,9 +1099,9 @@ std::vector<std::vector<Eigen::MatrixX2d>> OutputErrorProblem::NullResiduals(int
     Eigen::MatrixXd w(rows_, 1);  // drawn in Linearize's row order, placed in the QR's
     for (Eigen::Index i = 0; i < rows_; ++i) w(row_position_[i], 0) = normal(rng);
     // The least-squares residual of w: (I - Q1 Q1^T) w.
-    at_->qr.ApplyQTranspose(w);
+    at_->ApplyQTranspose(w);
     w.topRows(nz_).setZero();
-    at_->qr.ApplyQ(w);
+    at_->ApplyQ(w);
     out.push_back(MeasurementRows(w.col(0)));
   }
   return out;

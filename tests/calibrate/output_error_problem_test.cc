@@ -155,6 +155,60 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
   }
 }
 
+// One crossing's inner problem factorized by the sweep over its stages (the default for one
+// crossing) and by the staircase QR of the whole single-shooting matrix: the same problem, so
+// the same cost, profile and its stds (also under the spectrum prior), residuals and their null
+// draws, gradient and covariance of the parameters, and the same calibration; on 2 spans with
+// the recurrence on the samples and on 3 spans (spans entered and left mid-crossing, modes that
+// enter through their free vibration) with two steps per sample interval. The bars are the two
+// evaluations' rounding, not the factorizations': each forms the measurement rows (second
+// differences of states, over dt^2) along its own path (the sweep from every stage's start, the
+// staircase from the crossing's), whose rounding is about eps / (omega dt)^2. Measured: the cost
+// 4e-12 relative at one step per interval, 1.6e-10 at two; the profile 6e-9 and 7e-8 (its long
+// waves are weakly determined); the calibrated parameters 1e-11; with one stage the two agree
+// to 2e-14 in the cost.
+TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
+  for (const int spans : {2, 3}) {
+    Config config = WrongStartSmallJob();
+    config.bridge.spans = spans;
+    const SmallProblem s(config);
+    SmootherOptions options = s.options;
+    options.substeps = spans == 2 ? 1 : 2;
+    const VbiModel model = MakeEstimatorModel(s.config, true);
+    OutputErrorProblem sweep(model, s.inputs, options), staircase(model, s.inputs, options);
+    ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
+    staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+    Eigen::VectorXd theta = sweep.theta();
+    theta(kSpringK) = 0.05;
+    theta(kBodyMassMc) = -0.03;
+    theta(kModulusE) = 0.04;
+    const std::optional<double> cost = sweep.CostAt(theta), expected = staircase.CostAt(theta);
+    ASSERT_TRUE(cost && expected);
+    EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << spans << " spans";
+    const auto near = [&](const auto& a, const auto& b, double tolerance, const char* what) {
+      ASSERT_EQ(a.size(), b.size()) << what;
+      EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
+          << what << ", " << spans << " spans";
+    };
+    near(sweep.ProfileAtKnots(), staircase.ProfileAtKnots(), 5e-7, "profile");
+    near(sweep.ProfileStdAtKnots(), staircase.ProfileStdAtKnots(), 1e-9, "profile std");
+    near(sweep.ReducedGradient(), staircase.ReducedGradient(), 1e-8, "gradient");
+    near(*sweep.ParameterCovariance(), *staircase.ParameterCovariance(), 1e-9, "covariance");
+    near(sweep.WhitenedMeasurementResiduals()[0], staircase.WhitenedMeasurementResiduals()[0], 2e-8,
+         "residuals");
+    near(sweep.NullResiduals(2)[1][0], staircase.NullResiduals(2)[1][0], 1e-8, "null residuals");
+    const auto spectrum = sweep.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
+    const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
+    ASSERT_TRUE(spectrum && spectrum_expected);
+    EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av);
+    near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
+    near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
+    const OutputErrorSummary a = sweep.Calibrate(), b = staircase.Calibrate();
+    EXPECT_EQ(a.iterations, b.iterations) << spans << " spans";
+    near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
+  }
+}
+
 // The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's
 // own modes (no truncation), a loose profile prior (5e-3: the default's 5e-5 alone leaves a
 // cost of 160 here) and noise-free measurements whitened by a 2% noise level, the cost left is

@@ -14,6 +14,7 @@
 #include "railvbi/calibrate/profile_grid.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/calibrate/grouped_staircase_qr.h"
+#include "railvbi/calibrate/sweep_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/core/matrix_pool.h"
 
@@ -64,6 +65,14 @@ struct OutputErrorOptions {
 // recursion of the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
+  // The inner problem's factorization, both exact: GroupedStaircaseQR over the whole single-
+  // shooting matrix (its work grows with the square of the crossing's length), or, for one
+  // crossing, SweepQR over the crossing cut into stages (multiple shooting: its work grows with
+  // the length). The constructor takes the sweep for one crossing.
+  enum class InnerFactorization { kStaircase, kSweep };
+  void set_factorization(InnerFactorization factorization);
+  InnerFactorization factorization() const { return factorization_; }
+
   OutputErrorProblem(const VbiModel& nominal, const std::vector<CrossingInput>& crossings,
                      const SmootherOptions& options);
   ~OutputErrorProblem();
@@ -183,9 +192,19 @@ class OutputErrorProblem {
   Eigen::Index StartColumn(int crossing) const {
     return grouped() ? num_coefficients_ : QIndex(crossing, 0);
   }
-  // Sets groups_, row_group_, row_local_ and row_position_ (once: the rows' structure does not
-  // depend on theta).
-  void OrderRowsAsAStaircase();
+  // Sets groups_, row_group_, row_local_ and row_position_ for the factorization (the rows'
+  // structure does not depend on theta).
+  void OrderRows();
+  // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
+  // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
+  // sweep's stages; the priors' rows.
+  struct StepTerms;
+  bool EvaluateSteps(const Eigen::VectorXd& theta, int threads, Linearization* lin,
+                     StepTerms* terms) const;
+  void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
+                     Eigen::VectorXd* b) const;
+  void FillSweep(const StepTerms& terms, int threads, Linearization* lin, Eigen::VectorXd* b) const;
+  void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
 
   SmootherOptions options_;
   ProfileGrid grid_;
@@ -203,6 +222,7 @@ class OutputErrorProblem {
   int n_ = 0;
   int substeps_ = 1;
   int threads_ = 1;  // ThreadCount(options.num_threads)
+  InnerFactorization factorization_ = InnerFactorization::kStaircase;
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
   std::vector<Eigen::Index> measurement_row0_;  // each crossing's first, in Linearize's order
