@@ -455,20 +455,30 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
   });
 }
 
+void OutputErrorProblem::GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector2d* targets) const {
+  const int K = num_coefficients_;
+  const double inv_gauge = 1.0 / options_.gauge_sigma_m;
+  const double mid = 0.5 * (K - 1);
+  double s2 = 0.0;
+  for (int i = 0; i < K; ++i) s2 += (i - mid) * (i - mid);
+  coefficients->resize(K, 2);
+  for (int i = 0; i < K; ++i) {
+    (*coefficients)(i, 0) = inv_gauge / K;
+    (*coefficients)(i, 1) = inv_gauge * K * (i - mid) / s2;
+  }
+  *targets << inv_gauge * gauge_mean_, inv_gauge * K * gauge_slope_;
+}
+
 void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const {
   Linearization& L = *lin;
   const int K = num_coefficients_;
   // The priors on z, each row as its entries in z and its right-hand side: roughness, gauge (in
-  // the first group; dense), the bridge at its start state.
+  // the first group; with the sweep, the last stage's rows), the bridge at its start state.
   Eigen::Index row = measurement_rows_;
   const auto add = [&](int crossing, std::vector<std::pair<Eigen::Index, double>> entries,
-                       double rhs, bool dense) {
+                       double rhs) {
     (*b)(row_position_[row]) = rhs;
-    if (L.sweep && dense) {
-      Eigen::VectorXd whole = Eigen::VectorXd::Zero(nz_);
-      for (const auto& [j, value] : entries) whole(j) = value;
-      L.sweep->AddDenseRow(row, std::move(whole));
-    } else if (L.sweep) {
+    if (L.sweep) {
       L.sweep->AddRow(row, std::move(entries));
     } else {
       Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(crossing));
@@ -485,24 +495,25 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
         {{KnotColumn(i - 1), inv_roughness},
          {KnotColumn(i), -2.0 * inv_roughness},
          {KnotColumn(i + 1), inv_roughness}},
-        0.0, false);
+        0.0);
   }
-  const double inv_gauge = 1.0 / options_.gauge_sigma_m;
-  const double mid = 0.5 * (K - 1);
-  double s2 = 0.0;
-  for (int i = 0; i < K; ++i) s2 += (i - mid) * (i - mid);
-  std::vector<std::pair<Eigen::Index, double>> mean, slope;
-  for (int i = 0; i < K; ++i) {
-    mean.emplace_back(KnotColumn(i), inv_gauge / K);
-    slope.emplace_back(KnotColumn(i), inv_gauge * K * (i - mid) / s2);
+  Eigen::MatrixX2d gauge;
+  Eigen::Vector2d targets;
+  GaugeRows(&gauge, &targets);
+  for (int g = 0; g < 2; ++g) {
+    if (L.sweep) {  // the last stage's rows (FillSweep)
+      (*b)(row_position_[row++]) = targets(g);
+      continue;
+    }
+    std::vector<std::pair<Eigen::Index, double>> entries;
+    for (int i = 0; i < K; ++i) entries.emplace_back(KnotColumn(i), gauge(i, g));
+    add(0, std::move(entries), targets(g));
   }
-  add(0, std::move(mean), inv_gauge * gauge_mean_, true);
-  add(0, std::move(slope), inv_gauge * K * gauge_slope_, true);
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
-      for (int j = 2; j < n_; ++j) add(c, {{QIndex(c, s) + j, inv_bridge}}, inv_bridge * start(j), false);
+      for (int j = 2; j < n_; ++j) add(c, {{QIndex(c, s) + j, inv_bridge}}, inv_bridge * start(j));
     }
   }
   CHECK_EQ(row, rows_);
@@ -576,9 +587,32 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
 
   // Each stage's rows and transition, from its own pass (the stages side by side). Its local
   // state: the states coupled before its first step and again at or after it (the car body, the
-  // modes of the spans the axles are on or have just left), at its first two steps; a state first
-  // coupled within the stage reads z's start states through free_map; a span's modes drop out
-  // once no later step couples them; the knots its steps read are its columns of z.
+  // modes of the spans the axles are on or have just left), at its first two steps, and the
+  // gauge's two running sums; a state first coupled within the stage reads z's start states
+  // through free_map; a span's modes drop out once no later step couples them; the knots its
+  // steps read are its columns of z. The gauge, a sum over every knot, is carried as sums in the
+  // stages' states (each knot added by the first stage that reads it, the knots no stage reads
+  // by the first) and is the last stage's two rows: no row of the sweep reads every knot.
+  std::vector<std::vector<int>> stage_knots(S);
+  std::vector<int> owner(num_coefficients_, 0);
+  for (int s = S - 1; s >= 0; --s) {
+    std::vector<int>& knots = stage_knots[s];
+    for (size_t k = boundary(s); k < boundary(s + 1); ++k)
+      knots.insert(knots.end(), residuals[k]->knots().begin(), residuals[k]->knots().end());
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    for (const int knot : knots) owner[knot] = s;
+  }
+  std::vector<char> read(num_coefficients_, 0);
+  for (const std::vector<int>& knots : stage_knots)
+    for (const int knot : knots) read[knot] = 1;
+  std::vector<int> unread;
+  for (int knot = 0; knot < num_coefficients_; ++knot)
+    if (!read[knot]) unread.push_back(knot);
+  Eigen::MatrixX2d gauge_coefficients;
+  Eigen::Vector2d gauge_targets;
+  GaugeRows(&gauge_coefficients, &gauge_targets);
+  const Eigen::Index gauge_row = measurement_rows_ + (num_coefficients_ - 2);
   std::vector<SweepQR::Stage> stages(S);
   ParallelFor(S, threads, [&](int s) {
     const size_t k0 = boundary(s), k1 = boundary(s + 1);
@@ -591,11 +625,7 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       }
       if (s + 1 < S && first[i] < k1 && until[i] > k1) next_local.push_back(i);
     }
-    std::vector<int> knots;
-    for (size_t k = k0; k < k1; ++k)
-      knots.insert(knots.end(), residuals[k]->knots().begin(), residuals[k]->knots().end());
-    std::sort(knots.begin(), knots.end());
-    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    const std::vector<int>& knots = stage_knots[s];
     const Eigen::Index nl = static_cast<Eigen::Index>(local.size()),
                        ne = static_cast<Eigen::Index>(entering.size()),
                        nk = static_cast<Eigen::Index>(knots.size());
@@ -640,28 +670,51 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       transition.row(a) = q[0].row(next_local[a]);
       transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
     }
-    // In the stage's form: [the local state; z's columns], an entering state's two columns
-    // turned into its start states' by free_map.
+    // In the stage's form: [the local state, the gauge's sums; z's columns: the entering states'
+    // start states (their two columns turned into those by free_map), the knots read, (the first
+    // stage) the knots no stage reads].
+    const Eigen::Index sums = s > 0 ? 2 : 0, state_size = 2 * nl + sums;
+    const std::vector<int> no_knots;
+    const std::vector<int>& extra = s == 0 ? unread : no_knots;
+    const Eigen::Index globals = 2 * ne + nk + static_cast<Eigen::Index>(extra.size());
     const auto in_z = [&](const Eigen::MatrixXd& pass) {
-      Eigen::MatrixXd out(pass.rows(), width);
+      Eigen::MatrixXd out = Eigen::MatrixXd::Zero(pass.rows(), state_size + globals);
       out.leftCols(2 * nl) = pass.leftCols(2 * nl);
       for (Eigen::Index e = 0; e < ne; ++e) {
         const Eigen::Matrix2d& F = free_map[entering[e]];
         const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
-        out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
-        out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
+        out.col(state_size + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
+        out.col(state_size + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
       }
-      out.rightCols(nk) = pass.rightCols(nk);
+      out.middleCols(state_size + 2 * ne, nk) = pass.rightCols(nk);
       return out;
     };
-    stage.state_size = static_cast<int>(2 * nl);
+    // The gauge's sums after this stage: what they held and the knots the stage owns.
+    Eigen::MatrixXd sums_after = Eigen::MatrixXd::Zero(2, state_size + globals);
+    if (sums > 0) sums_after.block(0, 2 * nl, 2, 2).setIdentity();
+    for (Eigen::Index k = 0; k < nk; ++k) {
+      if (owner[knots[k]] == s)
+        sums_after.col(state_size + 2 * ne + k) = gauge_coefficients.row(knots[k]).transpose();
+    }
+    for (size_t k = 0; k < extra.size(); ++k)
+      sums_after.col(state_size + 2 * ne + nk + k) = gauge_coefficients.row(extra[k]).transpose();
+    stage.state_size = static_cast<int>(state_size);
     for (const int i : entering) {
       stage.columns.push_back(QIndex(0, 0) + i);
       stage.columns.push_back(QIndex(0, 1) + i);
     }
     for (const int knot : knots) stage.columns.push_back(KnotColumn(knot));
-    stage.rows = in_z(rows.topRows(row));
-    stage.transition = in_z(transition);
+    for (const int knot : extra) stage.columns.push_back(KnotColumn(knot));
+    if (s + 1 < S) {
+      stage.rows = in_z(rows.topRows(row));
+      stage.transition.resize(transition.rows() + 2, state_size + globals);
+      stage.transition << in_z(transition), sums_after;
+    } else {  // the gauge's rows
+      stage.rows.resize(row + 2, state_size + globals);
+      stage.rows << in_z(rows.topRows(row)), sums_after;
+      stage.row_index.push_back(gauge_row);
+      stage.row_index.push_back(gauge_row + 1);
+    }
   });
   for (SweepQR::Stage& stage : stages) L.sweep->AddStage(std::move(stage));
 }

@@ -32,12 +32,6 @@ void SweepQR::AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index,
   sparse_rows_.push_back({row_index, std::move(entries)});
 }
 
-void SweepQR::AddDenseRow(Eigen::Index row_index, Eigen::VectorXd row) {
-  CHECK_EQ(row.size(), cols_) << "SweepQR: a dense row's length";
-  ++rows_;
-  dense_rows_.emplace_back(row_index, std::move(row));
-}
-
 bool SweepQR::Factorize() {
   CHECK(!stages_.empty()) << "SweepQR: no stage";
   CHECK_EQ(stages_.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
@@ -59,7 +53,6 @@ bool SweepQR::Factorize() {
   position_.assign(cols_, -1);
   column_at_.assign(cols_, -1);
   Eigen::Index next_position = 0;
-  std::vector<Eigen::MatrixXd> final_rows(S);  // per stage its R rows, over its stacked columns
   Eigen::MatrixXd frontier(0, 0);              // over [x_{s+1}; frontier_columns]
   std::vector<Eigen::Index> frontier_columns;
   std::vector<Eigen::Index> slot(cols_, -1);   // a global column's place in the stacked matrix
@@ -72,7 +65,7 @@ bool SweepQR::Factorize() {
     global.insert(global.end(), stage.columns.begin(), stage.columns.end());
     for (const int g : rows_at[s])
       for (const auto& entry : sparse_rows_[g].entries) global.push_back(entry.first);
-    if (s == 0) {  // everything left, also columns no row has reached (the dense rows' alone)
+    if (s == 0) {  // everything left, also columns no row reads (zero columns of A)
       for (Eigen::Index j = 0; j < cols_; ++j)
         if (position_[j] < 0) global.push_back(j);
     }
@@ -119,7 +112,7 @@ bool SweepQR::Factorize() {
     step.frontier_out = rank_rows - E;
     const Eigen::MatrixXd R =
         step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
-    final_rows[s] = R.topRows(E);
+    step.final_rows = R.topRows(E);
     frontier = R.block(E, E, step.frontier_out, width - E);
     frontier_columns = step.frontier_columns;
     for (const Eigen::Index j : step.eliminated_columns) {
@@ -128,49 +121,15 @@ bool SweepQR::Factorize() {
     }
   }
   CHECK_EQ(next_position, cols_) << "SweepQR: a column left uneliminated";
-
-  // R over z in elimination order: each stage's rows with x_s = Psi_s z written out (Psi_s,
-  // carried forward, reads only columns eliminated after the stage's own).
-  R_ = Eigen::MatrixXd::Zero(cols_, cols_);
-  Eigen::MatrixXd psi(0, cols_);  // d_s x cols, by position
-  for (int s = 0; s < S; ++s) {
-    const Step& step = steps_[s];
-    const Stage& stage = stages_[s];
-    const Eigen::Index E = step.eliminated;
-    const int d = step.state_size;
-    for (Eigen::Index i = 0; i < E; ++i) {
-      auto out = R_.row(position_[step.eliminated_columns[i]]);
-      for (Eigen::Index k = 0; k < E; ++k)
-        out(position_[step.eliminated_columns[k]]) += final_rows[s](i, k);
-      if (d > 0) out += final_rows[s].row(i).segment(E, d) * psi;
-      for (size_t k = 0; k < step.frontier_columns.size(); ++k)
-        out(position_[step.frontier_columns[k]]) += final_rows[s](i, E + d + k);
-    }
-    if (s + 1 < S) {
-      Eigen::MatrixXd next = stage.transition.leftCols(d) * psi;
-      for (size_t k = 0; k < stage.columns.size(); ++k)
-        next.col(position_[stage.columns[k]]) += stage.transition.col(d + k);
-      psi = std::move(next);
-    }
-  }
-  // The dense rows, rotated in column by column.
-  Eigen::MatrixXd D(dense_rows_.size(), cols_);
-  for (size_t g = 0; g < dense_rows_.size(); ++g)
-    for (Eigen::Index j = 0; j < cols_; ++j) D(g, position_[j]) = dense_rows_[g].second(j);
-  givens_.assign(cols_ * dense_rows_.size(), {1.0, 0.0});
-  for (Eigen::Index p = 0; p < cols_; ++p) {
-    for (Eigen::Index g = 0; g < D.rows(); ++g) {
-      const double a = R_(p, p), b = D(g, p);
-      if (b == 0.0) continue;
-      const double r = std::hypot(a, b), c = a / r, sn = b / r;
-      givens_[p * D.rows() + g] = {c, sn};
-      const Eigen::Index tail = cols_ - p;
-      const Eigen::VectorXd top = R_.row(p).tail(tail), bottom = D.row(g).tail(tail);
-      R_.row(p).tail(tail) = c * top + sn * bottom;
-      D.row(g).tail(tail) = -sn * top + c * bottom;
-    }
-  }
   return true;
+}
+
+Eigen::VectorXd SweepQR::AbsDiagonal() const {
+  Eigen::VectorXd diagonal(cols_);
+  for (const Step& step : steps_)
+    for (Eigen::Index i = 0; i < step.eliminated; ++i)
+      diagonal(position_[step.eliminated_columns[i]]) = std::abs(step.final_rows(i, i));
+  return diagonal;
 }
 
 void SweepQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
@@ -193,36 +152,14 @@ void SweepQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
     out.middleRows(rest, below) = v.bottomRows(below);
     rest += below;
   }
-  const Eigen::Index G = static_cast<Eigen::Index>(dense_rows_.size());
-  Eigen::MatrixXd dense(G, m);
-  for (Eigen::Index g = 0; g < G; ++g) dense.row(g) = x.row(dense_rows_[g].first);
-  for (Eigen::Index p = 0; p < cols_; ++p) {
-    for (Eigen::Index g = 0; g < G; ++g) {
-      const auto [c, sn] = givens_[p * G + g];
-      const Eigen::RowVectorXd top = out.row(p);
-      out.row(p) = c * top + sn * dense.row(g);
-      dense.row(g) = -sn * top + c * dense.row(g);
-    }
-  }
-  CHECK_EQ(rest + G, rows_);
-  out.bottomRows(G) = dense;
+  CHECK_EQ(rest, rows_);
   x = out;
 }
 
 void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
   CHECK_EQ(x.rows(), rows_) << "SweepQR::ApplyQ: rows";
   const Eigen::Index m = x.cols();
-  const Eigen::Index G = static_cast<Eigen::Index>(dense_rows_.size());
-  Eigen::MatrixXd coordinates = x.topRows(cols_);
-  Eigen::MatrixXd dense = x.bottomRows(G);
-  for (Eigen::Index p = cols_ - 1; p >= 0; --p) {
-    for (Eigen::Index g = G - 1; g >= 0; --g) {
-      const auto [c, sn] = givens_[p * G + g];
-      const Eigen::RowVectorXd top = coordinates.row(p);
-      coordinates.row(p) = c * top - sn * dense.row(g);
-      dense.row(g) = sn * top + c * dense.row(g);
-    }
-  }
+  const Eigen::MatrixXd coordinates = x.topRows(cols_);
   // Where each stage's rows below its R and frontier went: after those of the later stages.
   std::vector<Eigen::Index> rest_at(steps_.size());
   Eigen::Index rest = cols_;
@@ -249,32 +186,77 @@ void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
     for (size_t i = 0; i < step.appended.size(); ++i)
       out.row(step.appended[i]) = v.row(step.frontier_in + i);
   }
-  for (Eigen::Index g = 0; g < G; ++g) out.row(dense_rows_[g].first) = dense.row(g);
   x = out;
 }
 
 Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
   CHECK_EQ(y.rows(), cols_) << "SweepQR::SolveR: rows";
-  const Eigen::MatrixXd by_position = R_.triangularView<Eigen::Upper>().solve(y);
-  Eigen::MatrixXd out(cols_, y.cols());
-  for (Eigen::Index j = 0; j < cols_; ++j) out.row(j) = by_position.row(position_[j]);
-  return out;
+  // Back substitution in the reverse order of elimination: the first stage's columns first, then
+  // stage by stage forward, each stage's state from the last one's by its transition (it reads
+  // only columns solved before).
+  Eigen::MatrixXd z(cols_, y.cols());
+  Eigen::MatrixXd state(0, y.cols());
+  for (size_t s = 0; s < steps_.size(); ++s) {
+    const Step& step = steps_[s];
+    const Stage& stage = stages_[s];
+    const Eigen::Index E = step.eliminated;
+    const int d = step.state_size;
+    Eigen::MatrixXd rhs(E, y.cols());
+    for (Eigen::Index i = 0; i < E; ++i) rhs.row(i) = y.row(position_[step.eliminated_columns[i]]);
+    if (d > 0) rhs.noalias() -= step.final_rows.middleCols(E, d) * state;
+    for (size_t k = 0; k < step.frontier_columns.size(); ++k)
+      rhs.noalias() -= step.final_rows.col(E + d + k) * z.row(step.frontier_columns[k]);
+    const Eigen::MatrixXd solved =
+        step.final_rows.leftCols(E).triangularView<Eigen::Upper>().solve(rhs);
+    for (Eigen::Index i = 0; i < E; ++i) z.row(step.eliminated_columns[i]) = solved.row(i);
+    if (s + 1 < steps_.size()) {
+      Eigen::MatrixXd next = stage.transition.leftCols(d) * state;
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        next.noalias() += stage.transition.col(d + k) * z.row(stage.columns[k]);
+      state = std::move(next);
+    }
+  }
+  return z;
 }
 
 Eigen::MatrixXd SweepQR::UpperR() const {
-  // R's columns put back in z's order, its rows sorted by their first nonzero: a staircase,
+  // R over z in elimination order: each stage's rows with x_s = Psi_s z written out (Psi_s,
+  // carried forward, reads only columns eliminated after the stage's own).
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(cols_, cols_);
+  Eigen::MatrixXd psi(0, cols_);  // d_s x cols, by position
+  for (size_t s = 0; s < steps_.size(); ++s) {
+    const Step& step = steps_[s];
+    const Stage& stage = stages_[s];
+    const Eigen::Index E = step.eliminated;
+    const int d = step.state_size;
+    for (Eigen::Index i = 0; i < E; ++i) {
+      auto out = R.row(position_[step.eliminated_columns[i]]);
+      for (Eigen::Index k = 0; k < E; ++k)
+        out(position_[step.eliminated_columns[k]]) += step.final_rows(i, k);
+      if (d > 0) out += step.final_rows.row(i).segment(E, d) * psi;
+      for (size_t k = 0; k < step.frontier_columns.size(); ++k)
+        out(position_[step.frontier_columns[k]]) += step.final_rows(i, E + d + k);
+    }
+    if (s + 1 < steps_.size()) {
+      Eigen::MatrixXd next = stage.transition.leftCols(d) * psi;
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        next.col(position_[stage.columns[k]]) += stage.transition.col(d + k);
+      psi = std::move(next);
+    }
+  }
+  // Its columns put back in z's order, its rows sorted by their first nonzero: a staircase,
   // nearly triangular (only the columns eliminated out of z's order reach back).
   std::vector<Eigen::Index> first(cols_, cols_), order(cols_);
   for (Eigen::Index p = 0; p < cols_; ++p)
     for (Eigen::Index q = p; q < cols_; ++q)
-      if (R_(p, q) != 0.0) first[p] = std::min(first[p], column_at_[q]);
+      if (R(p, q) != 0.0) first[p] = std::min(first[p], column_at_[q]);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
   Eigen::MatrixXd staircase(cols_, cols_);
   std::vector<Eigen::Index> first_column(cols_);
   for (Eigen::Index i = 0; i < cols_; ++i) {
-    for (Eigen::Index j = 0; j < cols_; ++j) staircase(i, j) = R_(order[i], position_[j]);
+    for (Eigen::Index j = 0; j < cols_; ++j) staircase(i, j) = R(order[i], position_[j]);
     first_column[i] = std::min(first[order[i]], cols_ - 1);
   }
   StaircaseQR qr;

@@ -2,8 +2,8 @@
 // problems in multiple-shooting form shaped like the calibrator's (a knot window sliding with
 // the stages and a second one behind it, states that grow and shrink, start states entering at
 // later stages with priors of their own, knots no stage reads, roughness-like rows on knot
-// triples, two dense rows, the rows numbered out of order): the same least-squares solution and
-// residual, Q orthogonal, Q^T A = [R; 0], and UpperR()^T UpperR() = A^T A.
+// triples, the rows numbered out of order): the same least-squares solution and residual, Q
+// orthogonal, Q^T A = [R; 0], and UpperR()^T UpperR() = A^T A.
 
 #include "railvbi/calibrate/sweep_qr.h"
 
@@ -25,7 +25,6 @@ struct Problem {
   Eigen::VectorXd b;
   std::vector<SweepQR::Stage> stages;
   std::vector<std::pair<Eigen::Index, std::vector<std::pair<Eigen::Index, double>>>> sparse;
-  std::vector<std::pair<Eigen::Index, Eigen::VectorXd>> dense;
 };
 
 Problem RandomProblem(int num_stages, int knots, unsigned seed) {
@@ -34,7 +33,7 @@ Problem RandomProblem(int num_stages, int knots, unsigned seed) {
   std::uniform_int_distribution<int> state(2, 6);
   const Eigen::Index nz = knots + kFirstStarts + 2 * kEntering;
   const Eigen::Index rows =
-      kRowsPerStage * num_stages + (knots - 2) + (kFirstStarts + 2 * kEntering) + 2;
+      kRowsPerStage * num_stages + (knots - 2) + (kFirstStarts + 2 * kEntering);
   std::vector<Eigen::Index> number(rows);  // the caller's numbering: a shuffle
   std::iota(number.begin(), number.end(), 0);
   std::shuffle(number.begin(), number.end(), rng);
@@ -89,13 +88,6 @@ Problem RandomProblem(int num_stages, int knots, unsigned seed) {
     p.A(at, j) = 1.0 + std::abs(normal(rng));
     p.sparse.push_back({at, {{j, p.A(at, j)}}});
   }
-  for (int g = 0; g < 2; ++g) {
-    const Eigen::Index at = number[next_row++];
-    Eigen::VectorXd row = Eigen::VectorXd::Zero(nz);
-    for (int k = 0; k < knots; ++k) row(k) = g == 0 ? 1.0 : k - 0.5 * knots;
-    p.A.row(at) = row.transpose();
-    p.dense.emplace_back(at, row);
-  }
   return p;
 }
 
@@ -103,7 +95,6 @@ SweepQR Factorized(const Problem& p) {
   SweepQR qr(p.A.cols());
   for (const SweepQR::Stage& stage : p.stages) qr.AddStage(stage);
   for (const auto& [at, entries] : p.sparse) qr.AddRow(at, entries);
-  for (const auto& [at, row] : p.dense) qr.AddDenseRow(at, row);
   EXPECT_TRUE(qr.Factorize());
   return qr;
 }

@@ -205,6 +205,9 @@ class OutputErrorProblem {
                      Eigen::VectorXd* b) const;
   void FillSweep(const StepTerms& terms, int threads, Linearization* lin, Eigen::VectorXd* b) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
+  // The gauge's two rows (the coefficients' mean and slope, over gauge_sigma_m): per knot (by
+  // index) its two coefficients, and the rows' right-hand sides.
+  void GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector2d* targets) const;
 
   SmootherOptions options_;
   ProfileGrid grid_;

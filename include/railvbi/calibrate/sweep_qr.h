@@ -17,21 +17,23 @@ namespace railvbi {
 // [x_s, z(columns_s)], and the next stage's state follows exactly,
 //   x_{s+1} = T_s [x_s; z(columns_s)].
 // So A's rows of stage s are rows_s [Psi_s; selection of columns_s] with Psi_s = d x_s / d z,
-// which is dense over everything the state remembers; the sweep never forms it while it runs.
-// Besides: sparse rows on z alone (priors), and a few dense rows on z (the gauge), which are
-// rotated into the factor at the end.
+// which is dense over everything the state remembers; the sweep never forms it. Besides: sparse
+// rows on z alone (priors). A row on many columns (a sum over the whole profile) belongs in the
+// stages instead, as a running sum carried in their states.
 //
 // The sweep, from the last stage back: the frontier (the factor of every row of the later
 // stages, over x_{s+1} and the columns those rows share with earlier ones) is carried back
 // through x_{s+1} = T_s [...] (no inverse needed), stacked with stage s's rows and the sparse
 // rows that are due, and factorized; the columns of z that no earlier stage reads are
-// eliminated there (their rows of R are final), the rest is the next frontier. A column is due
-// for elimination at the first stage that reads it; a sparse row is added at the stage where
-// its first column is eliminated. R is kept in the sweep's order of elimination, `position`.
+// eliminated there (their rows of R are final: on them, x_s and the frontier's columns), the
+// rest is the next frontier. A column is due for elimination at the first stage that reads it;
+// a sparse row is added at the stage where its first column (in the sweep's order) is due. R is
+// kept by stages in the sweep's order of elimination; solving with it runs forward through the
+// stages, each x_s from the transition.
 //
-// Row layout: the caller numbers every row (AddStage's row_index, AddRow's, AddDenseRow's);
-// ApplyQTranspose takes that layout to [R's coordinates in elimination order (cols()); the
-// rest], and ApplyQ back.
+// Row layout: the caller numbers every row (AddStage's row_index, AddRow's); ApplyQTranspose
+// takes that layout to [R's coordinates in elimination order (cols()); the rest], and ApplyQ
+// back.
 class SweepQR {
  public:
   struct Stage {
@@ -48,8 +50,6 @@ class SweepQR {
   void AddStage(Stage stage);
   // A sparse row on z: (column, value) pairs.
   void AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries);
-  // A dense row on z (cols() entries).
-  void AddDenseRow(Eigen::Index row_index, Eigen::VectorXd row);
 
   // False when a stage leaves a column without a row to eliminate it (A rank deficient).
   bool Factorize();
@@ -57,14 +57,14 @@ class SweepQR {
   Eigen::Index rows() const { return rows_; }
   Eigen::Index cols() const { return cols_; }
   // |R_jj| for every column (in elimination order): a rank test.
-  Eigen::VectorXd AbsDiagonal() const { return R_.diagonal().cwiseAbs(); }
+  Eigen::VectorXd AbsDiagonal() const;
   // x <- Q^T x and x <- Q x (x has rows() rows, in the layout above).
   void ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const;
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
   // R^-1 y for y = the first cols() rows of Q^T b: the solution, indexed by z's columns.
   Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const;
-  // An upper-triangular R' with R'^T R' = A^T A in z's own column order (R re-triangularized;
-  // the rows' signs are arbitrary).
+  // An upper-triangular R' with R'^T R' = A^T A in z's own column order (R written out over z,
+  // dense, and re-triangularized; the rows' signs are arbitrary).
   Eigen::MatrixXd UpperR() const;
 
  private:
@@ -74,7 +74,7 @@ class SweepQR {
   };
   // What the sweep did at one stage: the rows it stacked (the frontier's, then the stage's and
   // the sparse rows'), their QR, how many of its rows became R's (`eliminated`) and the next
-  // frontier's, and the columns of its R rows.
+  // frontier's, and R's rows for the eliminated columns.
   struct Step {
     Eigen::Index frontier_in = 0;               // the carried frontier's rows, on top
     std::vector<Eigen::Index> appended;         // the caller's rows stacked below, in order
@@ -84,19 +84,16 @@ class SweepQR {
     // Columns of the stacked matrix: the eliminated ones (global), then d_s local, then the
     // frontier's global ones.
     std::vector<Eigen::Index> eliminated_columns, frontier_columns;
+    Eigen::MatrixXd final_rows;                 // eliminated x (all the stacked columns)
   };
 
   Eigen::Index cols_;
   Eigen::Index rows_ = 0;
   std::vector<Stage> stages_;
   std::vector<GlobalRow> sparse_rows_;
-  std::vector<std::pair<Eigen::Index, Eigen::VectorXd>> dense_rows_;
   std::vector<Step> steps_;              // steps_[s] for stage s
   std::vector<Eigen::Index> position_;   // column of z -> its place in the elimination order
   std::vector<Eigen::Index> column_at_;  // the inverse
-  Eigen::MatrixXd R_;                    // cols x cols, upper triangular in elimination order
-  // The dense rows' Givens rotations into R: per (position, dense row) its (c, s).
-  std::vector<std::pair<double, double>> givens_;
 };
 
 }  // namespace railvbi
