@@ -138,17 +138,23 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
     if (jacobians[4 + i] != nullptr) Eigen::Map<Eigen::VectorXd>(jacobians[4 + i], n_).setZero();
   }
   for (const AxleRead& read : reads_) {
+    // The axle's forcing per unit R, R' and R'' (whitened, time-weighted), then each coefficient's
+    // share of it through the stencil.
+    Eigen::VectorXd per_unit[3] = {Eigen::VectorXd::Zero(n_), Eigen::VectorXd::Zero(n_),
+                                   Eigen::VectorXd::Zero(n_)};
+    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+      const VbiTerms::Part& at = terms[read.time]->group[g];
+      AddColumn(s(g), at.F, read.axle, &per_unit[0]);
+      AddColumn(s(g), at.F_slope, read.axle, &per_unit[1]);
+      AddColumn(s(g), at.F_curvature, read.axle, &per_unit[2]);
+    }
+    for (Eigen::VectorXd& v : per_unit) v = -kTimeWeight[read.time] * (W * v);
     for (int m = 0; m < 4; ++m) {
       double* jac = jacobians[4 + read.block[m]];
       if (jac == nullptr) continue;
-      Eigen::VectorXd dp = Eigen::VectorXd::Zero(n_);
-      for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-        const VbiTerms::Part& at = terms[read.time]->group[g];
-        AddColumn(s(g) * read.stencil.w[m], at.F, read.axle, &dp);
-        AddColumn(s(g) * read.stencil.dw[m], at.F_slope, read.axle, &dp);
-        AddColumn(s(g) * read.stencil.d2w[m], at.F_curvature, read.axle, &dp);
-      }
-      Eigen::Map<Eigen::VectorXd>(jac, n_) -= kTimeWeight[read.time] * (W * dp);
+      Eigen::Map<Eigen::VectorXd>(jac, n_) += read.stencil.w[m] * per_unit[0] +
+                                              read.stencil.dw[m] * per_unit[1] +
+                                              read.stencil.d2w[m] * per_unit[2];
     }
   }
   return true;

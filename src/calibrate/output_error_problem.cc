@@ -543,45 +543,42 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
     return measurement_row0_[0] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
   };
 
-  // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows),
-  // carrying too, for every state first coupled after the first stage, its free vibration from
-  // z's start states until then: the map from (q_0, q_1) to its first two states in the stage
-  // it enters.
-  std::vector<int> later;
-  for (int i = 0; i < n; ++i)
-    if (first[i] >= boundary(1) && first[i] < num_steps) later.push_back(i);
-  const Eigen::Index m = static_cast<Eigen::Index>(later.size()), phi = 2 * m;
-  std::vector<Eigen::Matrix2d> free_map(n, Eigen::Matrix2d::Identity());
+  // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows).
   {
-    Eigen::MatrixXd q[3] = {Eigen::MatrixXd::Zero(n, phi + 1), Eigen::MatrixXd::Zero(n, phi + 1),
-                            Eigen::MatrixXd::Zero(n, phi + 1)};
-    for (Eigen::Index a = 0; a < m; ++a) {
-      q[0](later[a], 2 * a) = 1.0;
-      q[1](later[a], 2 * a + 1) = 1.0;
-    }
+    Eigen::VectorXd phi[3] = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                              Eigen::VectorXd::Zero(n)};
     std::vector<char> alive(n);
     SplitRecurrenceStep::Scratch scratch;
     for (size_t k = 0; k < num_steps; ++k) {
-      for (Eigen::Index a = 0; a < m; ++a) {
-        const int i = later[a];
-        if (boundary(static_cast<int>(first[i] / length)) == k) {
-          free_map[i] << q[0](i, 2 * a), q[0](i, 2 * a + 1), q[1](i, 2 * a), q[1](i, 2 * a + 1);
-        }
-      }
       for (int i = 0; i < n; ++i) alive[i] = until[i] > k + 1;
-      steps[k].Advance(q[0], q[1], 0, phi + 1, &alive, &scratch, q[2]);
-      steps[k].SubtractSolved(terms.r0[0][k], &scratch, q[2].col(phi));
+      steps[k].Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
+      steps[k].SubtractSolved(terms.r0[0][k], &scratch, phi[2]);
       if ((k + 1) % substeps_ == 0) {
         const size_t sample = (k + 1) / substeps_;
         const double weight = sqrt_weights_[0](sample - 1);
         for (int d = 0; d < 2; ++d) {
           (*b)(measurement_row(k, d)) =
               weight * w(d) *
-              (measured_[0](sample, d) - inv_dt2 * (q[2](d, phi) - 2.0 * q[1](d, phi) + q[0](d, phi)));
+              (measured_[0](sample, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
         }
       }
-      std::swap(q[0], q[1]);
-      std::swap(q[1], q[2]);
+      std::swap(phi[0], phi[1]);
+      std::swap(phi[1], phi[2]);
+    }
+  }
+  // A state first coupled after the first stage vibrates freely until then: free_map is the map
+  // from its (q_0, q_1) to its first two steps' values in the stage it enters, by its own row of
+  // each step's recurrence.
+  std::vector<Eigen::Matrix2d> free_map(n, Eigen::Matrix2d::Identity());
+  for (int i = 0; i < n; ++i) {
+    if (first[i] < boundary(1) || first[i] >= num_steps) continue;
+    const size_t entry = boundary(static_cast<int>(first[i] / length));
+    Eigen::Matrix2d& F = free_map[i];  // rows: the values at steps k and k + 1
+    for (size_t k = 0; k < entry; ++k) {
+      const auto [a, b_k] = *steps[k].FreeRow(i);
+      const Eigen::RowVector2d next = a * F.row(0) + b_k * F.row(1);
+      F.row(0) = F.row(1);
+      F.row(1) = next;
     }
   }
 

@@ -1,6 +1,7 @@
 #include "railvbi/calibrate/split_recurrence_step.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 
 namespace railvbi {
 
@@ -67,6 +68,13 @@ void SplitRecurrenceStep::SubtractSolved(const Eigen::Ref<const Eigen::MatrixXd>
     next(coupled_, Eigen::all) -= scratch->next;
   }
   for (size_t f = 0; f < free_.size(); ++f) next.row(free_[f]) -= inverse_(f) * rest.row(free_[f]);
+}
+
+std::optional<std::pair<double, double>> SplitRecurrenceStep::FreeRow(int i) const {
+  const auto it = std::lower_bound(free_.begin(), free_.end(), i);
+  if (it == free_.end() || *it != i) return std::nullopt;
+  const Eigen::Index f = it - free_.begin();
+  return std::make_pair(a_(f), b_(f));
 }
 
 Eigen::MatrixXd SplitRecurrenceStep::Transitions() const {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/LU>
 #include <random>
 #include <vector>
@@ -60,6 +62,17 @@ TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
       expected << -J_next_inverse * s.J[0], -J_next_inverse * s.J[1], J_next_inverse;
       EXPECT_LE((T - expected).cwiseAbs().maxCoeff(), 1e-13) << "share " << share << " n " << n;
       for (const int i : split.coupled()) EXPECT_TRUE(s.coupled[i]) << "state " << i;
+      // A free state's row of the transitions, by FreeRow; none for a coupled one.
+      for (int i = 0; i < n; ++i) {
+        const auto row = split.FreeRow(i);
+        const bool free = std::find(split.coupled().begin(), split.coupled().end(), i) ==
+                          split.coupled().end();
+        ASSERT_EQ(row.has_value(), free) << "state " << i;
+        if (free) {
+          EXPECT_EQ(row->first, T(i, i)) << "state " << i;
+          EXPECT_EQ(row->second, T(i, n + i)) << "state " << i;
+        }
+      }
 
       // Operands zero on the rows not in use (as never-coupled states' rows of knots_of are).
       std::vector<char> in_use(n, 1);

@@ -2,6 +2,8 @@
 #define RAILVBI_CALIBRATE_SPLIT_RECURRENCE_STEP_H_
 
 #include <Eigen/Core>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace railvbi {
@@ -31,6 +33,9 @@ class SplitRecurrenceStep {
                       const RowMajorMatrix& J_next, const Eigen::MatrixXd& J_knots);
 
   const std::vector<int>& coupled() const { return coupled_; }
+  // For a state the step leaves free, its row of the solved recurrence,
+  // q_{k+1,i} = a q_{k-1,i} + b q_{k,i} - rest_i / J_next,ii: (a, b); nothing for a coupled state.
+  std::optional<std::pair<double, double>> FreeRow(int i) const;
 
   // next = T_previous previous + T_current current on the columns [first, first + count): the
   // coupled rows and, of the free ones, those with `in_use` set (nullptr: all). The free rows
