@@ -54,6 +54,29 @@ DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, cons
       reads_.push_back(read);
     }
   }
+  std::vector<char> coupled(n_, 0);
+  for (int t = 0; t < 3; ++t) {
+    for (const VbiTerms::Part& part : dynamics.terms(k - 1 + t).group) {
+      for (const Eigen::SparseMatrix<double>* A : {&part.M, &part.C, &part.K}) {
+        for (Eigen::Index j = 0; j < A->outerSize(); ++j) {
+          for (Eigen::SparseMatrix<double>::InnerIterator it(*A, j); it; ++it) {
+            if (it.row() != j) coupled[it.row()] = coupled[j] = 1;
+          }
+        }
+      }
+      for (const Eigen::MatrixXd* F : {&part.F, &part.F_slope, &part.F_curvature}) {
+        for (Eigen::Index i = 0; i < F->rows(); ++i) {
+          if ((F->row(i).array() != 0.0).any()) coupled[i] = 1;
+        }
+      }
+    }
+  }
+  slot_.assign(n_, -1);
+  for (int i = 0; i < n_; ++i) {
+    if (!coupled[i]) continue;
+    slot_[i] = static_cast<int>(coupled_.size());
+    coupled_.push_back(i);
+  }
   set_num_residuals(n_);
   std::vector<int32_t>* sizes = mutable_parameter_block_sizes();
   sizes->assign({n_, n_, n_, layout_.size()});
@@ -155,6 +178,76 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
       Eigen::Map<Eigen::VectorXd>(jac, n_) += read.stencil.w[m] * per_unit[0] +
                                               read.stencil.dw[m] * per_unit[1] +
                                               read.stencil.d2w[m] * per_unit[2];
+    }
+  }
+  return true;
+}
+
+bool DynamicsResidual::EvaluateRecurrence(const double* theta, Recurrence* out) const {
+  const VbiTerms::Multipliers s = GroupMultipliers(layout_.Effective(theta, crossing_));
+  if (!s.allFinite()) return false;
+  const double dt = dynamics_.dt_s();
+  const VbiTerms* terms[3] = {&dynamics_.terms(k_ - 1), &dynamics_.terms(k_),
+                              &dynamics_.terms(k_ + 1)};
+  const Eigen::Index m = static_cast<Eigen::Index>(coupled_.size());
+  const double coefficient[3][3] = {// d/dq_{k-1}, d/dq_k, d/dq_{k+1} of D2q, Dq and the K average
+                                    {1.0 / (dt * dt), -1.0 / (2.0 * dt), 0.25},
+                                    {-2.0 / (dt * dt), 0.0, 0.5},
+                                    {1.0 / (dt * dt), 1.0 / (2.0 * dt), 0.25}};
+  const Eigen::VectorXd& W = sqrt_information_;
+  for (int b = 0; b < 3; ++b) {
+    out->blocks[b].setZero(m, m);
+    out->diagonals[b].setZero(n_);
+    const auto add = [&](double w, const Eigen::SparseMatrix<double>& A) {
+      for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+          const double value = w * W(it.row()) * it.value();
+          if (slot_[j] >= 0) {  // both coupled (a free state's only entry is its diagonal)
+            out->blocks[b](slot_[it.row()], slot_[j]) += value;
+          } else {
+            out->diagonals[b](j) += value;
+          }
+        }
+      }
+    };
+    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+      const VbiTerms::Part& now = terms[1]->group[g];
+      add(s(g) * coefficient[b][0], now.M);
+      if (coefficient[b][1] != 0.0) add(s(g) * coefficient[b][1], now.C);
+      add(s(g) * coefficient[b][2], terms[b]->group[g].K);
+    }
+    for (Eigen::Index a = 0; a < m; ++a) out->diagonals[b](coupled_[a]) = out->blocks[b](a, a);
+  }
+  out->rest.setZero(n_);
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+    for (int t = 0; t < 3; ++t) {
+      const Eigen::VectorXd& f = terms[t]->group[g].f;
+      if (f.size() > 0) out->rest -= (s(g) * kTimeWeight[t]) * f;
+    }
+  }
+  out->rest = W.asDiagonal() * out->rest;
+  // The profile's load, as in Evaluate, on the coupled rows.
+  out->J_knots.setZero(n_, static_cast<Eigen::Index>(knots_.size()));
+  for (const AxleRead& read : reads_) {
+    Eigen::VectorXd per_unit[3] = {Eigen::VectorXd::Zero(m), Eigen::VectorXd::Zero(m),
+                                   Eigen::VectorXd::Zero(m)};
+    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+      const VbiTerms::Part& at = terms[read.time]->group[g];
+      const Eigen::MatrixXd* F[3] = {&at.F, &at.F_slope, &at.F_curvature};
+      for (int d = 0; d < 3; ++d) {
+        if (F[d]->size() == 0) continue;
+        for (Eigen::Index a = 0; a < m; ++a) per_unit[d](a) += s(g) * (*F[d])(coupled_[a], read.axle);
+      }
+    }
+    for (int d = 0; d < 3; ++d) {
+      for (Eigen::Index a = 0; a < m; ++a) per_unit[d](a) *= -kTimeWeight[read.time] * W(coupled_[a]);
+    }
+    for (int q = 0; q < 4; ++q) {
+      for (Eigen::Index a = 0; a < m; ++a) {
+        out->J_knots(coupled_[a], read.block[q]) += read.stencil.w[q] * per_unit[0](a) +
+                                                    read.stencil.dw[q] * per_unit[1](a) +
+                                                    read.stencil.d2w[q] * per_unit[2](a);
+      }
     }
   }
   return true;

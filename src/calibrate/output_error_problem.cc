@@ -251,9 +251,7 @@ struct OutputErrorProblem::StepTerms {
 bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads,
                                        Linearization* lin, StepTerms* terms) const {
   Linearization& L = *lin;
-  const int n = n_, K = num_coefficients_, C = num_crossings();
-  const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
-  const std::vector<double> zero_c(K, 0.0);
+  const int n = n_, C = num_crossings();
   const int parts = std::max(1, threads / C);
   L.steps.resize(C);
   terms->J_knots.resize(C);
@@ -271,25 +269,18 @@ bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads
   ParallelFor(C * parts, threads, [&](int task) {
     const int c = task / parts, part = task % parts;
     const size_t num_steps = residuals_[c].size();
-    RowMajor J_blocks[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
+    DynamicsResidual::Recurrence recurrence;
     for (size_t k = num_steps * part / parts; k < num_steps * (part + 1) / parts; ++k) {
       const DynamicsResidual& residual = *residuals_[c][k];
-      const std::vector<int>& knots = residual.knots();
-      std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
-                                               theta.data()};
-      for (size_t i = 0; i < knots.size(); ++i) parameters.push_back(&zero_c[0]);
-      Eigen::MatrixXd& J_k = terms->J_knots[c][k];
-      J_k.resize(n, knots.size());
-      std::vector<double*> jacobians = {J_blocks[0].data(), J_blocks[1].data(), J_blocks[2].data(),
-                                        nullptr};
-      for (size_t i = 0; i < knots.size(); ++i) jacobians.push_back(J_k.col(i).data());
-      terms->r0[c][k].resize(n);
       // A residual that cannot be evaluated makes theta unusable (a rejected step), not a crash.
-      if (!residual.Evaluate(parameters.data(), terms->r0[c][k].data(), jacobians.data())) {
+      if (!residual.EvaluateRecurrence(theta.data(), &recurrence)) {
         evaluated[task] = 0;
         return;
       }
-      L.steps[c][k] = SplitRecurrenceStep(J_blocks[0], J_blocks[1], J_blocks[2], J_k);
+      L.steps[c][k] =
+          SplitRecurrenceStep(residual.coupled(), recurrence.blocks, recurrence.diagonals);
+      terms->J_knots[c][k] = std::move(recurrence.J_knots);
+      terms->r0[c][k] = std::move(recurrence.rest);
     }
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;

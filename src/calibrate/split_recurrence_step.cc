@@ -5,27 +5,56 @@
 
 namespace railvbi {
 
-SplitRecurrenceStep::SplitRecurrenceStep(const RowMajorMatrix& J_previous,
-                                         const RowMajorMatrix& J_current,
-                                         const RowMajorMatrix& J_next,
-                                         const Eigen::MatrixXd& J_knots)
-    : n_(static_cast<int>(J_next.rows())) {
-  std::vector<char> is_coupled(n_, 0);
-  for (const RowMajorMatrix* J : {&J_previous, &J_current, &J_next}) {
-    for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < n_; ++j) {
-        if (i != j && (*J)(i, j) != 0.0) is_coupled[i] = is_coupled[j] = 1;
+namespace {
+
+std::vector<int> CoupledByValue(const SplitRecurrenceStep::RowMajorMatrix* J[3],
+                                const Eigen::MatrixXd& J_knots) {
+  const int n = static_cast<int>(J[2]->rows());
+  std::vector<char> is_coupled(n, 0);
+  for (int b = 0; b < 3; ++b) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        if (i != j && (*J[b])(i, j) != 0.0) is_coupled[i] = is_coupled[j] = 1;
       }
     }
   }
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < n; ++i) {
     if ((J_knots.row(i).array() != 0.0).any()) is_coupled[i] = 1;
   }
-  for (int i = 0; i < n_; ++i) (is_coupled[i] ? coupled_ : free_).push_back(i);
+  std::vector<int> coupled;
+  for (int i = 0; i < n; ++i)
+    if (is_coupled[i]) coupled.push_back(i);
+  return coupled;
+}
+
+}  // namespace
+
+SplitRecurrenceStep::SplitRecurrenceStep(const RowMajorMatrix& J_previous,
+                                         const RowMajorMatrix& J_current,
+                                         const RowMajorMatrix& J_next,
+                                         const Eigen::MatrixXd& J_knots) {
+  const RowMajorMatrix* J[3] = {&J_previous, &J_current, &J_next};
+  const std::vector<int> coupled = CoupledByValue(J, J_knots);
+  RowMajorMatrix blocks[3];
+  Eigen::VectorXd diagonals[3];
+  for (int b = 0; b < 3; ++b) {
+    blocks[b] = (*J[b])(coupled, coupled);
+    diagonals[b] = J[b]->diagonal();
+  }
+  *this = SplitRecurrenceStep(coupled, blocks, diagonals);
+}
+
+SplitRecurrenceStep::SplitRecurrenceStep(std::vector<int> coupled, const RowMajorMatrix blocks[3],
+                                         const Eigen::VectorXd diagonals[3])
+    : n_(static_cast<int>(diagonals[2].size())), coupled_(std::move(coupled)) {
+  std::vector<char> is_coupled(n_, 0);
+  for (const int i : coupled_) is_coupled[i] = 1;
+  for (int i = 0; i < n_; ++i)
+    if (!is_coupled[i]) free_.push_back(i);
   if (!coupled_.empty()) {
-    J_next_inverse_ = Eigen::PartialPivLU<Eigen::MatrixXd>(J_next(coupled_, coupled_)).inverse();
-    T_previous_.noalias() = -J_next_inverse_ * J_previous(coupled_, coupled_);
-    T_current_.noalias() = -J_next_inverse_ * J_current(coupled_, coupled_);
+    J_next_inverse_ = Eigen::PartialPivLU<Eigen::MatrixXd>(blocks[2]).inverse();
+    T_previous_.noalias() = -J_next_inverse_ * blocks[0];
+    T_current_.noalias() = -J_next_inverse_ * blocks[1];
   }
   const Eigen::Index m = static_cast<Eigen::Index>(free_.size());
   a_.resize(m);
@@ -33,9 +62,9 @@ SplitRecurrenceStep::SplitRecurrenceStep(const RowMajorMatrix& J_previous,
   inverse_.resize(m);
   for (Eigen::Index f = 0; f < m; ++f) {
     const int i = free_[f];
-    inverse_(f) = 1.0 / J_next(i, i);
-    a_(f) = -J_previous(i, i) * inverse_(f);
-    b_(f) = -J_current(i, i) * inverse_(f);
+    inverse_(f) = 1.0 / diagonals[2](i);
+    a_(f) = -diagonals[0](i) * inverse_(f);
+    b_(f) = -diagonals[1](i) * inverse_(f);
   }
 }
 

@@ -71,6 +71,56 @@ TEST(DynamicsResidual, AnalyticJacobiansPassTheGradientChecker) {
   }
 }
 
+// The recurrence's pieces for the output-error pass against Evaluate's Jacobians at zero states
+// and profile, on three spans with the axles on the first two (the third span's modes free):
+// blocks on coupled(), diagonals, the profile's load and the rest, and nothing left out (every
+// entry of a Jacobian off the blocks and diagonals is zero).
+TEST(DynamicsResidual, RecurrenceEqualsTheJacobiansAtZeroStates) {
+  BridgeParams bridge;
+  bridge.spans = 3;
+  const auto basis = std::make_shared<ModalBasisSine>(bridge, 3);
+  const VbiModel model(VehicleParams(), basis, Fidelity::kFull);
+  Fixture f;
+  const CrossingDynamics dynamics(model, f.crossing);
+  const int n = model.num_dofs();
+  const Eigen::VectorXd info = Eigen::VectorXd::LinSpaced(n, 1e-3, 2e-3);
+  const std::vector<double> theta = {0.05, -0.1, 0.08, 0.02, -0.2, 0.03, 0.01};
+  for (int k : {1, 9, 18}) {
+    const DynamicsResidual r(dynamics, k, f.grid, info);
+    const std::vector<int>& coupled = r.coupled();
+    EXPECT_GT(coupled.size(), 2u);
+    EXPECT_LT(coupled.size(), static_cast<size_t>(n)) << "the third span's modes are free";
+    DynamicsResidual::Recurrence recurrence;
+    ASSERT_TRUE(r.EvaluateRecurrence(theta.data(), &recurrence));
+    using RowMajor = DynamicsResidual::Recurrence::RowMajor;
+    const std::vector<double> zero_q(n, 0.0), zero_c(1, 0.0);
+    std::vector<const double*> parameters = {zero_q.data(), zero_q.data(), zero_q.data(),
+                                             theta.data()};
+    RowMajor J[3] = {RowMajor(n, n), RowMajor(n, n), RowMajor(n, n)};
+    Eigen::MatrixXd J_knots(n, r.knots().size());
+    std::vector<double*> jacobians = {J[0].data(), J[1].data(), J[2].data(), nullptr};
+    for (size_t i = 0; i < r.knots().size(); ++i) {
+      parameters.push_back(zero_c.data());
+      jacobians.push_back(J_knots.col(i).data());
+    }
+    Eigen::VectorXd rest(n);
+    ASSERT_TRUE(r.Evaluate(parameters.data(), rest.data(), jacobians.data()));
+    const double scale = std::max(J[2].cwiseAbs().maxCoeff(), 1e-300);
+    for (int b = 0; b < 3; ++b) {
+      EXPECT_LE((RowMajor(J[b](coupled, coupled)) - recurrence.blocks[b]).cwiseAbs().maxCoeff(),
+                1e-14 * scale);
+      EXPECT_LE((J[b].diagonal() - recurrence.diagonals[b]).cwiseAbs().maxCoeff(), 1e-14 * scale);
+      RowMajor outside = J[b];
+      outside(coupled, coupled).setZero();
+      outside.diagonal().setZero();
+      EXPECT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << "sample " << k << ", block " << b;
+    }
+    EXPECT_LE((J_knots - recurrence.J_knots).cwiseAbs().maxCoeff(),
+              1e-14 * J_knots.cwiseAbs().maxCoeff());
+    EXPECT_LE((rest - recurrence.rest).cwiseAbs().maxCoeff(), 1e-14 * rest.cwiseAbs().maxCoeff());
+  }
+}
+
 // Negative control: the same residual with its theta Jacobian 1% off must fail the check.
 class WrongThetaJacobian final : public ceres::CostFunction {
  public:

@@ -36,6 +36,25 @@ class DynamicsResidual final : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  // The residual as the output-error pass solves it (OutputErrorProblem): linear in the states and
+  // the profile, r = sum_b J_b q_b + J_knots c + rest (b: q_{k-1}, q_k, q_{k+1}) at theta, each
+  // J_b given as its block on coupled() and its diagonal, J_knots nonzero only on coupled()'s
+  // rows: Evaluate's Jacobians at zero states and profile, in work that follows the terms'
+  // nonzeros rather than n^2. False when theta's multipliers are not finite.
+  struct Recurrence {
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    RowMajor blocks[3];            // coupled x coupled
+    Eigen::VectorXd diagonals[3];  // n, every state's own entry (a free state's whole row)
+    Eigen::MatrixXd J_knots;       // n x knots()
+    Eigen::VectorXd rest;          // n: the residual at zero states and profile
+  };
+  bool EvaluateRecurrence(const double* theta, Recurrence* out) const;
+  // The states a term of this residual couples (sorted): an off-diagonal nonzero of a group's M,
+  // C or K at the three samples touches both its row's and its column's state, a nonzero of the
+  // profile's load its row's (the car body, and the modes of a span an axle is on). From the
+  // terms' nonzero patterns, which theta does not change.
+  const std::vector<int>& coupled() const { return coupled_; }
+
  private:
   struct AxleRead {  // one axle at one of the three samples
     int time;        // 0, 1, 2 for k-1, k, k+1
@@ -52,6 +71,8 @@ class DynamicsResidual final : public ceres::CostFunction {
   Eigen::VectorXd sqrt_information_;
   std::vector<int> knots_;
   std::vector<AxleRead> reads_;
+  std::vector<int> coupled_;
+  std::vector<int> slot_;  // per state its place in coupled_, -1 for a free one
 };
 
 }  // namespace railvbi

@@ -31,6 +31,11 @@ class SplitRecurrenceStep {
   SplitRecurrenceStep() = default;
   SplitRecurrenceStep(const RowMajorMatrix& J_previous, const RowMajorMatrix& J_current,
                       const RowMajorMatrix& J_next, const Eigen::MatrixXd& J_knots);
+  // From the three Jacobians' blocks on `coupled` (sorted; a superset of the states coupled by
+  // value is fine: the same recurrence) and their diagonals (n entries: a free state's row reads
+  // only its own), as DynamicsResidual::EvaluateRecurrence gives them.
+  SplitRecurrenceStep(std::vector<int> coupled, const RowMajorMatrix blocks[3],
+                      const Eigen::VectorXd diagonals[3]);
 
   const std::vector<int>& coupled() const { return coupled_; }
   // For a state the step leaves free, its row of the solved recurrence,
