@@ -15,6 +15,7 @@
 #include "railvbi/calibrate/split_recurrence_step.h"
 #include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
+#include "railvbi/core/triangular_gram.h"
 #include "railvbi/core/input_error.h"
 
 namespace railvbi {
@@ -1003,17 +1004,20 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   // first in R, backwards), and S c = h at the solution. The roughness prior's rows touch only
   // the coefficients and have no right-hand side, so taking them out of S leaves the
   // information of the data, the gauge and the bridge's start alone, with the same h.
+  // R's blocks are read in place (UpperR: zero below the diagonal).
   const Eigen::MatrixXd& R = at_->UpperR();
   const Eigen::Index ns = nz_ - nc;
-  const Eigen::MatrixXd R11 = R.topLeftCorner(nc, nc), R12 = R.topRightCorner(nc, ns),
-                        R22 = R.bottomRightCorner(ns, ns);
+  const auto R11 = R.topLeftCorner(nc, nc), R12 = R.topRightCorner(nc, ns);
+  const Eigen::MatrixXd R22 = R.bottomRightCorner(ns, ns).triangularView<Eigen::Upper>();
   const Eigen::MatrixXd states_information = R12.transpose() * R12 + R22.transpose() * R22;
-  const Eigen::MatrixXd cross = R12.transpose() * R11;  // states x coefficients
   const Eigen::LLT<Eigen::MatrixXd> states_llt(states_information);
   if (states_llt.info() != Eigen::Success) return std::nullopt;
-  const Eigen::MatrixXd S = (R11.triangularView<Eigen::Upper>().transpose() * R11 -
-                             cross.transpose() * states_llt.solve(cross))
-                                .reverse();
+  // cross^T states_information^-1 cross = T^T T, cross = R12^T R11 (states x coefficients).
+  const Eigen::MatrixXd T =
+      states_llt.matrixL().solve((R12.transpose() * R11.triangularView<Eigen::Upper>()).eval());
+  Eigen::MatrixXd S = UpperTriangularGram(R11);
+  S.noalias() -= T.transpose() * T;
+  S.reverseInPlace();
   const Eigen::VectorXd h = S * coefficients();
   Eigen::MatrixXd M = S;
   const double w = 1.0 / (options_.roughness_sigma_m * options_.roughness_sigma_m);
@@ -1021,9 +1025,9 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   for (int i = 1; i + 1 < nc; ++i)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) M(i - 1 + a, i - 1 + b) -= w * stencil[a] * stencil[b];
-  const Eigen::MatrixXd V = ValuesOfCoefficients();
-  const Eigen::SparseMatrix<double> G =
-      (SpectrumPriorRows(nc, grid_.spacing_m(), shape) * V).sparseView();
+  // The knot values of the coefficients, banded: a knot's value reads three coefficients.
+  const Eigen::SparseMatrix<double> V = ValuesOfCoefficients().sparseView(0.0, 0.0);
+  const Eigen::SparseMatrix<double> G = SpectrumPriorRows(nc, grid_.spacing_m(), shape) * V;
   // The search's centre: the German low-disturbance level (the data move it by decades).
   constexpr double kGermanLowAv_m2radpm = 4.032e-7;
   const std::optional<SpectrumPosterior> posterior =
@@ -1033,12 +1037,10 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   out.Av = posterior->Av;
   out.Av_at_bound = posterior->at_bound;
   // Only the diagonal of the knot values' covariance, relative to the reference line, is
-  // reported: it is formed from products with V (banded: a knot's value reads three
-  // coefficients) and with two columns, never as knots x knots products.
-  const Eigen::SparseMatrix<double> V_banded = V.sparseView(0.0, 0.0);
-  out.values_m = V_banded * posterior->mean;
-  const Eigen::MatrixXd VP = V_banded * posterior->covariance;  // the values' part, V P V^T
-  Eigen::VectorXd variance = VP.cwiseProduct(V).rowwise().sum();
+  // reported: it is formed from solves with V and with a few columns, never as knots x knots
+  // products.
+  out.values_m = V * posterior->mean;
+  Eigen::VectorXd variance = PosteriorVariances(*posterior, V);  // diag(V P V^T)
   // Relative to the least-squares line over the reference knots: T = I - U Bw^T with
   // U = B (Bw^T Bw)^-1, so that diag(T Cov T^T) = diag(Cov) - 2 rowsums(U o (Cov Bw))
   // + rowsums((U Bw^T Cov Bw) o U), o the entrywise product.
@@ -1051,13 +1053,13 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   }
   const Eigen::Matrix2d BwBw = Bw.transpose() * Bw;
   CHECK(BwBw.determinant() > 0.0) << "ProfileUnderSpectrumPrior: fewer than two reference knots";
-  Eigen::MatrixX2d covariance_Bw = VP * (V_banded.transpose() * Bw);
+  Eigen::MatrixX2d covariance_Bw = V * posterior->factor.solve(V.transpose() * Bw).eval();
   if (const auto C = ParameterCovariance()) {
     // The coefficients' sensitivity to the free parameters under this prior: the right-hand
     // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that;
     // their share of the covariance is Y C Y^T.
-    const Eigen::MatrixXd Y = V_banded * (posterior->covariance *
-                                          (S * at_->coupling.topRows(nc).colwise().reverse()));
+    const Eigen::MatrixXd Y =
+        V * posterior->factor.solve(S * at_->coupling.topRows(nc).colwise().reverse());
     variance += (Y * *C).cwiseProduct(Y).rowwise().sum();
     covariance_Bw += Y * (*C * (Y.transpose() * Bw));
   }

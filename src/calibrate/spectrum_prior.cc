@@ -2,10 +2,12 @@
 
 #include <glog/logging.h>
 
-#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
+#include "railvbi/core/brent_minimum.h"
 #include "railvbi/core/constants.h"
 
 namespace railvbi {
@@ -36,16 +38,15 @@ struct LevelEvaluation {
   Eigen::LLT<Eigen::MatrixXd> llt;
 };
 
-LevelEvaluation Evaluate(const Eigen::MatrixXd& M, const Eigen::MatrixXd& P0,
-                         const Eigen::VectorXd& h, double rows, double log_Av) {
-  LevelEvaluation e;
-  e.llt.compute(M + std::exp(-log_Av) * P0);
-  if (e.llt.info() != Eigen::Success) return e;
-  const Eigen::VectorXd x = e.llt.solve(h);
-  const double log_det = 2.0 * e.llt.matrixLLT().diagonal().array().log().sum();
-  e.value = -h.dot(x) + log_det + rows * log_Av;
-  if (!std::isfinite(e.value)) e.value = INFINITY;
-  return e;
+// Into *e, whose storage is reused (a fresh knots x knots factor each time costs a sixth more).
+void Evaluate(const Eigen::MatrixXd& M, const Eigen::MatrixXd& P0, const Eigen::VectorXd& h,
+              double rows, double log_Av, LevelEvaluation* e) {
+  e->value = INFINITY;
+  e->llt.compute(M + std::exp(-log_Av) * P0);
+  if (e->llt.info() != Eigen::Success) return;
+  const double log_det = 2.0 * e->llt.matrixLLT().diagonal().array().log().sum();
+  e->value = -e->llt.matrixL().solve(h).squaredNorm() + log_det + rows * log_Av;  // h^T H^-1 h
+  if (!std::isfinite(e->value)) e->value = INFINITY;
 }
 
 }  // namespace
@@ -57,40 +58,56 @@ std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::Matrix
   CHECK(Av_guess > 0.0 && log_range > 0.0) << "PosteriorWithEstimatedLevel: bad search range";
   const Eigen::MatrixXd P0 = Eigen::MatrixXd(G.transpose() * G);
   const double rows = static_cast<double>(G.rows());
-  SpectrumPosterior out;
+  // The search keeps the lowest evaluation's factor (the latest of equal ones, as the search's
+  // point is), so the posterior needs no factorization of its own.
+  LevelEvaluation best, trial;
+  double best_u = 0.0;
   const auto f = [&](double u) {
-    ++out.evaluations;
-    return Evaluate(M, P0, h, rows, u).value;
-  };
-  // Golden sections on u = log Av to a width of 1e-3 (0.1% in Av).
-  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-  const double lo0 = std::log(Av_guess) - log_range, hi0 = std::log(Av_guess) + log_range;
-  double lo = lo0, hi = hi0;
-  double u1 = hi - ratio * (hi - lo), u2 = lo + ratio * (hi - lo);
-  double f1 = f(u1), f2 = f(u2);
-  while (hi - lo > 1e-3) {
-    if (f1 <= f2) {
-      hi = u2;
-      u2 = u1;
-      f2 = f1;
-      u1 = hi - ratio * (hi - lo);
-      f1 = f(u1);
-    } else {
-      lo = u1;
-      u1 = u2;
-      f1 = f2;
-      u2 = lo + ratio * (hi - lo);
-      f2 = f(u2);
+    Evaluate(M, P0, h, rows, u, &trial);
+    const double value = trial.value;
+    if (value <= best.value) {
+      std::swap(best, trial);
+      best_u = u;
     }
-  }
-  const double u = 0.5 * (lo + hi);
-  LevelEvaluation best = Evaluate(M, P0, h, rows, u);
+    return value;
+  };
+  const double lo = std::log(Av_guess) - log_range, hi = std::log(Av_guess) + log_range;
+  const ScalarMinimum minimum = MinimizeByBrent(f, lo, hi, kSpectrumLevelTolerance);
   if (!std::isfinite(best.value)) return std::nullopt;
-  out.Av = std::exp(u);
-  out.at_bound = u - lo0 < 1e-2 || hi0 - u < 1e-2;
-  out.mean = best.llt.solve(h);
-  out.covariance = best.llt.solve(Eigen::MatrixXd::Identity(M.rows(), M.cols()));
+  CHECK_EQ(best_u, minimum.x)
+      << "PosteriorWithEstimatedLevel: the kept factor is not the minimum's";
+  SpectrumPosterior out;
+  out.Av = std::exp(minimum.x);
+  out.at_bound = minimum.x - lo < 1e-2 || hi - minimum.x < 1e-2;
+  out.factor = std::move(best.llt);
+  out.mean = out.factor.solve(h);
+  out.evaluations = minimum.evaluations;
   return out;
+}
+
+Eigen::VectorXd PosteriorVariances(const SpectrumPosterior& posterior,
+                                   const Eigen::SparseMatrix<double>& A) {
+  const Eigen::MatrixXd& L = posterior.factor.matrixLLT();  // L in the lower triangle
+  const Eigen::Index n = L.rows();
+  CHECK_EQ(A.cols(), n) << "PosteriorVariances: columns";
+  // L^-1 a is zero above a's first nonzero (L is lower triangular), so a block of A's rows is
+  // solved on L's trailing block from the earliest of their first nonzeros on.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_row = A;
+  constexpr Eigen::Index kBlock = 32;
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(A.rows());
+  for (Eigen::Index i0 = 0; i0 < A.rows(); i0 += kBlock) {
+    const Eigen::Index count = std::min(kBlock, A.rows() - i0);
+    Eigen::Index start = n;
+    for (Eigen::Index i = i0; i < i0 + count; ++i)
+      if (by_row.outerIndexPtr()[i] < by_row.outerIndexPtr()[i + 1])
+        start = std::min<Eigen::Index>(start, by_row.innerIndexPtr()[by_row.outerIndexPtr()[i]]);
+    if (start == n) continue;  // rows of zeros
+    Eigen::MatrixXd W =
+        Eigen::MatrixXd(by_row.middleRows(i0, count).transpose()).bottomRows(n - start);
+    L.bottomRightCorner(n - start, n - start).triangularView<Eigen::Lower>().solveInPlace(W);
+    variance.segment(i0, count) = W.colwise().squaredNorm().transpose();
+  }
+  return variance;
 }
 
 }  // namespace railvbi

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -57,10 +58,22 @@ TEST(SpectrumPrior, RowsWhitenTheGermanSpectrumAtItsLevel) {
   EXPECT_NEAR(expected / kGermanLowAv, 0.25, 0.02);
 }
 
+// The slope in u = log Av of -2 log p(data | Av), H = M + e^-u G^T G, x = H^-1 h:
+//   rows(G) - e^-u (|G x|^2 + tr(H^-1 G^T G)),  tr(H^-1 G^T G) = |L^-1 G^T|_F^2  (H = L L^T).
+double LevelSlope(const Eigen::MatrixXd& M, const Eigen::VectorXd& h,
+                  const Eigen::SparseMatrix<double>& G, double u) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(M + std::exp(-u) * Eigen::MatrixXd(G.transpose() * G));
+  const Eigen::VectorXd x = llt.solve(h);
+  const Eigen::MatrixXd W = llt.matrixL().solve(Eigen::MatrixXd(G.transpose()));
+  return G.rows() - std::exp(-u) * ((G * x).squaredNorm() + W.squaredNorm());
+}
+
 // Profiles drawn from the prior itself (white noise of level Av through the rows' inverse, the
 // first two knots at zero), observed with white noise: the level that maximizes the marginal
-// likelihood is the one that drew them, and the posterior's 95% band holds about 95% of the
-// knots.
+// likelihood is the one that drew them, found to the search's tolerance (the likelihood's slope
+// changes sign within it) in fewer evaluations than golden sections need (27 for this range and
+// tolerance, 23 for the 1e-3 bracket they were run to), and the posterior's 95% band holds about
+// 95% of the knots.
 TEST(SpectrumPrior, EstimatedLevelIsTheDrawnOneAndTheStdsHold) {
   const int n = 800;
   const double h = 0.25, noise = 5e-5;
@@ -81,20 +94,47 @@ TEST(SpectrumPrior, EstimatedLevelIsTheDrawnOneAndTheStdsHold) {
     Eigen::VectorXd y(n);
     for (int i = 0; i < n; ++i) y(i) = truth(i) + noise * normal(rng);
     const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n) / (noise * noise);
-    const std::optional<SpectrumPosterior> p =
-        PosteriorWithEstimatedLevel(M, y / (noise * noise), G, kGermanLowAv);
+    const Eigen::VectorXd rhs = y / (noise * noise);
+    const std::optional<SpectrumPosterior> p = PosteriorWithEstimatedLevel(M, rhs, G, kGermanLowAv);
     ASSERT_TRUE(p.has_value());
     EXPECT_FALSE(p->at_bound);
-    std::printf("drawn Av %.3g, estimated %.3g\n", Av, p->Av);
+    std::printf("drawn Av %.3g, estimated %.3g in %d evaluations\n", Av, p->Av, p->evaluations);
     EXPECT_NEAR(std::log(p->Av / Av), 0.0, 0.2) << "drawn " << Av << ", estimated " << p->Av;
+    EXPECT_LT(LevelSlope(M, rhs, G, std::log(p->Av) - kSpectrumLevelTolerance), 0.0);
+    EXPECT_GT(LevelSlope(M, rhs, G, std::log(p->Av) + kSpectrumLevelTolerance), 0.0);
+    EXPECT_LT(p->evaluations, 23);
     // The posterior mean is the regularized least-squares solution at that level.
     const Eigen::MatrixXd H = M + Eigen::MatrixXd(G.transpose() * G) / p->Av;
-    const Eigen::VectorXd direct = H.ldlt().solve(y / (noise * noise));
+    const Eigen::VectorXd direct = H.ldlt().solve(rhs);
     EXPECT_LT((p->mean - direct).cwiseAbs().maxCoeff(), 1e-9 * truth.cwiseAbs().maxCoeff());
+    Eigen::SparseMatrix<double> identity(n, n);
+    identity.setIdentity();
+    const Eigen::VectorXd variance = PosteriorVariances(*p, identity);
     for (int i = 0; i < n; ++i, ++total)
-      held += std::abs(p->mean(i) - truth(i)) <= 1.96 * std::sqrt(p->covariance(i, i));
+      held += std::abs(p->mean(i) - truth(i)) <= 1.96 * std::sqrt(variance(i));
   }
   EXPECT_NEAR(static_cast<double>(held) / total, 0.95, 0.03);
+}
+
+// The variances of A x from the factor, solved only below each row's first nonzero, against the
+// dense inverse: for a banded A whose rows start out of order and include a row of zeros, over
+// more rows than one block of the solves.
+TEST(SpectrumPrior, PosteriorVariancesEqualTheInverses) {
+  const int n = 150;
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, n);
+  const Eigen::MatrixXd H = B * B.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+  SpectrumPosterior p;
+  p.factor.compute(H);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - 1); j <= std::min(n - 1, i + 1); ++j) A(i, j) = 1.0 + i + 0.5 * j;
+  A.row(40).setZero();
+  A.row(70).swap(A.row(10));
+  A(n, 0) = 1.0;  // the last row reaches back to the first column
+  const Eigen::VectorXd expected = (A * H.inverse() * A.transpose()).diagonal();
+  const Eigen::VectorXd variance = PosteriorVariances(p, A.sparseView());
+  EXPECT_LT((variance - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
+  EXPECT_EQ(variance(40), 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #ifndef RAILVBI_CALIBRATE_SPECTRUM_PRIOR_H_
 #define RAILVBI_CALIBRATE_SPECTRUM_PRIOR_H_
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <optional>
@@ -33,12 +34,15 @@ Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
 //   -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) log Av + const,  H = M + G^T G / Av,
 // for the data's information M and right-hand side h (everything but this prior; M must hold
 // what pins G's null space). The search runs over log Av within `log_range` either side of
-// `Av_guess` by golden sections.
+// `Av_guess` by Brent's method (MinimizeByBrent), to kSpectrumLevelTolerance in log Av. The
+// covariance H^-1 is not formed but applied through H's Cholesky factor: the knots x knots
+// inverse costs six factorizations, where its users need a diagonal and a few columns.
+constexpr double kSpectrumLevelTolerance = 1e-4;  // in log Av: 0.01% in Av
 struct SpectrumPosterior {
-  double Av = 0.0;             // the chosen level
-  bool at_bound = false;       // the likelihood still rose at the search's edge
-  Eigen::VectorXd mean;        // H^-1 h
-  Eigen::MatrixXd covariance;  // H^-1
+  double Av = 0.0;                     // the chosen level
+  bool at_bound = false;               // the likelihood still rose at the search's edge
+  Eigen::VectorXd mean;                // H^-1 h
+  Eigen::LLT<Eigen::MatrixXd> factor;  // H = L L^T; the covariance is factor.solve(...)
   int evaluations = 0;
 };
 std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::MatrixXd& M,
@@ -46,6 +50,11 @@ std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::Matrix
                                                              const Eigen::SparseMatrix<double>& G,
                                                              double Av_guess,
                                                              double log_range = 12.0);
+
+// The posterior variances of A x, diag(A H^-1 A^T): the squared column norms of L^-1 A^T,
+// solved only below each row's first nonzero (for a banded A, a third of a full solve's work).
+Eigen::VectorXd PosteriorVariances(const SpectrumPosterior& posterior,
+                                   const Eigen::SparseMatrix<double>& A);
 
 }  // namespace railvbi
 
