@@ -253,7 +253,10 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   r.initial_cost = s.initial_cost;
   r.final_cost = s.final_cost;
   r.solve_time_s = s.time_s;
-  r.linear_solver = "output error: staircase Householder QR of the inner problem";
+  r.linear_solver =
+      problem.factorization() == OutputErrorProblem::InnerFactorization::kSweep
+          ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
+          : "output error: staircase Householder QR of the inner problem";
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
   r.num_residuals = problem.num_residuals();
   r.message = s.message;
