@@ -3,6 +3,8 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <array>
+#include <numeric>
 
 namespace railvbi {
 namespace {
@@ -26,6 +28,14 @@ void AddScaled(double w, const Eigen::SparseMatrix<double>& A, Eigen::MatrixXd* 
 }
 void AddColumn(double w, const Eigen::MatrixXd& A, int column, Eigen::VectorXd* y) {
   if (A.size() > 0) *y += w * A.col(column);
+}
+
+// d/dq_{k-1}, d/dq_k, d/dq_{k+1} (rows) of D2q, Dq and the K average (columns).
+using StateCoefficients = std::array<std::array<double, 3>, 3>;
+StateCoefficients StateCoefficientsOf(double dt) {
+  return {{{1.0 / (dt * dt), -1.0 / (2.0 * dt), 0.25},
+           {-2.0 / (dt * dt), 0.0, 0.5},
+           {1.0 / (dt * dt), 1.0 / (2.0 * dt), 0.25}}};
 }
 
 }  // namespace
@@ -83,6 +93,25 @@ DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, cons
   sizes->insert(sizes->end(), knots_.size(), 1);
 }
 
+void DynamicsResidual::LoadPerUnit(const AxleRead& read, const VbiTerms::Multipliers& s,
+                                   const std::vector<int>& rows, Eigen::VectorXd per_unit[3]) const {
+  const VbiTerms& terms = dynamics_.terms(k_ - 1 + read.time);
+  const Eigen::Index m = static_cast<Eigen::Index>(rows.size());
+  for (int d = 0; d < 3; ++d) per_unit[d].setZero(m);
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+    const VbiTerms::Part& at = terms.group[g];
+    const Eigen::MatrixXd* F[3] = {&at.F, &at.F_slope, &at.F_curvature};
+    for (int d = 0; d < 3; ++d) {
+      if (F[d]->size() == 0) continue;
+      for (Eigen::Index a = 0; a < m; ++a) per_unit[d](a) += s(g) * (*F[d])(rows[a], read.axle);
+    }
+  }
+  for (int d = 0; d < 3; ++d) {
+    for (Eigen::Index a = 0; a < m; ++a)
+      per_unit[d](a) *= -kTimeWeight[read.time] * sqrt_information_(rows[a]);
+  }
+}
+
 bool DynamicsResidual::Evaluate(double const* const* parameters, double* residuals,
                                 double** jacobians) const {
   using Vec = Eigen::Map<const Eigen::VectorXd>;
@@ -134,10 +163,7 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
 
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const auto W = sqrt_information_.asDiagonal();
-  const double coefficient[3][3] = {// d/dq_{k-1}, d/dq_k, d/dq_{k+1} of D2q, Dq and the K average
-                                    {1.0 / (dt * dt), -1.0 / (2.0 * dt), 0.25},
-                                    {-2.0 / (dt * dt), 0.0, 0.5},
-                                    {1.0 / (dt * dt), 1.0 / (2.0 * dt), 0.25}};
+  const StateCoefficients coefficient = StateCoefficientsOf(dt);
   for (int b = 0; b < 3; ++b) {
     if (jacobians[b] == nullptr) continue;
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n_, n_);
@@ -160,18 +186,11 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
   for (size_t i = 0; i < knots_.size(); ++i) {
     if (jacobians[4 + i] != nullptr) Eigen::Map<Eigen::VectorXd>(jacobians[4 + i], n_).setZero();
   }
+  std::vector<int> every(n_);
+  std::iota(every.begin(), every.end(), 0);
   for (const AxleRead& read : reads_) {
-    // The axle's forcing per unit R, R' and R'' (whitened, time-weighted), then each coefficient's
-    // share of it through the stencil.
-    Eigen::VectorXd per_unit[3] = {Eigen::VectorXd::Zero(n_), Eigen::VectorXd::Zero(n_),
-                                   Eigen::VectorXd::Zero(n_)};
-    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-      const VbiTerms::Part& at = terms[read.time]->group[g];
-      AddColumn(s(g), at.F, read.axle, &per_unit[0]);
-      AddColumn(s(g), at.F_slope, read.axle, &per_unit[1]);
-      AddColumn(s(g), at.F_curvature, read.axle, &per_unit[2]);
-    }
-    for (Eigen::VectorXd& v : per_unit) v = -kTimeWeight[read.time] * (W * v);
+    Eigen::VectorXd per_unit[3];
+    LoadPerUnit(read, s, every, per_unit);
     for (int m = 0; m < 4; ++m) {
       double* jac = jacobians[4 + read.block[m]];
       if (jac == nullptr) continue;
@@ -190,10 +209,7 @@ bool DynamicsResidual::EvaluateRecurrence(const double* theta, Recurrence* out) 
   const VbiTerms* terms[3] = {&dynamics_.terms(k_ - 1), &dynamics_.terms(k_),
                               &dynamics_.terms(k_ + 1)};
   const Eigen::Index m = static_cast<Eigen::Index>(coupled_.size());
-  const double coefficient[3][3] = {// d/dq_{k-1}, d/dq_k, d/dq_{k+1} of D2q, Dq and the K average
-                                    {1.0 / (dt * dt), -1.0 / (2.0 * dt), 0.25},
-                                    {-2.0 / (dt * dt), 0.0, 0.5},
-                                    {1.0 / (dt * dt), 1.0 / (2.0 * dt), 0.25}};
+  const StateCoefficients coefficient = StateCoefficientsOf(dt);
   const Eigen::VectorXd& W = sqrt_information_;
   for (int b = 0; b < 3; ++b) {
     out->blocks[b].setZero(m, m);
@@ -203,6 +219,7 @@ bool DynamicsResidual::EvaluateRecurrence(const double* theta, Recurrence* out) 
         for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
           const double value = w * W(it.row()) * it.value();
           if (slot_[j] >= 0) {  // both coupled (a free state's only entry is its diagonal)
+            DCHECK_GE(slot_[it.row()], 0) << "a term the constructor's pattern did not see";
             out->blocks[b](slot_[it.row()], slot_[j]) += value;
           } else {
             out->diagonals[b](j) += value;
@@ -229,19 +246,8 @@ bool DynamicsResidual::EvaluateRecurrence(const double* theta, Recurrence* out) 
   // The profile's load, as in Evaluate, on the coupled rows.
   out->J_knots.setZero(n_, static_cast<Eigen::Index>(knots_.size()));
   for (const AxleRead& read : reads_) {
-    Eigen::VectorXd per_unit[3] = {Eigen::VectorXd::Zero(m), Eigen::VectorXd::Zero(m),
-                                   Eigen::VectorXd::Zero(m)};
-    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
-      const VbiTerms::Part& at = terms[read.time]->group[g];
-      const Eigen::MatrixXd* F[3] = {&at.F, &at.F_slope, &at.F_curvature};
-      for (int d = 0; d < 3; ++d) {
-        if (F[d]->size() == 0) continue;
-        for (Eigen::Index a = 0; a < m; ++a) per_unit[d](a) += s(g) * (*F[d])(coupled_[a], read.axle);
-      }
-    }
-    for (int d = 0; d < 3; ++d) {
-      for (Eigen::Index a = 0; a < m; ++a) per_unit[d](a) *= -kTimeWeight[read.time] * W(coupled_[a]);
-    }
+    Eigen::VectorXd per_unit[3];
+    LoadPerUnit(read, s, coupled_, per_unit);
     for (int q = 0; q < 4; ++q) {
       for (Eigen::Index a = 0; a < m; ++a) {
         out->J_knots(coupled_[a], read.block[q]) += read.stencil.w[q] * per_unit[0](a) +

@@ -8,11 +8,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <random>
 
 #include "railvbi/calibrate/refined_kinematics.h"
 #include "railvbi/calibrate/split_recurrence_step.h"
+#include "railvbi/calibrate/sweep_qr.h"
 #include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
 #include "railvbi/core/triangular_gram.h"
@@ -66,17 +68,19 @@ struct OutputErrorProblem::Linearization {
     sweep ? sweep->ApplyQTranspose(x) : qr.ApplyQTranspose(x);
   }
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const { sweep ? sweep->ApplyQ(x) : qr.ApplyQ(x); }
-  // R^-1 y for y the first nz rows of Q^T b (z's order).
+  // R^-1 y for y the first nz rows of Q^T b (R's coordinates, in the factorization's order): the
+  // solution, in z's order.
   Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const {
     if (sweep) return sweep->SolveR(y);
     return qr.RBlock().triangularView<Eigen::Upper>().solve(y);
   }
-  // R (upper triangular, R^T R = A^T A) in z's order; formed once.
+  // R (upper triangular, R^T R = A^T A, zero below the diagonal) in z's order; formed once, by
+  // the first caller (safe from concurrent ones).
   const Eigen::MatrixXd& UpperR() const {
-    if (upper_r.size() == 0) {
+    std::call_once(upper_r_formed, [this] {
       upper_r = sweep ? sweep->UpperR()
                       : Eigen::MatrixXd(qr.RBlock().triangularView<Eigen::Upper>());
-    }
+    });
     return upper_r;
   }
 
@@ -84,6 +88,7 @@ struct OutputErrorProblem::Linearization {
   Eigen::VectorXd theta;
   GroupedStaircaseQR qr;
   std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep)
+  mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
@@ -433,8 +438,8 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
           if (!carries_starts) continue;
           A.row(at).segment(StartColumn(c), 2 * n) =
               wd * (starts_of[2].row(d) - 2.0 * starts_of[1].row(d) + starts_of[0].row(d));
-          b(row_position_[row]) = weight * w(d) * measured_[c](j / substeps_, d) -
-                                  wd * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
+          b(row_position_[row]) =
+              MeasurementRhs(c, j / substeps_, d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
       for (Eigen::MatrixXd* rotated : {knots_of, starts_of}) {
@@ -445,6 +450,14 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
       std::swap(phi[1], phi[2]);
     }
   });
+}
+
+double OutputErrorProblem::MeasurementRhs(int crossing, int sample, int channel,
+                                          double phi_second_difference) const {
+  const double weighted =
+      sqrt_weights_[crossing](sample - 1) * measurement_info_[crossing](channel);
+  const double dt = dynamics_[crossing]->dt_s(), inv_dt2 = 1.0 / (dt * dt);
+  return weighted * measured_[crossing](sample, channel) - weighted * inv_dt2 * phi_second_difference;
 }
 
 void OutputErrorProblem::GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector2d* targets) const {
@@ -546,12 +559,9 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       steps[k].Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
       steps[k].SubtractSolved(terms.r0[0][k], &scratch, phi[2]);
       if ((k + 1) % substeps_ == 0) {
-        const size_t sample = (k + 1) / substeps_;
-        const double weight = sqrt_weights_[0](sample - 1);
         for (int d = 0; d < 2; ++d) {
-          (*b)(measurement_row(k, d)) =
-              weight * w(d) *
-              (measured_[0](sample, d) - inv_dt2 * (phi[2](d) - 2.0 * phi[1](d) + phi[0](d)));
+          (*b)(row_position_[measurement_row(k, d)]) = MeasurementRhs(
+              0, static_cast<int>((k + 1) / substeps_), d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
       std::swap(phi[0], phi[1]);
@@ -681,12 +691,12 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
     // The gauge's sums after this stage: what they held and the knots the stage owns.
     Eigen::MatrixXd sums_after = Eigen::MatrixXd::Zero(2, state_size + globals);
     if (sums > 0) sums_after.block(0, 2 * nl, 2, 2).setIdentity();
-    for (Eigen::Index k = 0; k < nk; ++k) {
-      if (owner[knots[k]] == s)
-        sums_after.col(state_size + 2 * ne + k) = gauge_coefficients.row(knots[k]).transpose();
+    for (Eigen::Index j = 0; j < nk; ++j) {
+      if (owner[knots[j]] == s)
+        sums_after.col(state_size + 2 * ne + j) = gauge_coefficients.row(knots[j]).transpose();
     }
-    for (size_t k = 0; k < extra.size(); ++k)
-      sums_after.col(state_size + 2 * ne + nk + k) = gauge_coefficients.row(extra[k]).transpose();
+    for (size_t j = 0; j < extra.size(); ++j)
+      sums_after.col(state_size + 2 * ne + nk + j) = gauge_coefficients.row(extra[j]).transpose();
     stage.state_size = static_cast<int>(state_size);
     for (const int i : entering) {
       stage.columns.push_back(QIndex(0, 0) + i);

@@ -5,45 +5,6 @@
 
 namespace railvbi {
 
-namespace {
-
-std::vector<int> CoupledByValue(const SplitRecurrenceStep::RowMajorMatrix* J[3],
-                                const Eigen::MatrixXd& J_knots) {
-  const int n = static_cast<int>(J[2]->rows());
-  std::vector<char> is_coupled(n, 0);
-  for (int b = 0; b < 3; ++b) {
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        if (i != j && (*J[b])(i, j) != 0.0) is_coupled[i] = is_coupled[j] = 1;
-      }
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    if ((J_knots.row(i).array() != 0.0).any()) is_coupled[i] = 1;
-  }
-  std::vector<int> coupled;
-  for (int i = 0; i < n; ++i)
-    if (is_coupled[i]) coupled.push_back(i);
-  return coupled;
-}
-
-}  // namespace
-
-SplitRecurrenceStep::SplitRecurrenceStep(const RowMajorMatrix& J_previous,
-                                         const RowMajorMatrix& J_current,
-                                         const RowMajorMatrix& J_next,
-                                         const Eigen::MatrixXd& J_knots) {
-  const RowMajorMatrix* J[3] = {&J_previous, &J_current, &J_next};
-  const std::vector<int> coupled = CoupledByValue(J, J_knots);
-  RowMajorMatrix blocks[3];
-  Eigen::VectorXd diagonals[3];
-  for (int b = 0; b < 3; ++b) {
-    blocks[b] = (*J[b])(coupled, coupled);
-    diagonals[b] = J[b]->diagonal();
-  }
-  *this = SplitRecurrenceStep(coupled, blocks, diagonals);
-}
-
 SplitRecurrenceStep::SplitRecurrenceStep(std::vector<int> coupled, const RowMajorMatrix blocks[3],
                                          const Eigen::VectorXd diagonals[3])
     : n_(static_cast<int>(diagonals[2].size())), coupled_(std::move(coupled)) {

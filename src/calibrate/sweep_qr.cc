@@ -36,6 +36,24 @@ bool SweepQR::Factorize() {
   CHECK(!stages_.empty()) << "SweepQR: no stage";
   CHECK_EQ(stages_.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
   const int S = static_cast<int>(stages_.size());
+  // The rows' numbers a permutation of [0, rows), the columns inside z.
+  std::vector<char> numbered(rows_, 0);
+  const auto number = [&](Eigen::Index row) {
+    CHECK(row >= 0 && row < rows_ && !numbered[row]) << "SweepQR: row number " << row
+                                                     << " out of range or taken twice";
+    numbered[row] = 1;
+  };
+  const auto inside = [&](Eigen::Index j) {
+    CHECK(j >= 0 && j < cols_) << "SweepQR: column " << j << " outside z's " << cols_;
+  };
+  for (const Stage& stage : stages_) {
+    for (const Eigen::Index row : stage.row_index) number(row);
+    for (const Eigen::Index j : stage.columns) inside(j);
+  }
+  for (const GlobalRow& row : sparse_rows_) {
+    number(row.row_index);
+    for (const auto& entry : row.entries) inside(entry.first);
+  }
   // Each column is eliminated at the first stage that reads it (0 when none does).
   std::vector<int> due(cols_, S);
   for (int s = S - 1; s >= 0; --s)

@@ -3,9 +3,11 @@
 #include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <memory>
 #include <vector>
 
+#include "railvbi/calibrate/split_recurrence_step.h"
 #include "railvbi/model/modal_basis_sine.h"
 
 namespace railvbi {
@@ -117,6 +119,14 @@ TEST(DynamicsResidual, RecurrenceEqualsTheJacobiansAtZeroStates) {
     }
     EXPECT_LE((J_knots - recurrence.J_knots).cwiseAbs().maxCoeff(),
               1e-14 * J_knots.cwiseAbs().maxCoeff());
+    // The step built from them is the whole state's solved recurrence.
+    const SplitRecurrenceStep step(coupled, recurrence.blocks, recurrence.diagonals);
+    const Eigen::MatrixXd J_next_inverse = Eigen::MatrixXd(J[2]).inverse();
+    Eigen::MatrixXd expected(n, 3 * n);
+    expected << -J_next_inverse * J[0], -J_next_inverse * J[1], J_next_inverse;
+    EXPECT_LE((step.Transitions() - expected).cwiseAbs().maxCoeff(),
+              1e-12 * expected.cwiseAbs().maxCoeff())
+        << "sample " << k;
     EXPECT_LE((rest - recurrence.rest).cwiseAbs().maxCoeff(), 1e-14 * rest.cwiseAbs().maxCoeff());
   }
 }

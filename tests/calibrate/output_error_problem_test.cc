@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 
 #include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/core/interpolation.h"
@@ -160,13 +161,14 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
 // the same cost, profile and its stds (also under the spectrum prior), residuals and their null
 // draws, gradient and covariance of the parameters, and the same calibration; on 2 spans with
 // the recurrence on the samples and on 3 spans (spans entered and left mid-crossing, modes that
-// enter through their free vibration) with two steps per sample interval. The bars are the two
+// enter through their free vibration) with two steps per sample interval and the robust loss's
+// weights on the samples (a few lost). The bars are the two
 // evaluations' rounding, not the factorizations': each forms the measurement rows (second
 // differences of states, over dt^2) along its own path (the sweep from every stage's start, the
 // staircase from the crossing's), whose rounding is about eps / (omega dt)^2. Measured: the cost
 // 4e-12 relative at one step per interval, 1.6e-10 at two; the profile 6e-9 and 7e-8 (its long
-// waves are weakly determined); the calibrated parameters 1e-11; with one stage the two agree
-// to 2e-14 in the cost.
+// waves are weakly determined); the calibrated parameters 1e-11; with the stages made one long
+// one (a temporary change) the two agreed to 2e-14 in the cost.
 TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
   for (const int spans : {2, 3}) {
     Config config = WrongStartSmallJob();
@@ -178,6 +180,15 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     OutputErrorProblem sweep(model, s.inputs, options), staircase(model, s.inputs, options);
     ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
     staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+    if (spans == 3) {  // the robust loss's weights, lost samples among them
+      std::vector<Eigen::VectorXd> weights = sweep.measurement_weights();
+      std::mt19937 rng(9);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (Eigen::Index k = 0; k < weights[0].size(); ++k)
+        weights[0](k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+      sweep.set_measurement_weights(weights);
+      staircase.set_measurement_weights(weights);
+    }
     Eigen::VectorXd theta = sweep.theta();
     theta(kSpringK) = 0.05;
     theta(kBodyMassMc) = -0.03;
@@ -204,7 +215,8 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
     near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
     const OutputErrorSummary a = sweep.Calibrate(), b = staircase.Calibrate();
-    EXPECT_EQ(a.iterations, b.iterations) << spans << " spans";
+    // The steps' gain ratios can round apart near the minimum; the minimum is the same.
+    EXPECT_NEAR(a.iterations, b.iterations, 1) << spans << " spans";
     near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
   }
 }

@@ -47,6 +47,31 @@ RandomStep MakeStep(int n, int knots, double coupled_share, std::mt19937* rng) {
   return s;
 }
 
+// The step from dense Jacobians: the states coupled by value (an off-diagonal nonzero, or a
+// nonzero load from the profile), their blocks and the diagonals.
+SplitRecurrenceStep SplitByValue(const RowMajorMatrix J[3], const Eigen::MatrixXd& J_knots) {
+  const int n = static_cast<int>(J[2].rows());
+  std::vector<char> is_coupled(n, 0);
+  for (int b = 0; b < 3; ++b) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        if (i != j && J[b](i, j) != 0.0) is_coupled[i] = is_coupled[j] = 1;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) is_coupled[i] |= (J_knots.row(i).array() != 0.0).any();
+  std::vector<int> coupled;
+  for (int i = 0; i < n; ++i)
+    if (is_coupled[i]) coupled.push_back(i);
+  RowMajorMatrix blocks[3];
+  Eigen::VectorXd diagonals[3];
+  for (int b = 0; b < 3; ++b) {
+    blocks[b] = J[b](coupled, coupled);
+    diagonals[b] = J[b].diagonal();
+  }
+  return SplitRecurrenceStep(coupled, blocks, diagonals);
+}
+
 TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> value(-1.0, 1.0);
@@ -54,7 +79,7 @@ TEST(SplitRecurrenceStep, EqualsTheWholeStatesTransitionsAndProducts) {
     for (int trial = 0; trial < 5; ++trial) {
       const int n = 3 + trial * 7, knots = 4, columns = 12, first = 3, count = 7;
       const RandomStep s = MakeStep(n, knots, share, &rng);
-      const SplitRecurrenceStep split(s.J[0], s.J[1], s.J[2], s.J_knots);
+      const SplitRecurrenceStep split = SplitByValue(s.J, s.J_knots);
       const Eigen::MatrixXd T = split.Transitions();
 
       const Eigen::MatrixXd J_next_inverse = Eigen::MatrixXd(s.J[2]).inverse();
@@ -110,7 +135,7 @@ TEST(SplitRecurrenceStep, AFreeRowLeftOutKeepsWhatItHeld) {
   std::uniform_real_distribution<double> value(-1.0, 1.0);
   const int n = 12, columns = 6;
   const RandomStep s = MakeStep(n, 3, 0.5, &rng);
-  const SplitRecurrenceStep split(s.J[0], s.J[1], s.J[2], s.J_knots);
+  const SplitRecurrenceStep split = SplitByValue(s.J, s.J_knots);
   const Eigen::MatrixXd previous = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
   const Eigen::MatrixXd current = Eigen::MatrixXd::NullaryExpr(n, columns, [&] { return value(rng); });
   std::vector<char> in_use(n, 1);
@@ -130,23 +155,6 @@ TEST(SplitRecurrenceStep, AFreeRowLeftOutKeepsWhatItHeld) {
     }
   }
   EXPECT_GT(left_out, 0);
-}
-
-// A state coupled only through its load from the profile (a nonzero row of J_knots) is coupled:
-// J_next^-1 J_knots must reach it.
-TEST(SplitRecurrenceStep, ALoadFromTheProfileCouplesAState) {
-  const int n = 4;
-  RowMajorMatrix J[3];
-  for (RowMajorMatrix& block : J) block = RowMajorMatrix::Identity(n, n);
-  J[2](0, 1) = J[2](1, 0) = 0.5;
-  Eigen::MatrixXd J_knots = Eigen::MatrixXd::Zero(n, 2);
-  J_knots(3, 1) = 2.0;
-  const SplitRecurrenceStep split(J[0], J[1], J[2], J_knots);
-  EXPECT_EQ(split.coupled(), (std::vector<int>{0, 1, 3}));
-  SplitRecurrenceStep::Scratch scratch;
-  Eigen::MatrixXd next = Eigen::MatrixXd::Zero(n, 2);
-  split.SubtractSolved(J_knots.col(1), &scratch, next.col(1));
-  EXPECT_DOUBLE_EQ(next(3, 1), -2.0);
 }
 
 }  // namespace

@@ -99,11 +99,7 @@ SweepQR Factorized(const Problem& p) {
   return qr;
 }
 
-class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
-
-TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
-  const auto [stages, knots] = GetParam();
-  const Problem p = RandomProblem(stages, knots, 11u + stages);
+void ExpectEqualsTheDenseQR(const Problem& p) {
   const SweepQR qr = Factorized(p);
   const Eigen::Index nz = p.A.cols(), rows = p.A.rows();
   ASSERT_EQ(qr.rows(), rows);
@@ -138,11 +134,83 @@ TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
 
   // R in z's order.
   const Eigen::MatrixXd U = qr.UpperR();
-  EXPECT_EQ(U.rows(), nz);
-  EXPECT_EQ(U.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 0.0);
+  ASSERT_EQ(U.rows(), nz);
   const Eigen::MatrixXd AtA = p.A.transpose() * p.A;
   EXPECT_LT((U.transpose() * U - AtA).norm(), 1e-12 * AtA.norm());
-  EXPECT_GT(qr.AbsDiagonal().minCoeff(), 0.0);
+  // |R_jj| in elimination order: a reordering of R's own (the same product of R^T R's pivots).
+  const Eigen::VectorXd diagonal = qr.AbsDiagonal();
+  EXPECT_NEAR(diagonal.array().log().sum(), U.diagonal().cwiseAbs().array().log().sum(), 1e-9);
+}
+
+class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
+  const auto [stages, knots] = GetParam();
+  ExpectEqualsTheDenseQR(RandomProblem(stages, knots, 11u + stages));
+}
+
+// Stages without rows and a transition to an empty state in the middle of the sweep (the frontier
+// then carries no state), the stage before it reading a column of its own: the same solution.
+TEST(SweepQR, StagesWithoutRowsAndAnEmptyStateBetween) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> normal;
+  const auto random = [&](Eigen::Index r, Eigen::Index c) {
+    return Eigen::MatrixXd(Eigen::MatrixXd::NullaryExpr(r, c, [&] { return normal(rng); }));
+  };
+  Problem p;
+  const Eigen::Index nz = 6;
+  Eigen::Index row = 0;
+  p.A = Eigen::MatrixXd::Zero(0, nz);
+  // A stage without a state of its own: its rows written out are its rows on its columns.
+  const auto add_rows = [&](const SweepQR::Stage& stage) {
+    std::vector<Eigen::Index> numbers;
+    p.A.conservativeResize(p.A.rows() + stage.rows.rows(), nz);
+    p.A.bottomRows(stage.rows.rows()).setZero();
+    for (Eigen::Index i = 0; i < stage.rows.rows(); ++i) {
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        p.A(row, stage.columns[k]) = stage.rows(i, k);
+      numbers.push_back(row++);
+    }
+    return numbers;
+  };
+  // Stage 0 reads z 0-2 (8 rows) and hands a state of 2 on; stage 1 (no rows) reads z 3 and hands
+  // on nothing; stage 2 reads z 3-5 (8 rows).
+  SweepQR::Stage s0, s1, s2;
+  s0.columns = {0, 1, 2};
+  s0.rows = random(8, 3);
+  s0.row_index = add_rows(s0);
+  s0.transition = random(2, 3);
+  s1.state_size = 2;
+  s1.columns = {3};
+  s1.rows = Eigen::MatrixXd(0, 3);
+  s1.transition = Eigen::MatrixXd(0, 3);
+  s2.columns = {3, 4, 5};
+  s2.rows = random(8, 3);
+  s2.row_index = add_rows(s2);
+  p.stages = {s0, s1, s2};
+  p.b = random(row, 1);
+  ExpectEqualsTheDenseQR(p);
+}
+
+// A column no row reads is left with R_jj = 0 (the caller's rank test sees it); a stage with
+// fewer rows than the columns due there cannot be factorized.
+TEST(SweepQR, RankDeficienciesShow) {
+  SweepQR::Stage stage;
+  stage.columns = {0, 1};
+  stage.rows = Eigen::MatrixXd::Zero(3, 2);
+  stage.rows.topRows(2) = 3.0 * Eigen::Matrix2d::Identity();
+  stage.row_index = {0, 1, 2};
+  SweepQR unread(3);
+  unread.AddStage(stage);
+  ASSERT_TRUE(unread.Factorize());
+  EXPECT_EQ(unread.AbsDiagonal().minCoeff(), 0.0);
+  EXPECT_EQ(unread.AbsDiagonal().maxCoeff(), 3.0);
+
+  stage.rows = Eigen::MatrixXd::Ones(1, 2);
+  stage.row_index = {0};
+  SweepQR short_of_rows(2);
+  short_of_rows.AddStage(stage);
+  EXPECT_FALSE(short_of_rows.Factorize());
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, SweepQRTest,

@@ -52,7 +52,7 @@ class DynamicsResidual final : public ceres::CostFunction {
   // The states a term of this residual couples (sorted): an off-diagonal nonzero of a group's M,
   // C or K at the three samples touches both its row's and its column's state, a nonzero of the
   // profile's load its row's (the car body, and the modes of a span an axle is on). From the
-  // terms' nonzero patterns, which theta does not change.
+  // nonzero patterns of every term Evaluate reads, which theta does not change.
   const std::vector<int>& coupled() const { return coupled_; }
 
  private:
@@ -73,6 +73,11 @@ class DynamicsResidual final : public ceres::CostFunction {
   std::vector<AxleRead> reads_;
   std::vector<int> coupled_;
   std::vector<int> slot_;  // per state its place in coupled_, -1 for a free one
+
+  // An axle read's load per unit R, R' and R'' (whitened, time-weighted, summed over the groups)
+  // on `rows`: the profile's Jacobian is the stencil's combination of these.
+  void LoadPerUnit(const AxleRead& read, const VbiTerms::Multipliers& s,
+                   const std::vector<int>& rows, Eigen::VectorXd per_unit[3]) const;
 };
 
 }  // namespace railvbi

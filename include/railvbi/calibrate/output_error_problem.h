@@ -14,7 +14,6 @@
 #include "railvbi/calibrate/profile_grid.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/calibrate/grouped_staircase_qr.h"
-#include "railvbi/calibrate/sweep_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/core/matrix_pool.h"
 
@@ -205,6 +204,9 @@ class OutputErrorProblem {
                      Eigen::VectorXd* b) const;
   void FillSweep(const StepTerms& terms, int threads, Linearization* lin, Eigen::VectorXd* b) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
+  // A measurement row's right-hand side: crossing's sample (1 .. samples - 2) and channel,
+  // weighted and whitened, less what the states' response at zero z (phi) gives there.
+  double MeasurementRhs(int crossing, int sample, int channel, double phi_second_difference) const;
   // The gauge's two rows (the coefficients' mean and slope, over gauge_sigma_m): per knot (by
   // index) its two coefficients, and the rows' right-hand sides.
   void GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector2d* targets) const;

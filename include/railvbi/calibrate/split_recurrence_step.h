@@ -12,13 +12,13 @@ namespace railvbi {
 // r_k = J_previous q_{k-1} + J_current q_k + J_next q_{k+1} + (the rest) = 0, solved for
 //   q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest),
 // and kept in the blocks the step couples. A state is coupled when its row or column of one of
-// the three state Jacobians holds an off-diagonal nonzero, or its row of the rest's Jacobian in
-// the profile (J_knots) a nonzero: the car body, and a bridge mode while an axle is on its span.
-// Every other state is a free oscillator, its row of the solved recurrence reading only itself
-// (q_{k+1,i} = a_i q_{k-1,i} + b_i q_{k,i} - rest_i / J_next,ii). So a step costs (coupled)^2
-// per carried column instead of n^2, and is stored in (coupled)^2 numbers: on 8 spans of 4
-// modes about 100 against n^2 = 1156. The split follows the Jacobians' exact zeros: the same
-// recurrence, to rounding, as the whole state's.
+// the three state Jacobians can hold an off-diagonal nonzero, or its row of the profile's load a
+// nonzero (DynamicsResidual::coupled(), from the terms' patterns): the car body, and a bridge
+// mode while an axle is on its span. Every other state is a free oscillator, its row of the
+// solved recurrence reading only itself (q_{k+1,i} = a_i q_{k-1,i} + b_i q_{k,i} -
+// rest_i / J_next,ii). So a step costs (coupled)^2 per carried column instead of n^2, and is
+// stored in (coupled)^2 numbers: on 8 spans of 4 modes about 100 against n^2 = 1156. Exact: a
+// free state's row of the whole state's recurrence is that one.
 class SplitRecurrenceStep {
  public:
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -29,10 +29,8 @@ class SplitRecurrenceStep {
   };
 
   SplitRecurrenceStep() = default;
-  SplitRecurrenceStep(const RowMajorMatrix& J_previous, const RowMajorMatrix& J_current,
-                      const RowMajorMatrix& J_next, const Eigen::MatrixXd& J_knots);
-  // From the three Jacobians' blocks on `coupled` (sorted; a superset of the states coupled by
-  // value is fine: the same recurrence) and their diagonals (n entries: a free state's row reads
+  // From the three Jacobians' blocks on `coupled` (sorted; any superset of the states coupled by
+  // value gives the same recurrence) and their diagonals (n entries: a free state's row reads
   // only its own), as DynamicsResidual::EvaluateRecurrence gives them.
   SplitRecurrenceStep(std::vector<int> coupled, const RowMajorMatrix blocks[3],
                       const Eigen::VectorXd diagonals[3]);

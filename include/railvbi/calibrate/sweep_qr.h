@@ -51,7 +51,8 @@ class SweepQR {
   // A sparse row on z: (column, value) pairs.
   void AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries);
 
-  // False when a stage leaves a column without a row to eliminate it (A rank deficient).
+  // False when a stage has fewer stacked rows than columns due there (A rank deficient; a column
+  // no row reads can do it). Other rank deficiencies show as (near) zeros in AbsDiagonal().
   bool Factorize();
 
   Eigen::Index rows() const { return rows_; }
