@@ -81,6 +81,8 @@ DynamicsResidual::DynamicsResidual(const CrossingDynamics& dynamics, int k, cons
       }
     }
   }
+  every_state_.resize(n_);
+  std::iota(every_state_.begin(), every_state_.end(), 0);
   slot_.assign(n_, -1);
   for (int i = 0; i < n_; ++i) {
     if (!coupled[i]) continue;
@@ -186,11 +188,9 @@ bool DynamicsResidual::Evaluate(double const* const* parameters, double* residua
   for (size_t i = 0; i < knots_.size(); ++i) {
     if (jacobians[4 + i] != nullptr) Eigen::Map<Eigen::VectorXd>(jacobians[4 + i], n_).setZero();
   }
-  std::vector<int> every(n_);
-  std::iota(every.begin(), every.end(), 0);
   for (const AxleRead& read : reads_) {
     Eigen::VectorXd per_unit[3];
-    LoadPerUnit(read, s, every, per_unit);
+    LoadPerUnit(read, s, every_state_, per_unit);
     for (int m = 0; m < 4; ++m) {
       double* jac = jacobians[4 + read.block[m]];
       if (jac == nullptr) continue;

@@ -150,6 +150,20 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
   }
   nz_ = 2 * n_ * num_crossings() + num_coefficients_;
   rows_ = measurement_rows_ + (num_coefficients_ - 2) + 2 + 2 * (n_ - 2) * num_crossings();
+  // A state is coupled at a step when its residual's terms can couple it (DynamicsResidual::
+  // coupled(): their patterns, which theta does not change). The measurements read the car body.
+  for (int c = 0; c < num_crossings(); ++c) {
+    const size_t num_steps = residuals_[c].size();
+    std::vector<size_t> first(n_, num_steps), until(n_, 0);
+    for (size_t k = num_steps; k-- > 0;)
+      for (const int i : residuals_[c][k]->coupled()) first[i] = k;
+    for (size_t k = 0; k < num_steps; ++k)
+      for (const int i : residuals_[c][k]->coupled()) until[i] = k + 1;
+    first[0] = first[1] = 0;
+    until[0] = until[1] = num_steps + 1;
+    first_coupled_.push_back(std::move(first));
+    coupled_until_.push_back(std::move(until));
+  }
   factorization_ =
       num_crossings() == 1 ? InnerFactorization::kSweep : InnerFactorization::kStaircase;
   OrderRows();
@@ -245,19 +259,16 @@ void OutputErrorProblem::set_theta(const Eigen::VectorXd& theta) {
 }
 
 // Per crossing and step what Linearize's passes read besides the recurrence (L.steps): the
-// recurrence's Jacobian in the profile and its rest at zero states and profile; and per crossing
-// one past the last step that couples each state (a span's modes until the last axle has left it:
-// then they are free vibrations no measurement reads; the car body's always).
+// recurrence's Jacobian in the profile and its rest at zero states and profile.
 struct OutputErrorProblem::StepTerms {
   std::vector<std::vector<Eigen::MatrixXd>> J_knots;  // per step; column i: d r / d c_knots[i]
   std::vector<std::vector<Eigen::VectorXd>> r0;
-  std::vector<std::vector<size_t>> coupled_until;
 };
 
 bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads,
                                        Linearization* lin, StepTerms* terms) const {
   Linearization& L = *lin;
-  const int n = n_, C = num_crossings();
+  const int C = num_crossings();
   const int parts = std::max(1, threads / C);
   L.steps.resize(C);
   terms->J_knots.resize(C);
@@ -289,15 +300,7 @@ bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads
       terms->r0[c][k] = std::move(recurrence.rest);
     }
   });
-  if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
-  terms->coupled_until.assign(C, std::vector<size_t>(n, 0));
-  for (int c = 0; c < C; ++c) {
-    for (size_t k = 0; k < L.steps[c].size(); ++k)
-      for (const int i : L.steps[c][k].coupled()) terms->coupled_until[c][i] = k + 1;
-    // The measurements read the car body.
-    terms->coupled_until[c][0] = terms->coupled_until[c][1] = L.steps[c].size() + 1;
-  }
-  return true;
+  return std::find(evaluated.begin(), evaluated.end(), 0) == evaluated.end();
 }
 
 std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
@@ -351,7 +354,7 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
   const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
   const std::vector<std::vector<Eigen::MatrixXd>>& J_knots = terms.J_knots;
   const std::vector<std::vector<Eigen::VectorXd>>& r0 = terms.r0;
-  const std::vector<std::vector<size_t>>& coupled_until = terms.coupled_until;
+  const std::vector<std::vector<size_t>>& coupled_until = coupled_until_;
   // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
   // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
   // only its trailing `active` columns are carried. The crossings' passes are independent (their
@@ -530,16 +533,12 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
   const int n = n_;
   const std::vector<SplitRecurrenceStep>& steps = L.steps[0];
   const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[0];
-  const std::vector<size_t>& until = terms.coupled_until[0];
+  const std::vector<size_t>& until = coupled_until_[0];
+  const std::vector<size_t>& first = first_coupled_[0];
   const size_t num_steps = steps.size();
   const CrossingDynamics& dynamics = *dynamics_[0];
   const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
   const Eigen::Vector2d& w = measurement_info_[0];
-  // Each state's first coupled step (the car body's 0; a state never coupled: num_steps).
-  std::vector<size_t> first(n, num_steps);
-  for (size_t k = num_steps; k-- > 0;)
-    for (const int i : steps[k].coupled()) first[i] = k;
-  first[0] = first[1] = 0;
   const size_t length = static_cast<size_t>(kSweepStageSamples) * substeps_;
   const int S = static_cast<int>((num_steps + length - 1) / length);
   const auto boundary = [&](int s) { return std::min(num_steps, s * length); };

@@ -223,6 +223,10 @@ class OutputErrorProblem {
   std::vector<Eigen::Vector2d> measurement_info_;
   std::vector<Eigen::VectorXd> sqrt_weights_;         // per crossing, per interior sample
   std::vector<Eigen::VectorXd> start_q0_, start_q1_;  // the bridge's start states
+  // Per crossing and state its first coupled step and one past its last (the car body: 0 and
+  // past the end): a span's modes matter from when the first axle couples them until no later
+  // step does (then they are free vibrations no measurement reads).
+  std::vector<std::vector<size_t>> first_coupled_, coupled_until_;
   double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
   int n_ = 0;
   int substeps_ = 1;
