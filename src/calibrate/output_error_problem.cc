@@ -55,7 +55,8 @@ bool OutputErrorOptions::IsValid(std::string* why) const {
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
 // Its columns are in z's order (KnotColumn, QIndex); its rows in the factorization's layout
-// (row_position_: GroupedStaircaseQR's staircase order, or Linearize's own for SweepQR).
+// (row_position_: GroupedQR's, its groups' rows in staircase order or, for the sweeps, in
+// Linearize's own).
 struct OutputErrorProblem::Linearization {
   explicit Linearization(MatrixPool* from) : pool(from) {}
   ~Linearization() { qr.Release(pool); }
@@ -86,8 +87,8 @@ struct OutputErrorProblem::Linearization {
 
   MatrixPool* pool;  // the problem's: the factor's matrix comes from it and goes back to it
   Eigen::VectorXd theta;
-  GroupedStaircaseQR qr;
-  std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep)
+  GroupedQR qr;
+  std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep, one crossing)
   mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
   Eigen::VectorXd z;
@@ -164,14 +165,11 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     first_coupled_.push_back(std::move(first));
     coupled_until_.push_back(std::move(until));
   }
-  factorization_ =
-      num_crossings() == 1 ? InnerFactorization::kSweep : InnerFactorization::kStaircase;
+  factorization_ = InnerFactorization::kSweep;
   OrderRows();
 }
 
 void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
-  CHECK(factorization == InnerFactorization::kStaircase || num_crossings() == 1)
-      << "the sweep factorization takes one crossing";
   factorization_ = factorization;
   OrderRows();
   at_.reset();
@@ -179,10 +177,38 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
 
 void OutputErrorProblem::OrderRows() {
   const int C = num_crossings(), K = num_coefficients_;
-  if (factorization_ == InnerFactorization::kSweep) {  // Linearize's own order
-    groups_.clear();
+  if (factorization_ == InnerFactorization::kSweep) {
+    // A group per crossing: its measurement rows, (the first's) the roughness and gauge rows,
+    // its start rows, each in Linearize's order (with one crossing, that order itself); on the
+    // knots its steps read (the first's: all, for the roughness and the gauge) and its own start
+    // states.
+    const Eigen::Index roughness_row = measurement_rows_, start_row = roughness_row + K;
+    const Eigen::Index start_rows = 2 * (n_ - 2);
     row_position_.resize(rows_);
-    std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
+    group_row0_.assign(C, 0);
+    groups_.assign(C, {});
+    sweep_column_.assign(C, std::vector<Eigen::Index>(nz_, -1));
+    Eigen::Index position = 0;
+    const auto place = [&](Eigen::Index first, Eigen::Index count) {
+      for (Eigen::Index row = first; row < first + count; ++row) row_position_[row] = position++;
+    };
+    for (int c = 0; c < C; ++c) {
+      group_row0_[c] = position;
+      place(measurement_row0_[c], 2 * (measured_[c].rows() - 2));
+      if (c == 0) place(roughness_row, K);
+      place(start_row + c * start_rows, start_rows);
+      std::vector<char> reads(nz_, 0);
+      for (const auto& residual : residuals_[c])
+        for (const int knot : residual->knots()) reads[KnotColumn(knot)] = 1;
+      for (Eigen::Index j = 0; j < 2 * n_; ++j) reads[QIndex(c, 0) + j] = 1;
+      if (c == 0) std::fill(reads.begin(), reads.begin() + K, 1);
+      for (Eigen::Index j = 0; j < nz_; ++j) {
+        if (!reads[j]) continue;
+        sweep_column_[c][j] = static_cast<Eigen::Index>(groups_[c].columns.size());
+        groups_[c].columns.push_back(j);
+      }
+    }
+    CHECK_EQ(position, rows_);
     return;
   }
   // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
@@ -220,8 +246,11 @@ void OutputErrorProblem::OrderRows() {
       C > 1 && *std::min_element(group_rows.begin(), group_rows.end()) >= local_columns;
   groups_.assign(by_crossing ? C : 1, {});
   for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
-    groups_[g].own_column = by_crossing ? QIndex(g, 0) : K;
-    groups_[g].own_columns = by_crossing ? 2 * n_ : 2 * n_ * C;
+    std::vector<Eigen::Index>& columns = groups_[g].columns;
+    columns.resize(K);
+    std::iota(columns.begin(), columns.end(), Eigen::Index{0});
+    const Eigen::Index own = by_crossing ? QIndex(g, 0) : K, count = by_crossing ? 2 * n_ : 2 * n_ * C;
+    for (Eigen::Index j = own; j < own + count; ++j) columns.push_back(j);
   }
   row_group_.resize(rows_);
   for (Eigen::Index i = 0; i < rows_; ++i) {
@@ -313,18 +342,22 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   if (!EvaluateSteps(theta, threads, &L, &terms)) return nullptr;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
   if (factorization_ == InnerFactorization::kSweep) {
-    L.sweep = std::make_unique<SweepQR>(nz_);
-    FillSweep(terms, threads, &L, &b);
+    std::vector<std::unique_ptr<SweepQR>> sweeps;
+    for (int c = 0; c < num_crossings(); ++c) {
+      sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
+      FillSweep(c, terms, threads, L, sweeps.back().get(), &b);
+    }
+    if (num_crossings() == 1) {
+      L.sweep = std::move(sweeps.front());
+    } else {
+      L.qr.StartSweeps(nz_, groups_, std::move(sweeps), &pool_);
+    }
   } else {
-    L.qr.Start(nz_, num_coefficients_, groups_, &pool_);  // zero where a row may be nonzero
+    L.qr.Start(nz_, groups_, &pool_);  // zero where a row may be nonzero
     FillStaircase(terms, threads, &L, &b);
   }
   AddPriorRows(&L, &b);
-  if (L.sweep) {
-    if (!L.sweep->Factorize()) return nullptr;
-  } else {
-    L.qr.Factorize(threads);
-  }
+  if (!(L.sweep ? L.sweep->Factorize() : L.qr.Factorize(threads))) return nullptr;
   const Eigen::VectorXd diagonal = L.AbsDiagonal();
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
@@ -481,13 +514,17 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
   Linearization& L = *lin;
   const int K = num_coefficients_;
   // The priors on z, each row as its entries in z and its right-hand side: roughness, gauge (in
-  // the first group; with the sweep, the last stage's rows), the bridge at its start state.
+  // the first group; with the sweeps, the first crossing's last stage's rows), the bridge at its
+  // start state.
+  const bool sweeps = factorization_ == InnerFactorization::kSweep;
   Eigen::Index row = measurement_rows_;
   const auto add = [&](int crossing, std::vector<std::pair<Eigen::Index, double>> entries,
                        double rhs) {
     (*b)(row_position_[row]) = rhs;
-    if (L.sweep) {
-      L.sweep->AddRow(row, std::move(entries));
+    if (sweeps) {
+      SweepQR& sweep = L.sweep ? *L.sweep : L.qr.GroupSweep(crossing);
+      for (auto& entry : entries) entry.first = sweep_column_[crossing][entry.first];
+      sweep.AddRow(row_position_[row] - group_row0_[crossing], std::move(entries));
     } else {
       Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(crossing));
       for (const auto& [j, value] : entries) {
@@ -509,7 +546,7 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
   Eigen::Vector2d targets;
   GaugeRows(&gauge, &targets);
   for (int g = 0; g < 2; ++g) {
-    if (L.sweep) {  // the last stage's rows (FillSweep)
+    if (sweeps) {  // the last stage's rows (FillSweep)
       (*b)(row_position_[row++]) = targets(g);
       continue;
     }
@@ -527,25 +564,31 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
   CHECK_EQ(row, rows_);
 }
 
-void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Linearization* lin,
+void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
+                                   const Linearization& L, SweepQR* sweep,
                                    Eigen::VectorXd* b) const {
-  Linearization& L = *lin;
   const int n = n_;
-  const std::vector<SplitRecurrenceStep>& steps = L.steps[0];
-  const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[0];
-  const std::vector<size_t>& until = coupled_until_[0];
-  const std::vector<size_t>& first = first_coupled_[0];
+  const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+  const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
+  const std::vector<size_t>& until = coupled_until_[c];
+  const std::vector<size_t>& first = first_coupled_[c];
   const size_t num_steps = steps.size();
-  const CrossingDynamics& dynamics = *dynamics_[0];
+  const CrossingDynamics& dynamics = *dynamics_[c];
   const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
-  const Eigen::Vector2d& w = measurement_info_[0];
+  const Eigen::Vector2d& w = measurement_info_[c];
+  // Stages of `length` steps, the last one up to twice that (a short last stage could have
+  // fewer rows than the columns it is first to read).
   const size_t length = static_cast<size_t>(kSweepStageSamples) * substeps_;
-  const int S = static_cast<int>((num_steps + length - 1) / length);
-  const auto boundary = [&](int s) { return std::min(num_steps, s * length); };
-  // A measurement row's number (Linearize's order) from its step.
+  const int S = static_cast<int>(std::max<size_t>(1, num_steps / length));
+  const auto boundary = [&](int s) { return s >= S ? num_steps : s * length; };
+  // A measurement row's number (Linearize's order) from its step; a row's number in the sweep.
   const auto measurement_row = [&](size_t k, int d) {
-    return measurement_row0_[0] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
+    return measurement_row0_[c] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
   };
+  const auto sweep_row = [&](Eigen::Index row) { return row_position_[row] - group_row0_[c]; };
+  const auto column = [&](Eigen::Index j) { return sweep_column_[c][j]; };
+  // The first crossing carries the gauge.
+  const bool gauge = c == 0;
 
   // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows).
   {
@@ -556,11 +599,11 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
     for (size_t k = 0; k < num_steps; ++k) {
       for (int i = 0; i < n; ++i) alive[i] = until[i] > k + 1;
       steps[k].Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
-      steps[k].SubtractSolved(terms.r0[0][k], &scratch, phi[2]);
+      steps[k].SubtractSolved(terms.r0[c][k], &scratch, phi[2]);
       if ((k + 1) % substeps_ == 0) {
         for (int d = 0; d < 2; ++d) {
           (*b)(row_position_[measurement_row(k, d)]) = MeasurementRhs(
-              0, static_cast<int>((k + 1) / substeps_), d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
+              c, static_cast<int>((k + 1) / substeps_), d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
         }
       }
       std::swap(phi[0], phi[1]);
@@ -590,7 +633,8 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
   // through free_map; a span's modes drop out once no later step couples them; the knots its
   // steps read are its columns of z. The gauge, a sum over every knot, is carried as sums in the
   // stages' states (each knot added by the first stage that reads it, the knots no stage reads
-  // by the first) and is the last stage's two rows: no row of the sweep reads every knot.
+  // by the first) and is the last stage's two rows: no row of the sweep reads every knot. (With
+  // several crossings, the first's sweep carries the gauge.)
   std::vector<std::vector<int>> stage_knots(S);
   std::vector<int> owner(num_coefficients_, 0);
   for (int s = S - 1; s >= 0; --s) {
@@ -649,15 +693,15 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       steps[k].Advance(q[0], q[1], 0, width, &in_use, &scratch, q[2]);
       const std::vector<int>& step_knots = residuals[k]->knots();
       for (size_t i = 0; i < step_knots.size(); ++i) {
-        const Eigen::Index column =
+        const Eigen::Index at =
             knot0 + (std::lower_bound(knots.begin(), knots.end(), step_knots[i]) - knots.begin());
-        steps[k].SubtractSolved(terms.J_knots[0][k].col(i), &scratch, q[2].col(column));
+        steps[k].SubtractSolved(terms.J_knots[c][k].col(i), &scratch, q[2].col(at));
       }
       if ((k + 1) % substeps_ == 0) {
-        const double weight = sqrt_weights_[0]((k + 1) / substeps_ - 1);
+        const double weight = sqrt_weights_[c]((k + 1) / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row) {
           rows.row(row) = weight * w(d) * inv_dt2 * (q[2].row(d) - 2.0 * q[1].row(d) + q[0].row(d));
-          stage.row_index.push_back(measurement_row(k, d));
+          stage.row_index.push_back(sweep_row(measurement_row(k, d)));
         }
       }
       std::swap(q[0], q[1]);
@@ -671,9 +715,9 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
     // In the stage's form: [the local state, the gauge's sums; z's columns: the entering states'
     // start states (their two columns turned into those by free_map), the knots read, (the first
     // stage) the knots no stage reads].
-    const Eigen::Index sums = s > 0 ? 2 : 0, state_size = 2 * nl + sums;
+    const Eigen::Index sums = s > 0 && gauge ? 2 : 0, state_size = 2 * nl + sums;
     const std::vector<int> no_knots;
-    const std::vector<int>& extra = s == 0 ? unread : no_knots;
+    const std::vector<int>& extra = s == 0 && gauge ? unread : no_knots;
     const Eigen::Index globals = 2 * ne + nk + static_cast<Eigen::Index>(extra.size());
     const auto in_z = [&](const Eigen::MatrixXd& pass) {
       Eigen::MatrixXd out = Eigen::MatrixXd::Zero(pass.rows(), state_size + globals);
@@ -687,10 +731,11 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       out.middleCols(state_size + 2 * ne, nk) = pass.rightCols(nk);
       return out;
     };
-    // The gauge's sums after this stage: what they held and the knots the stage owns.
-    Eigen::MatrixXd sums_after = Eigen::MatrixXd::Zero(2, state_size + globals);
+    // The gauge's sums after this stage: what they held and the knots the stage owns (none
+    // without the gauge).
+    Eigen::MatrixXd sums_after = Eigen::MatrixXd::Zero(gauge ? 2 : 0, state_size + globals);
     if (sums > 0) sums_after.block(0, 2 * nl, 2, 2).setIdentity();
-    for (Eigen::Index j = 0; j < nk; ++j) {
+    for (Eigen::Index j = 0; j < nk && gauge; ++j) {
       if (owner[knots[j]] == s)
         sums_after.col(state_size + 2 * ne + j) = gauge_coefficients.row(knots[j]).transpose();
     }
@@ -698,23 +743,25 @@ void OutputErrorProblem::FillSweep(const StepTerms& terms, int threads, Lineariz
       sums_after.col(state_size + 2 * ne + nk + j) = gauge_coefficients.row(extra[j]).transpose();
     stage.state_size = static_cast<int>(state_size);
     for (const int i : entering) {
-      stage.columns.push_back(QIndex(0, 0) + i);
-      stage.columns.push_back(QIndex(0, 1) + i);
+      stage.columns.push_back(column(QIndex(c, 0) + i));
+      stage.columns.push_back(column(QIndex(c, 1) + i));
     }
-    for (const int knot : knots) stage.columns.push_back(KnotColumn(knot));
-    for (const int knot : extra) stage.columns.push_back(KnotColumn(knot));
+    for (const int knot : knots) stage.columns.push_back(column(KnotColumn(knot)));
+    for (const int knot : extra) stage.columns.push_back(column(KnotColumn(knot)));
     if (s + 1 < S) {
       stage.rows = in_z(rows.topRows(row));
-      stage.transition.resize(transition.rows() + 2, state_size + globals);
+      stage.transition.resize(transition.rows() + sums_after.rows(), state_size + globals);
       stage.transition << in_z(transition), sums_after;
-    } else {  // the gauge's rows
-      stage.rows.resize(row + 2, state_size + globals);
+    } else {
+      stage.rows.resize(row + sums_after.rows(), state_size + globals);
       stage.rows << in_z(rows.topRows(row)), sums_after;
-      stage.row_index.push_back(gauge_row);
-      stage.row_index.push_back(gauge_row + 1);
+      if (gauge) {  // the gauge's rows
+        stage.row_index.push_back(sweep_row(gauge_row));
+        stage.row_index.push_back(sweep_row(gauge_row + 1));
+      }
     }
   });
-  for (SweepQR::Stage& stage : stages) L.sweep->AddStage(std::move(stage));
+  for (SweepQR::Stage& stage : stages) sweep->AddStage(std::move(stage));
 }
 
 bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "railvbi/calibrate/staircase_qr.h"
 
 namespace railvbi {
 
@@ -237,7 +236,7 @@ Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
   return z;
 }
 
-Eigen::MatrixXd SweepQR::UpperR() const {
+SweepQR::Ordered SweepQR::InColumnOrder() const {
   // R over z in elimination order: each stage's rows with x_s = Psi_s z written out (Psi_s,
   // carried forward, reads only columns eliminated after the stage's own).
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(cols_, cols_);
@@ -262,24 +261,42 @@ Eigen::MatrixXd SweepQR::UpperR() const {
       psi = std::move(next);
     }
   }
-  // Its columns put back in z's order, its rows sorted by their first nonzero: a staircase,
-  // nearly triangular (only the columns eliminated out of z's order reach back).
-  std::vector<Eigen::Index> first(cols_, cols_), order(cols_);
+  // Its columns put back in z's order, its rows sorted by their first nonzero: a staircase.
+  std::vector<Eigen::Index> first(cols_, cols_);
+  Ordered ordered;
+  ordered.rows.resize(cols_);
   for (Eigen::Index p = 0; p < cols_; ++p)
     for (Eigen::Index q = p; q < cols_; ++q)
       if (R(p, q) != 0.0) first[p] = std::min(first[p], column_at_[q]);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
+  std::iota(ordered.rows.begin(), ordered.rows.end(), 0);
+  std::stable_sort(ordered.rows.begin(), ordered.rows.end(),
                    [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
-  Eigen::MatrixXd staircase(cols_, cols_);
   std::vector<Eigen::Index> first_column(cols_);
-  for (Eigen::Index i = 0; i < cols_; ++i) {
-    for (Eigen::Index j = 0; j < cols_; ++j) staircase(i, j) = R(order[i], position_[j]);
-    first_column[i] = std::min(first[order[i]], cols_ - 1);
-  }
-  StaircaseQR qr;
-  qr.Compute(staircase, first_column);
-  return qr.RBlock().triangularView<Eigen::Upper>();
+  for (Eigen::Index i = 0; i < cols_; ++i)
+    first_column[i] = std::min(first[ordered.rows[i]], cols_ - 1);
+  Eigen::MatrixXd& staircase = ordered.qr.Start(cols_, first_column);
+  for (Eigen::Index i = 0; i < cols_; ++i)
+    for (Eigen::Index j = first_column[i]; j < cols_; ++j)
+      staircase(i, j) = R(ordered.rows[i], position_[j]);
+  ordered.qr.Factorize();
+  return ordered;
+}
+
+void SweepQR::Ordered::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> coordinates) const {
+  Eigen::MatrixXd staircase(coordinates.rows(), coordinates.cols());
+  for (size_t i = 0; i < rows.size(); ++i) staircase.row(i) = coordinates.row(rows[i]);
+  qr.ApplyQTranspose(staircase);
+  coordinates = staircase;
+}
+
+void SweepQR::Ordered::ApplyQ(Eigen::Ref<Eigen::MatrixXd> coordinates) const {
+  Eigen::MatrixXd staircase = coordinates;
+  qr.ApplyQ(staircase);
+  for (size_t i = 0; i < rows.size(); ++i) coordinates.row(rows[i]) = staircase.row(i);
+}
+
+Eigen::MatrixXd SweepQR::UpperR() const {
+  return InColumnOrder().qr.RBlock().triangularView<Eigen::Upper>();
 }
 
 }  // namespace railvbi

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/core/interpolation.h"
@@ -96,7 +98,7 @@ TEST_P(ProjectedGradient, MatchesFiniteDifferencesOfTheCost) {
 INSTANTIATE_TEST_SUITE_P(Substeps, ProjectedGradient, ::testing::Values(1, 2));
 
 // Two crossings of the same track (other noise): each factorized on its own rows and the
-// stacked triangles once more (GroupedStaircaseQR). The projected gradient against central
+// stacked triangles once more (GroupedQR). The projected gradient against central
 // differences of the cost (the sensitivity's rows in that layout); and on one and on two
 // crossings, the same cost and residuals on one thread as on two (two threads run two crossings
 // side by side, and split one crossing's forward pass and QR between them).
@@ -156,36 +158,46 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
   }
 }
 
-// One crossing's inner problem factorized by the sweep over its stages (the default for one
-// crossing) and by the staircase QR of the whole single-shooting matrix: the same problem, so
-// the same cost, profile and its stds (also under the spectrum prior), residuals and their null
-// draws, gradient and covariance of the parameters, and the same calibration; on 2 spans with
-// the recurrence on the samples and on 3 spans (spans entered and left mid-crossing, modes that
-// enter through their free vibration) with two steps per sample interval and the robust loss's
-// weights on the samples (a few lost). The bars are the two
-// evaluations' rounding, not the factorizations': each forms the measurement rows (second
-// differences of states, over dt^2) along its own path (the sweep from every stage's start, the
-// staircase from the crossing's), whose rounding is about eps / (omega dt)^2. Measured: the cost
-// 4e-12 relative at one step per interval, 1.6e-10 at two; the profile 6e-9 and 7e-8 (its long
-// waves are weakly determined); the calibrated parameters 1e-11; with the stages made one long
-// one (a temporary change) the two agreed to 2e-14 in the cost.
+// The inner problem factorized by the sweeps over each crossing's stages (the default) and by
+// the staircase QRs of the whole single-shooting matrix: the same problem, so the same cost,
+// profile and its stds (also under the spectrum prior), residuals and their null draws,
+// gradient and covariance of the parameters, and the same calibration. One crossing on 2 spans
+// with the recurrence on the samples, and on 3 spans (spans entered and left mid-crossing, modes
+// that enter through their free vibration) with two steps per sample interval and the robust
+// loss's weights on the samples (a few lost); two crossings (a second one faster, with other
+// noise: each crossing's sweep, their triangles stacked) on 2 spans and, with the weights, on 3.
+// The bars are the two evaluations' rounding, not the factorizations': each forms the
+// measurement rows (second differences of states, over dt^2) along its own path (the sweep from
+// every stage's start, the staircase from the crossing's), whose rounding is about
+// eps / (omega dt)^2. Measured on one crossing: the cost 4e-12 relative at one step per interval,
+// 1.6e-10 at two; the profile 6e-9 and 7e-8 (its long waves are weakly determined); the
+// calibrated parameters 1e-11; with the stages made one long one (a temporary change) the two
+// agreed to 2e-14 in the cost.
 TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
-  for (const int spans : {2, 3}) {
+  for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
     Config config = WrongStartSmallJob();
     config.bridge.spans = spans;
-    const SmallProblem s(config);
+    Config faster = config;
+    faster.run.speed_kmh = 330.0;
+    faster.measurement.seed = 4;
+    const SmallProblem s(config), second(faster);
+    std::vector<SmoothingCrossing> crossings = s.crossings;
+    if (num_crossings == 2) crossings.push_back(second.crossings[0]);
+    const std::vector<CrossingInput> inputs = CrossingInputs(s.config, crossings);
     SmootherOptions options = s.options;
     options.substeps = spans == 2 ? 1 : 2;
     const VbiModel model = MakeEstimatorModel(s.config, true);
-    OutputErrorProblem sweep(model, s.inputs, options), staircase(model, s.inputs, options);
+    OutputErrorProblem sweep(model, inputs, options), staircase(model, inputs, options);
     ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
     staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+    const std::string which =
+        std::to_string(spans) + " spans, " + std::to_string(num_crossings) + " crossings";
     if (spans == 3) {  // the robust loss's weights, lost samples among them
       std::vector<Eigen::VectorXd> weights = sweep.measurement_weights();
       std::mt19937 rng(9);
       std::uniform_real_distribution<double> unit(0.0, 1.0);
-      for (Eigen::Index k = 0; k < weights[0].size(); ++k)
-        weights[0](k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+      for (Eigen::VectorXd& w : weights)
+        for (Eigen::Index k = 0; k < w.size(); ++k) w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
       sweep.set_measurement_weights(weights);
       staircase.set_measurement_weights(weights);
     }
@@ -194,29 +206,31 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     theta(kBodyMassMc) = -0.03;
     theta(kModulusE) = 0.04;
     const std::optional<double> cost = sweep.CostAt(theta), expected = staircase.CostAt(theta);
-    ASSERT_TRUE(cost && expected);
-    EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << spans << " spans";
+    ASSERT_TRUE(cost && expected) << which;
+    EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << which;
     const auto near = [&](const auto& a, const auto& b, double tolerance, const char* what) {
       ASSERT_EQ(a.size(), b.size()) << what;
       EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
-          << what << ", " << spans << " spans";
+          << what << ", " << which;
     };
     near(sweep.ProfileAtKnots(), staircase.ProfileAtKnots(), 5e-7, "profile");
     near(sweep.ProfileStdAtKnots(), staircase.ProfileStdAtKnots(), 1e-9, "profile std");
     near(sweep.ReducedGradient(), staircase.ReducedGradient(), 1e-8, "gradient");
     near(*sweep.ParameterCovariance(), *staircase.ParameterCovariance(), 1e-9, "covariance");
-    near(sweep.WhitenedMeasurementResiduals()[0], staircase.WhitenedMeasurementResiduals()[0], 2e-8,
-         "residuals");
-    near(sweep.NullResiduals(2)[1][0], staircase.NullResiduals(2)[1][0], 1e-8, "null residuals");
+    for (int c = 0; c < num_crossings; ++c) {
+      near(sweep.WhitenedMeasurementResiduals()[c], staircase.WhitenedMeasurementResiduals()[c],
+           2e-8, "residuals");
+      near(sweep.NullResiduals(2)[1][c], staircase.NullResiduals(2)[1][c], 1e-8, "null residuals");
+    }
     const auto spectrum = sweep.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
     const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
-    ASSERT_TRUE(spectrum && spectrum_expected);
-    EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av);
+    ASSERT_TRUE(spectrum && spectrum_expected) << which;
+    EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << which;
     near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
     near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
     const OutputErrorSummary a = sweep.Calibrate(), b = staircase.Calibrate();
     // The steps' gain ratios can round apart near the minimum; the minimum is the same.
-    EXPECT_NEAR(a.iterations, b.iterations, 1) << spans << " spans";
+    EXPECT_NEAR(a.iterations, b.iterations, 1) << which;
     near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
   }
 }

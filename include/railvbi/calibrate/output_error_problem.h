@@ -10,10 +10,10 @@
 #include "railvbi/calibrate/crossing_dynamics.h"
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/dynamics_residual.h"
+#include "railvbi/calibrate/grouped_qr.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
 #include "railvbi/calibrate/spectrum_prior.h"
-#include "railvbi/calibrate/grouped_staircase_qr.h"
 #include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/core/matrix_pool.h"
 
@@ -64,10 +64,11 @@ struct OutputErrorOptions {
 // recursion of the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
-  // The inner problem's factorization, both exact: GroupedStaircaseQR over the whole single-
-  // shooting matrix (its work grows with the square of the crossing's length), or, for one
-  // crossing, SweepQR over the crossing cut into stages (multiple shooting: its work grows with
-  // the length). The constructor takes the sweep for one crossing.
+  // The inner problem's factorization, both exact: staircases over the whole single-shooting
+  // matrix (their work grows with the square of a crossing's length), or each crossing by
+  // SweepQR over the crossing cut into stages (multiple shooting: its work grows with the
+  // length); with several crossings either is a GroupedQR, one group per crossing. The
+  // constructor takes the sweep.
   enum class InnerFactorization { kStaircase, kSweep };
   void set_factorization(InnerFactorization factorization);
   InnerFactorization factorization() const { return factorization_; }
@@ -181,18 +182,19 @@ class OutputErrorProblem {
   Eigen::Index QIndex(int crossing, int sample) const {
     return num_coefficients_ + 2 * n_ * crossing + n_ * sample;
   }
-  // The factorization's groups (GroupedStaircaseQR): with several crossings, one per crossing
-  // (its rows, its start states' prior; the first's also the roughness and gauge rows), each on
-  // the knots and its own start states; with one crossing (or a crossing with fewer rows than
-  // those columns) a single group. A crossing's rows are in group GroupOf(c), whose matrix has
-  // the crossing's first start state at column StartColumn(c).
+  // The factorization's groups (GroupedQR): with several crossings, one per crossing (its rows,
+  // its start states' prior; the first's also the roughness and gauge rows), each on the knots
+  // (the sweep's: those the crossing reads; the first's all) and its own start states; with one
+  // crossing (or, for the staircases, a crossing with fewer rows than those columns) a single
+  // group. A crossing's rows are in group GroupOf(c), whose staircase matrix has the crossing's
+  // first start state at column StartColumn(c).
   bool grouped() const { return groups_.size() > 1; }
   int GroupOf(int crossing) const { return grouped() ? crossing : 0; }
   Eigen::Index StartColumn(int crossing) const {
     return grouped() ? num_coefficients_ : QIndex(crossing, 0);
   }
-  // Sets groups_, row_group_, row_local_ and row_position_ for the factorization (the rows'
-  // structure does not depend on theta).
+  // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
+  // sweeps sweep_column_ and group_row0_ (the rows' structure does not depend on theta).
   void OrderRows();
   // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
   // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
@@ -202,7 +204,8 @@ class OutputErrorProblem {
                      StepTerms* terms) const;
   void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
                      Eigen::VectorXd* b) const;
-  void FillSweep(const StepTerms& terms, int threads, Linearization* lin, Eigen::VectorXd* b) const;
+  void FillSweep(int crossing, const StepTerms& terms, int threads, const Linearization& lin,
+                 SweepQR* sweep, Eigen::VectorXd* b) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
   // A measurement row's right-hand side: crossing's sample (1 .. samples - 2) and channel,
   // weighted and whitened, less what the states' response at zero z (phi) gives there.
@@ -238,9 +241,13 @@ class OutputErrorProblem {
   // The factorization's groups, and per row (by its index in Linearize's order) its group, its
   // place in the group's staircase and its place in the whole row layout (the groups' rows one
   // group after another).
-  std::vector<GroupedStaircaseQR::Group> groups_;
+  std::vector<GroupedQR::Group> groups_;
   std::vector<int> row_group_;
   std::vector<Eigen::Index> row_local_, row_position_;
+  // The sweeps: per crossing, z's column -> its sweep's (-1: not read), and its group's first
+  // row in the row layout.
+  std::vector<std::vector<Eigen::Index>> sweep_column_;
+  std::vector<Eigen::Index> group_row0_;
   // The linearizations' factor matrices, reused: as many as a calibration step holds at once
   // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
   // group and the stacked one. Before at_, which returns its matrices to it when destroyed.

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "railvbi/calibrate/staircase_qr.h"
+
 namespace railvbi {
 
 // The Householder QR of a least-squares problem min |A z - b| given in multiple-shooting form,
@@ -64,8 +66,19 @@ class SweepQR {
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
   // R^-1 y for y = the first cols() rows of Q^T b: the solution, indexed by z's columns.
   Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const;
-  // An upper-triangular R' with R'^T R' = A^T A in z's own column order (R written out over z,
-  // dense, and re-triangularized; the rows' signs are arbitrary).
+  // R turned into z's own column order: R' = Q'^T P R (R written out over z, dense; P sorts its
+  // rows into a staircase, nearly triangular: only the columns eliminated out of z's order reach
+  // back; Q' that staircase's QR), so R'^T R' = A^T A. For a caller that goes on in z's order:
+  // after ApplyQTranspose, Ordered's ApplyQTranspose takes R's coordinates to R''s.
+  struct Ordered {
+    StaircaseQR qr;                  // RBlock(): R' (its rows' signs arbitrary)
+    std::vector<Eigen::Index> rows;  // the staircase's row i is R's row rows[i]
+    // On R's coordinates (the first cols() rows of ApplyQTranspose's result) and back.
+    void ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> coordinates) const;
+    void ApplyQ(Eigen::Ref<Eigen::MatrixXd> coordinates) const;
+  };
+  Ordered InColumnOrder() const;
+  // R' of InColumnOrder(), dense, zero below the diagonal.
   Eigen::MatrixXd UpperR() const;
 
  private:
