@@ -2,7 +2,10 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
+#include <vector>
 
 #include "railvbi/core/constants.h"
 #include "railvbi/model/mode_subset_basis.h"
@@ -61,10 +64,31 @@ void AddScaled(double m, const Source& src, Matrix* dst) {
   if (src.size() > 0) *dst += m * src;
 }
 
-// The group's nonzero entries (exact zeros dropped, so every product skips what it would add 0
-// for, and sums keep their order and values).
-Eigen::SparseMatrix<double> NonzerosOf(const Eigen::MatrixXd& dense) {
-  return dense.sparseView(0.0, 0.0);
+// The nonzero entries of `dense` (exact zeros dropped, so every product skips what it would add 0
+// for, and sums keep their order and values), which may be nonzero only on the rows and columns
+// `touched` marks and on the diagonal; those entries are zeroed again.
+Eigen::SparseMatrix<double> TakeNonzeros(const std::vector<int>& touched,
+                                         const std::vector<char>& is_touched,
+                                         Eigen::MatrixXd* dense) {
+  Eigen::SparseMatrix<double> out;
+  if (dense->size() == 0) return out;
+  const int n = static_cast<int>(dense->rows());
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto take = [&](int i, int j) {
+    double& value = (*dense)(i, j);
+    if (!(std::abs(value) <= 0.0)) entries.emplace_back(i, j, value);
+    value = 0.0;
+  };
+  for (int j = 0; j < n; ++j) {
+    if (!is_touched[j]) {
+      take(j, j);
+      continue;
+    }
+    for (const int i : touched) take(i, j);
+  }
+  out.resize(n, n);
+  out.setFromTriplets(entries.begin(), entries.end());
+  return out;
 }
 
 }  // namespace
@@ -85,31 +109,45 @@ VbiModel VbiModel::OnModes(std::vector<int> modes) const {
 
 void VbiModel::Assemble(const VehicleKinematics& kin, VbiMatrices* out) const {
   ZeroMatrices(num_dofs(), kAll, out);
-  Accumulate(kin, [out](VbiTerms::Group) -> VbiMatrices& { return *out; });
+  Accumulate(kin, [out](VbiTerms::Group) -> VbiMatrices& { return *out; }, nullptr);
 }
 
 void VbiModel::AssembleTerms(const VehicleKinematics& kin, VbiTerms* out) const {
-  // Assembled dense (the same code path as Assemble), then kept as nonzeros.
-  std::array<VbiMatrices, VbiTerms::kNumGroups> dense;
-  for (int g = 0; g < VbiTerms::kNumGroups; ++g) ZeroMatrices(num_dofs(), kGroupMembers[g], &dense[g]);
-  Accumulate(kin, [&dense](VbiTerms::Group g) -> VbiMatrices& { return dense[g]; });
+  // Assembled dense (the same code path as Assemble) into matrices that are zero between calls
+  // (this thread's), then kept as nonzeros: the terms touch only the car body and the modes
+  // under the axles (and the bridge's diagonal), and only those entries are read out and zeroed
+  // again, so a step costs what the spans under the axles hold, not the square of all modes.
+  const int n = num_dofs();
+  thread_local std::array<VbiMatrices, VbiTerms::kNumGroups> dense;
+  thread_local int dense_dofs = -1;
+  if (dense_dofs != n) {
+    for (int g = 0; g < VbiTerms::kNumGroups; ++g) ZeroMatrices(n, kGroupMembers[g], &dense[g]);
+    dense_dofs = n;
+  }
+  std::vector<int> touched;
+  Accumulate(kin, [](VbiTerms::Group g) -> VbiMatrices& { return dense[g]; }, &touched);
+  std::vector<char> is_touched(n, 0);
+  for (const int i : touched) is_touched[i] = 1;
   for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
     VbiMatrices& from = dense[g];
     VbiTerms::Part& to = out->group[g];
-    to.M = NonzerosOf(from.M);
-    to.C = NonzerosOf(from.C);
-    to.K = NonzerosOf(from.K);
-    to.f = std::move(from.f);
-    to.F = std::move(from.F);
-    to.F_slope = std::move(from.F_slope);
-    to.F_curvature = std::move(from.F_curvature);
+    to.M = TakeNonzeros(touched, is_touched, &from.M);
+    to.C = TakeNonzeros(touched, is_touched, &from.C);
+    to.K = TakeNonzeros(touched, is_touched, &from.K);
+    to.f = from.f;
+    from.f.setZero();
+    for (auto [loads, kept] : {std::pair{&from.F, &to.F}, {&from.F_slope, &to.F_slope},
+                               {&from.F_curvature, &to.F_curvature}}) {
+      *kept = *loads;
+      loads->setZero();
+    }
   }
 }
 
-// Adds every term to target(its group): one code path for the summed and the split forms.
+// One code path for the summed and the split forms.
 template <class Target>
-void VbiModel::Accumulate(const VehicleKinematics& kin, const Target& target) const {
-  const int n = num_dofs();
+void VbiModel::Accumulate(const VehicleKinematics& kin, const Target& target,
+                          std::vector<int>* touched) const {
   const double chi = fidelity_ == Fidelity::kFull ? 1.0 : 0.0;
   const double v = kin.speed_mps;
   const double a = kin.accel_mps2;
@@ -138,40 +176,57 @@ void VbiModel::Accumulate(const VehicleKinematics& kin, const Target& target) co
                           vehicle_.spring_rear_Npm, vehicle_.damper_rear_Nspm,
                           vehicle_.wheel_mass_rear_kg, g_body * vehicle_.front_axle_to_cg_m}};
 
-  Eigen::VectorXd e_minus_g(n), g(n), dg(n), d2g(n);
+  // Each axle's terms on its support: the car body and the modes whose shapes (or their slope
+  // or curvature) are nonzero under it, all others adding exact zeros.
+  std::vector<int> support;
+  Eigen::VectorXd e_minus_g, g, dg, d2g;  // on the support
   ModeShapesAt shapes;
+  if (touched != nullptr) *touched = {0, 1};
   for (int j = 0; j < 2; ++j) {
     const Axle& axle = axles[j];
-    g.setZero();
-    dg.setZero();
-    d2g.setZero();
+    support = {0, 1};
     if (basis_) {
       basis_->Evaluate(axle.x_m, &shapes);
-      g.tail(num_modes_) = shapes.phi;
-      dg.tail(num_modes_) = shapes.dphi;
-      d2g.tail(num_modes_) = shapes.d2phi;
+      for (int i = 0; i < num_modes_; ++i)
+        if (shapes.phi(i) != 0.0 || shapes.dphi(i) != 0.0 || shapes.d2phi(i) != 0.0)
+          support.push_back(2 + i);
+    }
+    const Eigen::Index s = static_cast<Eigen::Index>(support.size());
+    g.setZero(s);
+    dg.setZero(s);
+    d2g.setZero(s);
+    for (Eigen::Index k = 2; k < s; ++k) {
+      g(k) = shapes.phi(support[k] - 2);
+      dg(k) = shapes.dphi(support[k] - 2);
+      d2g(k) = shapes.d2phi(support[k] - 2);
     }
     e_minus_g = -g;
     e_minus_g(0) += 1.0;
     e_minus_g(1) += axle.lever_m;
+    if (touched != nullptr) touched->insert(touched->end(), support.begin() + 2, support.end());
 
     // Suspension: s_j = c (e q' - y_w') + k (e q - y_w); it acts on the car body (+e) and on
     // the bridge under the wheel (-G).
-    dampers.C.noalias() += axle.damper_Nspm * e_minus_g * e_minus_g.transpose();
-    springs.K.noalias() += axle.spring_Npm * e_minus_g * e_minus_g.transpose();
-    springs.F.col(j) += axle.spring_Npm * e_minus_g;
+    const auto& on = support;
+    dampers.C(on, on).noalias() += axle.damper_Nspm * e_minus_g * e_minus_g.transpose();
+    springs.K(on, on).noalias() += axle.spring_Npm * e_minus_g * e_minus_g.transpose();
+    springs.F.col(j)(on) += axle.spring_Npm * e_minus_g;
     // Wheel inertia and static load on the bridge: G (w - m_w y_w''), w = body share + wheel.
-    wheels.M.noalias() += axle.wheel_mass_kg * g * g.transpose();
-    wheels.f += axle.wheel_mass_kg * kGravity_mps2 * g;
-    body_mass.f += axle.body_share_N * g;
+    wheels.M(on, on).noalias() += axle.wheel_mass_kg * g * g.transpose();
+    wheels.f(on) += axle.wheel_mass_kg * kGravity_mps2 * g;
+    body_mass.f(on) += axle.body_share_N * g;
     if (chi != 0.0) {
-      wheels.C.noalias() += 2.0 * axle.wheel_mass_kg * v * g * dg.transpose();
-      wheels.K.noalias() += axle.wheel_mass_kg * g * (v * v * d2g + a * dg).transpose();
-      dampers.K.noalias() -= axle.damper_Nspm * v * e_minus_g * dg.transpose();
-      dampers.F_slope.col(j) += axle.damper_Nspm * v * e_minus_g;
-      wheels.F_slope.col(j) -= axle.wheel_mass_kg * a * g;
-      wheels.F_curvature.col(j) -= axle.wheel_mass_kg * v * v * g;
+      wheels.C(on, on).noalias() += 2.0 * axle.wheel_mass_kg * v * g * dg.transpose();
+      wheels.K(on, on).noalias() += axle.wheel_mass_kg * g * (v * v * d2g + a * dg).transpose();
+      dampers.K(on, on).noalias() -= axle.damper_Nspm * v * e_minus_g * dg.transpose();
+      dampers.F_slope.col(j)(on) += axle.damper_Nspm * v * e_minus_g;
+      wheels.F_slope.col(j)(on) -= axle.wheel_mass_kg * a * g;
+      wheels.F_curvature.col(j)(on) -= axle.wheel_mass_kg * v * v * g;
     }
+  }
+  if (touched != nullptr) {
+    std::sort(touched->begin(), touched->end());
+    touched->erase(std::unique(touched->begin(), touched->end()), touched->end());
   }
 }
 

@@ -177,9 +177,10 @@ std::vector<std::vector<Eigen::MatrixX2d>> FullWeightRows(
 // The reported profile under the German spectrum's shape, its level estimated from the data,
 // with the stds relative to the profile's line over the evaluated range: the roughness prior
 // the parameters are calibrated under is ten times looser than the track, so its stds are
-// several times the errors (docs/calibration.md, The reported profile). Keeps the roughness
-// prior's profile when the posterior cannot be factorized (solver.json says so).
-void ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& config,
+// several times the errors (docs/calibration.md, The reported profile). False when the
+// posterior cannot be factorized (solver.json says so): the profile is then the roughness
+// prior's.
+bool ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& config,
                               SmootherOutcome* out) {
   const SpectrumShape shape;
   const auto [x0, x1] = EvaluatedRange(config);
@@ -189,12 +190,13 @@ void ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& c
     out->report.message +=
         "; the spectrum prior's posterior could not be factorized: the "
         "profile is the roughness prior's";
-    return;
+    return false;
   }
   out->R_m = profile->values_m;
   out->R_std_m = profile->std_m;
   out->report.profile_prior =
       SolverReport::ProfilePrior{shape.Or_radpm, shape.Oc_radpm, profile->Av, profile->Av_at_bound};
+  return true;
 }
 
 // The crossings' inputs on a model of fewer modes: their starts projected onto its basis.
@@ -268,9 +270,11 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();
   const auto start = std::chrono::steady_clock::now();
-  out.smoother.R_std_m = problem.ProfileStdAtKnots();
-  if (config.calibration.reported_profile_prior == ReportedProfilePrior::kSpectrum)
-    ReportUnderSpectrumPrior(problem, config, &out.smoother);
+  // The roughness prior's stds only when they are the ones reported.
+  const bool under_spectrum =
+      config.calibration.reported_profile_prior == ReportedProfilePrior::kSpectrum &&
+      ReportUnderSpectrumPrior(problem, config, &out.smoother);
+  if (!under_spectrum) out.smoother.R_std_m = problem.ProfileStdAtKnots();
   ReadEstimates(problem, config, &out);
   ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)

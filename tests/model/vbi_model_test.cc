@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "railvbi/core/constants.h"
 #include "railvbi/model/modal_basis_sine.h"
@@ -241,6 +243,72 @@ TEST_F(VbiModelTest, TermGroupsScaleLikeTheirParameters) {
     EXPECT_TRUE(combined.F.isApprox(expected.F, 1e-12)) << x_front;
     EXPECT_TRUE(combined.F_slope.isApprox(expected.F_slope, 1e-12)) << x_front;
     EXPECT_TRUE(combined.F_curvature.isApprox(expected.F_curvature, 1e-12)) << x_front;
+  }
+}
+
+// The terms kept as nonzeros on three spans, along a crossing (both axles off, entering,
+// straddling a pier, exactly on the piers, leaving): summed, the whole assembly; each group's
+// entries on the car body and the modes of the spans under the axles (or the diagonal) alone,
+// and no stored zero; the step's terms the same after terms at other positions (the scratch
+// the assembly reuses is left zero).
+TEST_F(VbiModelTest, TermsHoldOnlyTheModesUnderTheAxles) {
+  BridgeParams bridge = bridge_;
+  bridge.spans = 3;
+  constexpr int kModesPerSpan = 3;
+  const VbiModel model(vehicle_, std::make_shared<ModalBasisSine>(bridge, kModesPerSpan),
+                       Fidelity::kFull);
+  const int n = model.num_dofs();
+  const double L = bridge.span_length_m, spacing = vehicle_.axle_spacing_m();
+  std::vector<double> positions = {-1.0, L, 2.0 * L, L + spacing, 3.0 * L + spacing + 1.0};
+  for (double x = 0.3; x < 3.0 * L + spacing; x += 2.9) positions.push_back(x);
+  const auto span_of = [&](double x) { return x > 0.0 && x < 3.0 * L ? int(x / L) : -1; };
+  for (const double x : positions) {
+    const VehicleKinematics kin{x, 60.0, -2.0};
+    VbiTerms terms;
+    model.AssembleTerms(kin, &terms);
+    VbiMatrices combined, expected;
+    terms.Combine(VbiTerms::Multipliers::Ones(), &combined);
+    model.Assemble(kin, &expected);
+    for (const auto& [a, b] : {std::pair{&combined.M, &expected.M}, {&combined.C, &expected.C},
+                               {&combined.K, &expected.K}}) {
+      EXPECT_LE((*a - *b).cwiseAbs().maxCoeff(), 1e-14 * b->cwiseAbs().maxCoeff()) << x;
+    }
+    EXPECT_TRUE(combined.f.isApprox(expected.f, 1e-14)) << x;
+    EXPECT_TRUE(combined.F.isApprox(expected.F, 1e-14)) << x;
+    std::vector<char> under(n, 0);
+    under[0] = under[1] = 1;
+    for (const double axle : {x, x - spacing}) {
+      // A mode's slope is nonzero at its span's ends: a pier belongs to both spans.
+      for (int span : {span_of(axle), span_of(axle - 1e-9), span_of(axle + 1e-9)})
+        for (int m = 0; m < kModesPerSpan && span >= 0; ++m) under[2 + span * kModesPerSpan + m] = 1;
+    }
+    for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+      for (const Eigen::SparseMatrix<double>* part :
+           {&terms.group[g].M, &terms.group[g].C, &terms.group[g].K}) {
+        for (int j = 0; j < part->outerSize(); ++j) {
+          for (Eigen::SparseMatrix<double>::InnerIterator it(*part, j); it; ++it) {
+            EXPECT_NE(it.value(), 0.0) << "group " << g << " at " << x;
+            EXPECT_TRUE(it.row() == it.col() || (under[it.row()] && under[it.col()]))
+                << "group " << g << " entry (" << it.row() << ", " << it.col() << ") at " << x;
+          }
+        }
+      }
+    }
+  }
+  // Assembled again after all the others: the same terms as the first time.
+  const VehicleKinematics kin{positions[5], 60.0, -2.0};
+  VbiTerms first, again;
+  model.AssembleTerms(kin, &first);
+  for (const double x : positions) model.AssembleTerms({x, 50.0, 1.0}, &again);
+  model.AssembleTerms(kin, &again);
+  for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
+    for (const auto& [a, b] : {std::pair{&first.group[g].M, &again.group[g].M},
+                               {&first.group[g].C, &again.group[g].C},
+                               {&first.group[g].K, &again.group[g].K}}) {
+      ASSERT_EQ(a->nonZeros(), b->nonZeros()) << "group " << g;
+      EXPECT_EQ((*a - *b).squaredNorm(), 0.0) << "group " << g;
+    }
+    EXPECT_EQ(first.group[g].f, again.group[g].f) << "group " << g;
   }
 }
 

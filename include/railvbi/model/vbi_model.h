@@ -109,8 +109,11 @@ class VbiModel {
                      const Eigen::Vector2d& d2R) const;
 
  private:
+  // Adds every term to target(its group); `touched` (if not null): the car body and the modes
+  // the axles' terms touch, sorted (the bridge's own terms touch only the diagonal).
   template <class Target>
-  void Accumulate(const VehicleKinematics& kinematics, const Target& target) const;
+  void Accumulate(const VehicleKinematics& kinematics, const Target& target,
+                  std::vector<int>* touched) const;
 
   VehicleParams vehicle_;
   std::shared_ptr<const ModalBasis> basis_;
