@@ -73,21 +73,29 @@ Eigen::SparseMatrix<double> TakeNonzeros(const std::vector<int>& touched,
   Eigen::SparseMatrix<double> out;
   if (dense->size() == 0) return out;
   const int n = static_cast<int>(dense->rows());
-  std::vector<Eigen::Triplet<double>> entries;
-  const auto take = [&](int i, int j) {
-    double& value = (*dense)(i, j);
-    if (!(std::abs(value) <= 0.0)) entries.emplace_back(i, j, value);
-    value = 0.0;
-  };
-  for (int j = 0; j < n; ++j) {
-    if (!is_touched[j]) {
-      take(j, j);
-      continue;
+  const auto nonzero = [](double value) { return !(std::abs(value) <= 0.0); };
+  // A column's candidate rows: the touched ones, or (outside them) its diagonal.
+  const auto each_entry = [&](const auto& visit) {
+    for (int j = 0; j < n; ++j) {
+      if (!is_touched[j]) {
+        visit(j, j);
+      } else {
+        for (const int i : touched) visit(i, j);
+      }
     }
-    for (const int i : touched) take(i, j);
-  }
+  };
+  Eigen::Index count = 0;
+  each_entry([&](int i, int j) { count += nonzero((*dense)(i, j)); });
   out.resize(n, n);
-  out.setFromTriplets(entries.begin(), entries.end());
+  out.reserve(count);
+  int column = -1;
+  each_entry([&](int i, int j) {
+    double& value = (*dense)(i, j);
+    while (column < j) out.startVec(++column);
+    if (nonzero(value)) out.insertBack(i, j) = value;
+    value = 0.0;
+  });
+  out.finalize();
   return out;
 }
 
