@@ -255,10 +255,13 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   r.initial_cost = s.initial_cost;
   r.final_cost = s.final_cost;
   r.solve_time_s = s.time_s;
+  const bool swept = problem.factorization() == OutputErrorProblem::InnerFactorization::kSweep;
   r.linear_solver =
-      problem.factorization() == OutputErrorProblem::InnerFactorization::kSweep
+      !swept ? "output error: staircase Householder QR of the inner problem"
+      : problem.num_crossings() == 1
           ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
-          : "output error: staircase Householder QR of the inner problem";
+          : "output error: Householder QR of the inner problem, swept over each crossing's "
+            "stages, the crossings' triangles stacked";
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
   r.num_residuals = problem.num_residuals();
   r.message = s.message;
