@@ -1,5 +1,6 @@
 #include "huge_pages.h"
 
+#include <malloc.h>
 #include <sys/auxv.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace railvbi::app {
@@ -57,6 +59,12 @@ void RestartWithTransparentHugePages(char** argv) {
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0 || setenv(kRestarted, "1", 1) != 0) return;
   execv("/proc/self/exe", argv);
   // Not restarted: go on with 4 KiB pages (child processes inherit the setting).
+}
+
+void KeepFreedMemoryForReuse() {
+  constexpr int kLargestMmapThreshold = 32 * 1024 * 1024;
+  mallopt(M_MMAP_THRESHOLD, kLargestMmapThreshold);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 
 }  // namespace railvbi::app

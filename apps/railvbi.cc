@@ -200,5 +200,6 @@ int Main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   railvbi::app::RestartWithTransparentHugePages(argv);
+  railvbi::app::KeepFreedMemoryForReuse();
   return railvbi::app::Main(argc, argv);
 }

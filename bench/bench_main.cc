@@ -1,5 +1,6 @@
 // The benchmarks' main: Google Benchmark's, in a process that runs as `railvbi` does (with
-// transparent huge pages for malloc, apps/huge_pages.h), so that the figures are the program's.
+// transparent huge pages for malloc and its freed memory kept, apps/huge_pages.h), so that the
+// figures are the program's.
 
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,7 @@
 
 int main(int argc, char** argv) {
   railvbi::app::RestartWithTransparentHugePages(argv);
+  railvbi::app::KeepFreedMemoryForReuse();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

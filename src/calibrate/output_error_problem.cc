@@ -34,6 +34,20 @@ constexpr double kProfiledCostTolerance = 2e-2;
 // outnumber the frontier it adds to, short enough that its pass carries few knots.
 constexpr int kSweepStageSamples = 64;
 
+// A crossing's steps cut into the sweep's stages: of kSweepStageSamples samples each, the last
+// one up to twice that (a short last stage could have fewer rows than the columns it is first to
+// read).
+struct SweepStages {
+  SweepStages(size_t num_steps, int substeps)
+      : steps(num_steps),
+        length(static_cast<size_t>(kSweepStageSamples) * substeps),
+        count(static_cast<int>(std::max<size_t>(1, num_steps / length))) {}
+  size_t Begin(int s) const { return s >= count ? steps : s * length; }
+  int Of(size_t k) const { return static_cast<int>(std::min<size_t>(count - 1, k / length)); }
+  size_t steps, length;
+  int count;
+};
+
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -165,11 +179,38 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     first_coupled_.push_back(std::move(first));
     coupled_until_.push_back(std::move(until));
   }
-  factorization_ = InnerFactorization::kSweep;
+  factorization_ =
+      SweepsHaveTheRows() ? InnerFactorization::kSweep : InnerFactorization::kStaircase;
   OrderRows();
 }
 
+bool OutputErrorProblem::SweepsHaveTheRows() const {
+  // The first crossing's roughness rows (one per knot) are due with the knots they read, and an
+  // entering mode's two start rows with its two start states; a later crossing's knots have only
+  // its measurements, two rows per sample.
+  for (int c = 1; c < num_crossings(); ++c) {
+    const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
+    const SweepStages stages(residuals.size(), substeps_);
+    std::vector<int> rows(stages.count, 0), columns(stages.count, 0);
+    std::vector<char> read(num_coefficients_, 0);
+    for (size_t k = 0; k < residuals.size(); ++k) {
+      const int s = stages.Of(k);
+      if ((k + 1) % substeps_ == 0) rows[s] += 2;
+      for (const int knot : residuals[k]->knots()) {
+        if (!read[knot]) ++columns[s];
+        read[knot] = 1;
+      }
+    }
+    columns[0] += 4;  // the car body's start states: no prior row reads them
+    for (int s = 0; s < stages.count; ++s)
+      if (rows[s] < columns[s]) return false;
+  }
+  return true;
+}
+
 void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
+  CHECK(factorization == InnerFactorization::kStaircase || SweepsHaveTheRows())
+      << "set_factorization: a crossing's sweep would have fewer rows than columns at a stage";
   factorization_ = factorization;
   OrderRows();
   at_.reset();
@@ -576,11 +617,9 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
   const CrossingDynamics& dynamics = *dynamics_[c];
   const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
   const Eigen::Vector2d& w = measurement_info_[c];
-  // Stages of `length` steps, the last one up to twice that (a short last stage could have
-  // fewer rows than the columns it is first to read).
-  const size_t length = static_cast<size_t>(kSweepStageSamples) * substeps_;
-  const int S = static_cast<int>(std::max<size_t>(1, num_steps / length));
-  const auto boundary = [&](int s) { return s >= S ? num_steps : s * length; };
+  const SweepStages stages_of(num_steps, substeps_);
+  const int S = stages_of.count;
+  const auto boundary = [&](int s) { return stages_of.Begin(s); };
   // A measurement row's number (Linearize's order) from its step; a row's number in the sweep.
   const auto measurement_row = [&](size_t k, int d) {
     return measurement_row0_[c] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
@@ -616,10 +655,12 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
   std::vector<Eigen::Matrix2d> free_map(n, Eigen::Matrix2d::Identity());
   for (int i = 0; i < n; ++i) {
     if (first[i] < boundary(1) || first[i] >= num_steps) continue;
-    const size_t entry = boundary(static_cast<int>(first[i] / length));
+    const size_t entry = boundary(stages_of.Of(first[i]));
     Eigen::Matrix2d& F = free_map[i];  // rows: the values at steps k and k + 1
     for (size_t k = 0; k < entry; ++k) {
-      const auto [a, b_k] = *steps[k].FreeRow(i);
+      const std::optional<std::pair<double, double>> row = steps[k].FreeRow(i);
+      CHECK(row) << "FillSweep: state " << i << " coupled at step " << k << " before its stage";
+      const auto [a, b_k] = *row;
       const Eigen::RowVector2d next = a * F.row(0) + b_k * F.row(1);
       F.row(0) = F.row(1);
       F.row(1) = next;

@@ -179,6 +179,7 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     config.bridge.spans = spans;
     Config faster = config;
     faster.run.speed_kmh = 330.0;
+    faster.run.tail_s = 0.4;  // further along the track: knots of its own at the end
     faster.measurement.seed = 4;
     const SmallProblem s(config), second(faster);
     std::vector<SmoothingCrossing> crossings = s.crossings;
@@ -233,6 +234,50 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     EXPECT_NEAR(a.iterations, b.iterations, 1) << which;
     near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
   }
+}
+
+// The sweep's edges. One crossing whose last span is entered in the last stage's second half
+// (6 spans at 400 km/h and 100 Hz: 2 stages, the last of 124 samples), the bridge vibrating at
+// the start (its modes' free vibration up to where they enter then matters): the same cost,
+// profile and gradient as the staircase's. And a second crossing passing more than two knots per
+// sample (400 km/h at 100 Hz on 0.25 m knots): its measurements alone cannot outnumber them at a
+// stage, so the staircases are used, and the problem is solved.
+TEST(OutputErrorProblem, TheSweepsEdges) {
+  Config late = WrongStartSmallJob();
+  late.bridge.spans = 6;
+  late.run.speed_kmh = 400.0;
+  late.measurement.rate_hz = 100.0;
+  const SmallProblem s(late);
+  std::vector<CrossingInput> inputs = s.inputs;
+  Eigen::MatrixXd& q = inputs[0].start.q;
+  for (Eigen::Index j = 2; j < q.cols(); ++j) {
+    q(0, j) = 2e-4 * std::sin(1.0 + j);
+    q(1, j) = 2e-4 * std::sin(1.3 + j);
+  }
+  const VbiModel model = MakeEstimatorModel(s.config, true);
+  OutputErrorProblem sweep(model, inputs, s.options), staircase(model, inputs, s.options);
+  ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
+  staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+  Eigen::VectorXd theta = sweep.theta();
+  theta(kModulusE) = 0.04;
+  const std::optional<double> cost = sweep.CostAt(theta), expected = staircase.CostAt(theta);
+  ASSERT_TRUE(cost && expected);
+  EXPECT_NEAR(*cost, *expected, 1e-9 * *expected);
+  const Eigen::VectorXd profile = sweep.ProfileAtKnots(), gradient = sweep.ReducedGradient();
+  EXPECT_LE((profile - staircase.ProfileAtKnots()).cwiseAbs().maxCoeff(),
+            5e-7 * profile.cwiseAbs().maxCoeff());
+  EXPECT_LE((gradient - staircase.ReducedGradient()).cwiseAbs().maxCoeff(),
+            1e-8 * gradient.cwiseAbs().maxCoeff());
+
+  Config fast = SmallJob();
+  fast.run.speed_kmh = 400.0;
+  fast.measurement.rate_hz = 100.0;
+  const SmallProblem first(SmallJob()), second(fast);
+  const std::vector<SmoothingCrossing> crossings = {first.crossings[0], second.crossings[0]};
+  OutputErrorProblem both(MakeEstimatorModel(first.config, true),
+                          CrossingInputs(first.config, crossings), first.options);
+  EXPECT_EQ(both.factorization(), OutputErrorProblem::InnerFactorization::kStaircase);
+  EXPECT_TRUE(both.CostAt(both.theta()).has_value());
 }
 
 // The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's

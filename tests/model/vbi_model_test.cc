@@ -309,6 +309,9 @@ TEST_F(VbiModelTest, TermsHoldOnlyTheModesUnderTheAxles) {
       EXPECT_EQ((*a - *b).squaredNorm(), 0.0) << "group " << g;
     }
     EXPECT_EQ(first.group[g].f, again.group[g].f) << "group " << g;
+    EXPECT_EQ(first.group[g].F, again.group[g].F) << "group " << g;
+    EXPECT_EQ(first.group[g].F_slope, again.group[g].F_slope) << "group " << g;
+    EXPECT_EQ(first.group[g].F_curvature, again.group[g].F_curvature) << "group " << g;
   }
 }
 

@@ -68,7 +68,8 @@ class OutputErrorProblem {
   // matrix (their work grows with the square of a crossing's length), or each crossing by
   // SweepQR over the crossing cut into stages (multiple shooting: its work grows with the
   // length); with several crossings either is a GroupedQR, one group per crossing. The
-  // constructor takes the sweep.
+  // constructor takes the sweep unless a crossing's sweep would be short of rows
+  // (SweepsHaveTheRows).
   enum class InnerFactorization { kStaircase, kSweep };
   void set_factorization(InnerFactorization factorization);
   InnerFactorization factorization() const { return factorization_; }
@@ -193,6 +194,12 @@ class OutputErrorProblem {
   Eigen::Index StartColumn(int crossing) const {
     return grouped() ? num_coefficients_ : QIndex(crossing, 0);
   }
+  // Whether every crossing's sweep has at each stage at least as many rows of its own as columns
+  // first read there (then SweepQR::Factorize cannot fail for want of rows). A crossing after
+  // the first has only its measurements for its knots, two rows per sample: a low sample rate at
+  // a high speed (more knots passed per sample than two) leaves it short, and the staircases,
+  // which take every crossing's rows together in that case, are used instead.
+  bool SweepsHaveTheRows() const;
   // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
   // sweeps sweep_column_ and group_row0_ (the rows' structure does not depend on theta).
   void OrderRows();
