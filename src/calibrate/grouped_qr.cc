@@ -69,7 +69,8 @@ void GroupedQR::StartStack(MatrixPool* pool) {
   };
   std::vector<Triangle> stacked;
   for (int g = 0; g < num_groups(); ++g) {
-    for (Eigen::Index r = 0; r < LocalColumns(g); ++r) stacked.push_back({groups_[g].columns[r], g, r});
+    for (Eigen::Index r = 0; r < LocalColumns(g); ++r)
+      stacked.push_back({groups_[g].columns[r], g, r});
   }
   std::stable_sort(stacked.begin(), stacked.end(),
                    [](const Triangle& a, const Triangle& b) { return a.first < b.first; });

@@ -290,7 +290,8 @@ void OutputErrorProblem::OrderRows() {
     std::vector<Eigen::Index>& columns = groups_[g].columns;
     columns.resize(K);
     std::iota(columns.begin(), columns.end(), Eigen::Index{0});
-    const Eigen::Index own = by_crossing ? QIndex(g, 0) : K, count = by_crossing ? 2 * n_ : 2 * n_ * C;
+    const Eigen::Index own = by_crossing ? QIndex(g, 0) : K,
+                       count = by_crossing ? 2 * n_ : 2 * n_ * C;
     for (Eigen::Index j = own; j < own + count; ++j) columns.push_back(j);
   }
   row_group_.resize(rows_);

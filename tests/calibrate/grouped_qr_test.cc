@@ -84,7 +84,8 @@ void ExpectEqualsTheDenseQR(const GroupedQR& qr, const Eigen::MatrixXd& whole) {
   qr.ApplyQTranspose(QtA);
   EXPECT_LT((QtA.topRows(n) - R).norm(), 1e-11 * R.norm());
   EXPECT_LT(QtA.bottomRows(QtA.rows() - n).norm(), 1e-11 * R.norm());
-  const Eigen::MatrixXd v = Eigen::MatrixXd::NullaryExpr(whole.rows(), 3, [&] { return normal(rng); });
+  const Eigen::MatrixXd v =
+      Eigen::MatrixXd::NullaryExpr(whole.rows(), 3, [&] { return normal(rng); });
   Eigen::MatrixXd back = v;
   qr.ApplyQTranspose(back);
   EXPECT_NEAR(back.norm(), v.norm(), 1e-11 * v.norm());
@@ -114,9 +115,9 @@ TEST_P(GroupedQRTest, EqualsTheDenseQROfTheWholeMatrix) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, GroupedQRTest,
-                         ::testing::Values(std::make_tuple(1, 80, 30, 6),    // one group: no stack
+                         ::testing::Values(std::make_tuple(1, 80, 30, 6),  // one group: no stack
                                            std::make_tuple(2, 60, 25, 4),
-                                           std::make_tuple(5, 90, 70, 8),    // panels of 64 and more
+                                           std::make_tuple(5, 90, 70, 8),  // panels of 64 and more
                                            std::make_tuple(10, 50, 20, 3),
                                            // Wide enough for the trailing columns to be split
                                            // between the two threads.

@@ -198,7 +198,8 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
       std::mt19937 rng(9);
       std::uniform_real_distribution<double> unit(0.0, 1.0);
       for (Eigen::VectorXd& w : weights)
-        for (Eigen::Index k = 0; k < w.size(); ++k) w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+        for (Eigen::Index k = 0; k < w.size(); ++k)
+          w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
       sweep.set_measurement_weights(weights);
       staircase.set_measurement_weights(weights);
     }

@@ -18,7 +18,8 @@
 namespace railvbi {
 
 inline constexpr int kRowsPerStage = 10;
-inline constexpr int kFirstStarts = 6, kEntering = 3;  // start states read by stage 0; stages 1-3 add 2
+// Start states: kFirstStarts read by stage 0; stages 1 to kEntering add 2 each.
+inline constexpr int kFirstStarts = 6, kEntering = 3;
 
 struct SweepProblem {
   Eigen::MatrixXd A;  // in the caller's row numbering

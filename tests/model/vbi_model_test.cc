@@ -280,7 +280,8 @@ TEST_F(VbiModelTest, TermsHoldOnlyTheModesUnderTheAxles) {
     for (const double axle : {x, x - spacing}) {
       // A mode's slope is nonzero at its span's ends: a pier belongs to both spans.
       for (int span : {span_of(axle), span_of(axle - 1e-9), span_of(axle + 1e-9)})
-        for (int m = 0; m < kModesPerSpan && span >= 0; ++m) under[2 + span * kModesPerSpan + m] = 1;
+        for (int m = 0; m < kModesPerSpan && span >= 0; ++m)
+          under[2 + span * kModesPerSpan + m] = 1;
     }
     for (int g = 0; g < VbiTerms::kNumGroups; ++g) {
       for (const Eigen::SparseMatrix<double>* part :
