@@ -1082,10 +1082,20 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
   // The knot values as combinations of z.
   Eigen::MatrixXd knots_of_z = Eigen::MatrixXd::Zero(nz_, num_coefficients_);
   knots_of_z.topRows(num_coefficients_) = ValuesOfCoefficients().transpose().colwise().reverse();
-  // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e), (A^T A)^-1 = R^-1 R^-T.
-  const Eigen::MatrixXd G =
-      at_->UpperR().transpose().triangularView<Eigen::Lower>().solve(knots_of_z);
-  Eigen::VectorXd variance = G.colwise().squaredNorm().transpose();
+  // Var = e^T (A^T A)^-1 e + (X^T e)^T C_theta (X^T e); the first term by the sweep's recursion
+  // over its stages (linear in the knots), or from (A^T A)^-1 = R^-1 R^-T.
+  Eigen::VectorXd variance;
+  if (at_->sweep) {
+    std::vector<SweepQR::Combination> combinations(num_coefficients_);
+    for (int i = 0; i < num_coefficients_; ++i)
+      for (Eigen::Index j = 0; j < num_coefficients_; ++j)
+        if (knots_of_z(j, i) != 0.0) combinations[i].emplace_back(j, knots_of_z(j, i));
+    variance = at_->sweep->Variances(combinations);
+  } else {
+    const Eigen::MatrixXd G =
+        at_->UpperR().transpose().triangularView<Eigen::Lower>().solve(knots_of_z);
+    variance = G.colwise().squaredNorm().transpose();
+  }
   if (const auto C = ParameterCovariance()) {
     const Eigen::MatrixXd Y = at_->coupling.transpose() * knots_of_z;  // free x knots
     variance += (Y.transpose() * *C * Y).diagonal();

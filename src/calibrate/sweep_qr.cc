@@ -236,6 +236,74 @@ Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
   return z;
 }
 
+Eigen::VectorXd SweepQR::Variances(const std::vector<Combination>& combinations) const {
+  const int S = static_cast<int>(steps_.size());
+  // Each combination at the last stage (in SolveR's order) that eliminates one of its columns.
+  std::vector<int> eliminated_at(cols_, 0);
+  for (int s = 0; s < S; ++s)
+    for (const Eigen::Index j : steps_[s].eliminated_columns) eliminated_at[j] = s;
+  std::vector<std::vector<size_t>> due(S);
+  for (size_t c = 0; c < combinations.size(); ++c) {
+    int at = 0;
+    for (const auto& entry : combinations[c]) at = std::max(at, eliminated_at[entry.first]);
+    due[at].push_back(c);
+  }
+  Eigen::VectorXd variance =
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(combinations.size()), NAN);
+  // The covariance of u_s = [x_s; the frontier's columns], then of w_s = [the eliminated
+  // columns; u_s]: z_E = R_E^-1 (y - [R_x R_f] u_s) with y independent of u_s.
+  Eigen::MatrixXd u_covariance(0, 0);
+  std::vector<Eigen::Index> slot(cols_, -1);  // a column's place in w_s
+  for (int s = 0; s < S; ++s) {
+    const Step& step = steps_[s];
+    const Eigen::Index E = step.eliminated, d = step.state_size,
+                       f = static_cast<Eigen::Index>(step.frontier_columns.size()), u = d + f;
+    CHECK_EQ(u_covariance.rows(), u) << "SweepQR::Variances: stage " << s << "'s state";
+    const auto R_E = step.final_rows.leftCols(E).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd B = R_E.solve(step.final_rows.rightCols(u));
+    const Eigen::MatrixXd R_E_inverse = R_E.solve(Eigen::MatrixXd::Identity(E, E));
+    Eigen::MatrixXd w_covariance(E + u, E + u);
+    const Eigen::MatrixXd B_covariance = B * u_covariance;
+    w_covariance.topLeftCorner(E, E) =
+        R_E_inverse * R_E_inverse.transpose() + B_covariance * B.transpose();
+    w_covariance.topRightCorner(E, u) = -B_covariance;
+    w_covariance.bottomLeftCorner(u, E) = -B_covariance.transpose();
+    w_covariance.bottomRightCorner(u, u) = u_covariance;
+    for (Eigen::Index i = 0; i < E; ++i) slot[step.eliminated_columns[i]] = i;
+    for (Eigen::Index k = 0; k < f; ++k) slot[step.frontier_columns[k]] = E + d + k;
+    for (const size_t c : due[s]) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(E + u);
+      bool present = true;
+      for (const auto& [j, weight] : combinations[c]) {
+        present = present && slot[j] >= 0;
+        if (slot[j] >= 0) e(slot[j]) += weight;
+      }
+      if (present) variance(static_cast<Eigen::Index>(c)) = e.dot(w_covariance * e);
+    }
+    if (s + 1 < S) {
+      // u_{s+1} = M w_s: the next state by the transition, the next frontier's columns selected.
+      const Stage& stage = stages_[s];
+      const Step& next = steps_[s + 1];
+      const Eigen::Index next_d = stage.transition.rows(),
+                         next_f = static_cast<Eigen::Index>(next.frontier_columns.size());
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(next_d + next_f, E + u);
+      M.block(0, E, next_d, d) = stage.transition.leftCols(d);
+      for (size_t k = 0; k < stage.columns.size(); ++k) {
+        CHECK_GE(slot[stage.columns[k]], 0) << "SweepQR::Variances: a stage's column unread";
+        M.block(0, slot[stage.columns[k]], next_d, 1) += stage.transition.col(d + k);
+      }
+      for (Eigen::Index k = 0; k < next_f; ++k) {
+        CHECK_GE(slot[next.frontier_columns[k]], 0) << "SweepQR::Variances: a frontier column";
+        M(next_d + k, slot[next.frontier_columns[k]]) = 1.0;
+      }
+      u_covariance = M * w_covariance * M.transpose();
+    }
+    for (const Eigen::Index j : step.eliminated_columns) slot[j] = -1;
+    for (const Eigen::Index j : step.frontier_columns) slot[j] = -1;
+  }
+  return variance;
+}
+
 SweepQR::Ordered SweepQR::InColumnOrder() const {
   // R over z in elimination order: each stage's rows with x_s = Psi_s z written out (Psi_s,
   // carried forward, reads only columns eliminated after the stage's own).

@@ -9,6 +9,7 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -66,6 +67,29 @@ void ExpectEqualsTheDenseQR(const SweepProblem& p) {
   // |R_jj| in elimination order: a reordering of R's own (the same product of R^T R's pivots).
   const Eigen::VectorXd diagonal = qr.AbsDiagonal();
   EXPECT_NEAR(diagonal.array().log().sum(), U.diagonal().cwiseAbs().array().log().sum(), 1e-9);
+
+  // The variances of every column alone and of weighted triples of neighbouring columns (a
+  // roughness-like row ties them at one stage), against (A^T A)^-1 = R_d^-1 R_d^-T from the dense
+  // QR (never A^T A itself, whose inverse loses twice the digits).
+  const Eigen::MatrixXd R_dense =
+      p.A.householderQr().matrixQR().topRows(nz).triangularView<Eigen::Upper>();
+  std::vector<SweepQR::Combination> combinations;
+  Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(nz, 0);
+  const auto add = [&](SweepQR::Combination e) {
+    weights.conservativeResize(nz, weights.cols() + 1);
+    weights.col(weights.cols() - 1).setZero();
+    for (const auto& [j, w] : e) weights(j, weights.cols() - 1) += w;
+    combinations.push_back(std::move(e));
+  };
+  for (Eigen::Index j = 0; j < nz; ++j) add({{j, 1.0}});
+  const Eigen::Index knots = nz - kFirstStarts - 2 * kEntering;
+  for (Eigen::Index i = 1; i + 1 < knots; ++i) add({{i - 1, 1.0 / 6}, {i, 4.0 / 6}, {i + 1, -0.3}});
+  const Eigen::VectorXd variance = qr.Variances(combinations);
+  const Eigen::VectorXd expected_variance =
+      R_dense.transpose().triangularView<Eigen::Lower>().solve(weights).colwise().squaredNorm();
+  ASSERT_EQ(variance.size(), expected_variance.size());
+  for (Eigen::Index c = 0; c < variance.size(); ++c)
+    EXPECT_NEAR(variance(c), expected_variance(c), 1e-9 * expected_variance(c)) << "combination " << c;
 }
 
 class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
@@ -73,6 +97,19 @@ class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
 TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
   const auto [stages, knots] = GetParam();
   ExpectEqualsTheDenseQR(RandomSweepProblem(stages, knots, 11u + stages));
+}
+
+// A combination of columns no stage reads together: a knot the last stage is first to read and a
+// start state only the first stage reads.
+TEST(SweepQR, VariancesOfColumnsNeverReadTogetherAreNaN) {
+  const SweepProblem p = RandomSweepProblem(6, 40, 5u);
+  const SweepQR qr = Factorized(p);
+  const Eigen::Index last_stage_knot = p.stages.back().columns.back();
+  const Eigen::Index first_start = 40;  // z's first start state: stage 0's
+  const Eigen::VectorXd variance =
+      qr.Variances({{{last_stage_knot, 1.0}, {first_start, 1.0}}, {{first_start, 1.0}}});
+  EXPECT_TRUE(std::isnan(variance(0)));
+  EXPECT_GT(variance(1), 0.0);
 }
 
 // Stages without rows and a transition to an empty state in the middle of the sweep (the frontier

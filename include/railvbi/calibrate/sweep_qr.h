@@ -66,6 +66,15 @@ class SweepQR {
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
   // R^-1 y for y = the first cols() rows of Q^T b: the solution, indexed by z's columns.
   Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const;
+  // e^T (A^T A)^-1 e for each combination e of z's columns ((column, weight) pairs), by a
+  // recursion forward over the stages, in SolveR's order (a Kalman smoother's covariance
+  // recursion, in QR form): a stage's eliminated columns' covariance follows from its rows of R
+  // and the covariance of what those read (its state and its frontier's columns), and is carried
+  // through its transition to the next stage's. Linear in the stages; R is never written out.
+  // A combination's columns must all be read at one stage (eliminated there or in its frontier,
+  // as a knot and its neighbours are, tied by a roughness row); NaN for one that is not.
+  using Combination = std::vector<std::pair<Eigen::Index, double>>;
+  Eigen::VectorXd Variances(const std::vector<Combination>& combinations) const;
   // R turned into z's own column order: R' = Q'^T P R (R written out over z, dense; P sorts its
   // rows into a staircase, nearly triangular: only the columns eliminated out of z's order reach
   // back; Q' that staircase's QR), so R'^T R' = A^T A. For a caller that goes on in z's order:
