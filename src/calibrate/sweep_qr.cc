@@ -260,8 +260,10 @@ Eigen::VectorXd SweepQR::Variances(const std::vector<Combination>& combinations)
                        f = static_cast<Eigen::Index>(step.frontier_columns.size()), u = d + f;
     CHECK_EQ(u_covariance.rows(), u) << "SweepQR::Variances: stage " << s << "'s state";
     const auto R_E = step.final_rows.leftCols(E).triangularView<Eigen::Upper>();
-    const Eigen::MatrixXd B = R_E.solve(step.final_rows.rightCols(u));
-    const Eigen::MatrixXd R_E_inverse = R_E.solve(Eigen::MatrixXd::Identity(E, E));
+    // (Empty solves skipped: Eigen's triangular solve reads an empty matrix's first entry.)
+    Eigen::MatrixXd B(E, u), R_E_inverse(E, E);
+    if (E > 0 && u > 0) B = R_E.solve(step.final_rows.rightCols(u));
+    if (E > 0) R_E_inverse = R_E.solve(Eigen::MatrixXd::Identity(E, E));
     Eigen::MatrixXd w_covariance(E + u, E + u);
     const Eigen::MatrixXd B_covariance = B * u_covariance;
     w_covariance.topLeftCorner(E, E) =
