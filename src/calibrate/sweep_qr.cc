@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numeric>
 
-
 namespace railvbi {
 
 void SweepQR::AddStage(Stage stage) {
