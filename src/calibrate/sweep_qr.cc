@@ -8,21 +8,30 @@
 
 namespace railvbi {
 
+SweepQR SweepQR::SameStages() const {
+  SweepQR out(cols_);
+  out.stages_ = stages_;
+  for (const Stage& stage : *stages_) out.rows_ += stage.rows.rows();
+  return out;
+}
+
 void SweepQR::AddStage(Stage stage) {
+  CHECK_EQ(stages_.use_count(), 1) << "SweepQR: a stage added to stages another sweep shares";
   CHECK_EQ(stage.rows.rows(), static_cast<Eigen::Index>(stage.row_index.size()))
       << "SweepQR: a stage's rows and their numbers";
   CHECK_EQ(stage.rows.cols(), stage.state_size + static_cast<Eigen::Index>(stage.columns.size()))
       << "SweepQR: a stage's rows read its state and its columns";
   CHECK(stage.transition.size() == 0 || stage.transition.cols() == stage.rows.cols())
       << "SweepQR: a stage's transition reads its state and its columns";
-  if (stages_.empty()) {
+  std::vector<Stage>& stages = *stages_;
+  if (stages.empty()) {
     CHECK_EQ(stage.state_size, 0) << "SweepQR: the first stage has no state of its own";
   } else {
-    CHECK_EQ(stages_.back().transition.rows(), stage.state_size)
+    CHECK_EQ(stages.back().transition.rows(), stage.state_size)
         << "SweepQR: a transition gives the next stage's state";
   }
   rows_ += stage.rows.rows();
-  stages_.push_back(std::move(stage));
+  stages.push_back(std::move(stage));
 }
 
 void SweepQR::AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries) {
@@ -31,9 +40,10 @@ void SweepQR::AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index,
 }
 
 bool SweepQR::Factorize() {
-  CHECK(!stages_.empty()) << "SweepQR: no stage";
-  CHECK_EQ(stages_.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
-  const int S = static_cast<int>(stages_.size());
+  const std::vector<Stage>& stages = *stages_;
+  CHECK(!stages.empty()) << "SweepQR: no stage";
+  CHECK_EQ(stages.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
+  const int S = static_cast<int>(stages.size());
   // The rows' numbers a permutation of [0, rows), the columns inside z.
   std::vector<char> numbered(rows_, 0);
   const auto number = [&](Eigen::Index row) {
@@ -44,7 +54,7 @@ bool SweepQR::Factorize() {
   const auto inside = [&](Eigen::Index j) {
     CHECK(j >= 0 && j < cols_) << "SweepQR: column " << j << " outside z's " << cols_;
   };
-  for (const Stage& stage : stages_) {
+  for (const Stage& stage : stages) {
     for (const Eigen::Index row : stage.row_index) number(row);
     for (const Eigen::Index j : stage.columns) inside(j);
   }
@@ -55,7 +65,7 @@ bool SweepQR::Factorize() {
   // Each column is eliminated at the first stage that reads it (0 when none does).
   std::vector<int> due(cols_, S);
   for (int s = S - 1; s >= 0; --s)
-    for (const Eigen::Index j : stages_[s].columns) due[j] = s;
+    for (const Eigen::Index j : stages[s].columns) due[j] = s;
   for (int& d : due) d = d == S ? 0 : d;
   // A sparse row joins at the stage where its first column (in the sweep's order) is due.
   std::vector<std::vector<int>> rows_at(S);
@@ -73,7 +83,7 @@ bool SweepQR::Factorize() {
   std::vector<Eigen::Index> frontier_columns;
   std::vector<Eigen::Index> slot(cols_, -1);   // a global column's place in the stacked matrix
   for (int s = S - 1; s >= 0; --s) {
-    const Stage& stage = stages_[s];
+    const Stage& stage = (*stages_)[s];
     Step& step = steps_[s];
     const int d = stage.state_size;
     // The stacked matrix's global columns: the frontier's, the stage's, the joining rows'.
@@ -214,7 +224,7 @@ Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
   Eigen::MatrixXd state(0, y.cols());
   for (size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const Stage& stage = stages_[s];
+    const Stage& stage = (*stages_)[s];
     const Eigen::Index E = step.eliminated;
     const int d = step.state_size;
     Eigen::MatrixXd rhs(E, y.cols());
@@ -233,6 +243,42 @@ Eigen::MatrixXd SweepQR::SolveR(const Eigen::MatrixXd& y) const {
     }
   }
   return z;
+}
+
+Eigen::MatrixXd SweepQR::SolveRTranspose(const Eigen::MatrixXd& x) const {
+  CHECK_EQ(x.rows(), cols_) << "SweepQR::SolveRTranspose: rows";
+  // SolveR's substitution transposed, so in its reverse order: from the last stage back, each
+  // stage's rows solved on what the later stages' rows have left of x at its eliminated columns
+  // (read directly, as a frontier, or through the states their transitions carried forward), then
+  // what they read themselves (frontier columns, x_s) taken off in turn.
+  const Eigen::Index m = x.cols();
+  Eigen::MatrixXd y(cols_, m);
+  Eigen::MatrixXd left = x;                 // x less the solved rows' share, by z's columns
+  Eigen::MatrixXd state_share(0, m);        // the solved rows' share of x_{s+1}
+  for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
+    const Step& step = steps_[s];
+    const Stage& stage = (*stages_)[s];
+    const Eigen::Index E = step.eliminated;
+    const int d = step.state_size;
+    Eigen::MatrixXd on_state = Eigen::MatrixXd::Zero(d, m);
+    if (state_share.rows() > 0) {  // x_{s+1} = T_s [x_s; z(columns_s)]
+      const Eigen::MatrixXd back = stage.transition.transpose() * state_share;
+      on_state = back.topRows(d);
+      for (size_t k = 0; k < stage.columns.size(); ++k)
+        left.row(stage.columns[k]) -= back.row(d + static_cast<Eigen::Index>(k));
+    }
+    Eigen::MatrixXd w(E, m);
+    for (Eigen::Index i = 0; i < E; ++i) w.row(i) = left.row(step.eliminated_columns[i]);
+    if (E > 0)  // (an empty triangular solve reads an empty matrix's first entry)
+      step.final_rows.leftCols(E).triangularView<Eigen::Upper>().transpose().solveInPlace(w);
+    for (Eigen::Index i = 0; i < E; ++i) y.row(position_[step.eliminated_columns[i]]) = w.row(i);
+    for (size_t k = 0; k < step.frontier_columns.size(); ++k)
+      left.row(step.frontier_columns[k]).noalias() -=
+          step.final_rows.col(E + d + static_cast<Eigen::Index>(k)).transpose() * w;
+    state_share = on_state;
+    if (d > 0) state_share.noalias() += step.final_rows.middleCols(E, d).transpose() * w;
+  }
+  return y;
 }
 
 Eigen::VectorXd SweepQR::Variances(const std::vector<Combination>& combinations) const {
@@ -283,7 +329,7 @@ Eigen::VectorXd SweepQR::Variances(const std::vector<Combination>& combinations)
     }
     if (s + 1 < S) {
       // u_{s+1} = M w_s: the next state by the transition, the next frontier's columns selected.
-      const Stage& stage = stages_[s];
+      const Stage& stage = (*stages_)[s];
       const Step& next = steps_[s + 1];
       const Eigen::Index next_d = stage.transition.rows(),
                          next_f = static_cast<Eigen::Index>(next.frontier_columns.size());
@@ -312,7 +358,7 @@ SweepQR::Ordered SweepQR::InColumnOrder() const {
   Eigen::MatrixXd psi(0, cols_);  // d_s x cols, by position
   for (size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const Stage& stage = stages_[s];
+    const Stage& stage = (*stages_)[s];
     const Eigen::Index E = step.eliminated;
     const int d = step.state_size;
     for (Eigen::Index i = 0; i < E; ++i) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 #include "random_sweep_problem.h"
 
@@ -90,6 +91,15 @@ void ExpectEqualsTheDenseQR(const SweepProblem& p) {
   ASSERT_EQ(variance.size(), expected_variance.size());
   for (Eigen::Index c = 0; c < variance.size(); ++c)
     EXPECT_NEAR(variance(c), expected_variance(c), 1e-9 * expected_variance(c)) << "combination " << c;
+
+  // R^-T: (A^T A)^-1 X = R^-1 R^-T X, and |R^-T x|^2 = x^T (A^T A)^-1 x.
+  const Eigen::MatrixXd Y = qr.SolveRTranspose(X.topRows(nz));
+  const Eigen::MatrixXd expected_solve = R_dense.triangularView<Eigen::Upper>().solve(
+      R_dense.transpose().triangularView<Eigen::Lower>().solve(X.topRows(nz)));
+  EXPECT_LT((qr.SolveR(Y) - expected_solve).norm(), 1e-9 * expected_solve.norm());
+  const Eigen::VectorXd quadratic = (X.topRows(nz).transpose() * expected_solve).diagonal();
+  for (Eigen::Index c = 0; c < quadratic.size(); ++c)
+    EXPECT_NEAR(Y.col(c).squaredNorm(), quadratic(c), 1e-9 * quadratic(c));
 }
 
 class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
@@ -97,6 +107,38 @@ class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
 TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
   const auto [stages, knots] = GetParam();
   ExpectEqualsTheDenseQR(RandomSweepProblem(stages, knots, 11u + stages));
+}
+
+// A sweep on the same (shared) stages under other sparse rows (here the priors' rows three times
+// as heavy, and one of them dropped) equals the dense QR of the matrix with those rows, and the
+// first sweep, factorized before, still solves its own problem.
+TEST(SweepQR, SameStagesUnderOtherRows) {
+  const SweepProblem p = RandomSweepProblem(9, 40, 5u);
+  const SweepQR qr = Factorized(p);
+  SweepQR other = qr.SameStages();
+  Eigen::MatrixXd A = p.A;
+  Eigen::VectorXd b = p.b;
+  const Eigen::Index dropped = p.sparse.back().first;
+  for (size_t r = 0; r + 1 < p.sparse.size(); ++r) {
+    auto [at, entries] = p.sparse[r];
+    for (auto& entry : entries) entry.second *= 3.0;
+    other.AddRow(at, entries);
+    A.row(at) *= 3.0;
+  }
+  other.AddRow(dropped, {});  // a row of zeros: the row numbers stay a permutation
+  A.row(dropped).setZero();
+  b(dropped) = 0.0;
+  ASSERT_TRUE(other.Factorize());
+  ASSERT_EQ(other.rows(), A.rows());
+  const Eigen::Index nz = A.cols();
+  for (const auto& [sweep, matrix, rhs] :
+       {std::tuple<const SweepQR*, const Eigen::MatrixXd*, const Eigen::VectorXd*>{&other, &A, &b},
+        {&qr, &p.A, &p.b}}) {
+    const Eigen::VectorXd expected = matrix->householderQr().solve(*rhs);
+    Eigen::MatrixXd y = *rhs;
+    sweep->ApplyQTranspose(y);
+    EXPECT_LT((sweep->SolveR(y.topRows(nz)) - expected).norm(), 1e-10 * expected.norm());
+  }
 }
 
 // A combination of columns no stage reads together: a knot the last stage is first to read and a

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/QR>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,9 @@ class SweepQR {
   };
 
   explicit SweepQR(Eigen::Index cols) : cols_(cols) {}
+  // A sweep on this one's stages (shared, not copied; no stage may be added to either) without
+  // its sparse rows, not factorized: the same data under other priors (AddRow, then Factorize).
+  SweepQR SameStages() const;
 
   // The stages in order (0 first).
   void AddStage(Stage stage);
@@ -66,6 +70,9 @@ class SweepQR {
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
   // R^-1 y for y = the first cols() rows of Q^T b: the solution, indexed by z's columns.
   Eigen::MatrixXd SolveR(const Eigen::MatrixXd& y) const;
+  // R^-T x for x indexed by z's columns: R's coordinates (elimination order), so that
+  // (A^T A)^-1 x = SolveR(SolveRTranspose(x)). Linear in the stages, as SolveR.
+  Eigen::MatrixXd SolveRTranspose(const Eigen::MatrixXd& x) const;
   // e^T (A^T A)^-1 e for each combination e of z's columns ((column, weight) pairs), by a
   // recursion forward over the stages, in SolveR's order (a Kalman smoother's covariance
   // recursion, in QR form): a stage's eliminated columns' covariance follows from its rows of R
@@ -112,7 +119,7 @@ class SweepQR {
 
   Eigen::Index cols_;
   Eigen::Index rows_ = 0;
-  std::vector<Stage> stages_;
+  std::shared_ptr<std::vector<Stage>> stages_ = std::make_shared<std::vector<Stage>>();
   std::vector<GlobalRow> sparse_rows_;
   std::vector<Step> steps_;              // steps_[s] for stage s
   std::vector<Eigen::Index> position_;   // column of z -> its place in the elimination order
