@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <random>
@@ -105,6 +107,7 @@ struct OutputErrorProblem::Linearization {
   std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep, one crossing)
   mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
+  Eigen::VectorXd b;  // the right-hand side, in the row layout
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
@@ -112,8 +115,9 @@ struct OutputErrorProblem::Linearization {
   // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), in its coupled blocks.
   std::vector<std::vector<SplitRecurrenceStep>> steps;
   int threads = 1;  // for the crossings' passes (Linearize's and the sensitivity's)
-  // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free).
-  Eigen::MatrixXd reduced_jacobian, coupling;
+  // With the sensitivity: E = d residual / d theta at fixed z, D = P_perp E (rows x free) and
+  // X = (A^T A)^-1 A^T E (nz x free).
+  Eigen::MatrixXd sensitivity, reduced_jacobian, coupling;
 };
 
 OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
@@ -404,6 +408,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
   Eigen::MatrixXd y = b;
+  L.b = std::move(b);
   L.ApplyQTranspose(y);
   L.z = L.SolveR(y.topRows(nz_));
   y.topRows(nz_).setZero();
@@ -552,58 +557,67 @@ void OutputErrorProblem::GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector
   *targets << inv_gauge * gauge_mean_, inv_gauge * K * gauge_slope_;
 }
 
-void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const {
-  Linearization& L = *lin;
+std::vector<OutputErrorProblem::PriorRow> OutputErrorProblem::PriorRows() const {
   const int K = num_coefficients_;
-  // The priors on z, each row as its entries in z and its right-hand side: roughness, gauge (in
-  // the first group; with the sweeps, the first crossing's last stage's rows), the bridge at its
-  // start state.
-  const bool sweeps = factorization_ == InnerFactorization::kSweep;
-  Eigen::Index row = measurement_rows_;
-  const auto add = [&](int crossing, std::vector<std::pair<Eigen::Index, double>> entries,
-                       double rhs) {
-    (*b)(row_position_[row]) = rhs;
-    if (sweeps) {
-      SweepQR& sweep = L.sweep ? *L.sweep : L.qr.GroupSweep(crossing);
-      for (auto& entry : entries) entry.first = sweep_column_[crossing][entry.first];
-      sweep.AddRow(row_position_[row] - group_row0_[crossing], std::move(entries));
-    } else {
-      Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(crossing));
-      for (const auto& [j, value] : entries) {
-        const Eigen::Index local = j < K ? j : StartColumn(crossing) + (j - QIndex(crossing, 0));
-        A(row_local_[row], local) = value;
-      }
-    }
-    ++row;
-  };
+  std::vector<PriorRow> rows;
   const double inv_roughness = 1.0 / options_.roughness_sigma_m;
   for (int i = 1; i + 1 < K; ++i) {
-    add(0,
-        {{KnotColumn(i - 1), inv_roughness},
-         {KnotColumn(i), -2.0 * inv_roughness},
-         {KnotColumn(i + 1), inv_roughness}},
-        0.0);
+    rows.push_back({0,
+                    {{KnotColumn(i - 1), inv_roughness},
+                     {KnotColumn(i), -2.0 * inv_roughness},
+                     {KnotColumn(i + 1), inv_roughness}},
+                    0.0});
   }
   Eigen::MatrixX2d gauge;
   Eigen::Vector2d targets;
   GaugeRows(&gauge, &targets);
   for (int g = 0; g < 2; ++g) {
-    if (sweeps) {  // the last stage's rows (FillSweep)
-      (*b)(row_position_[row++]) = targets(g);
-      continue;
-    }
-    std::vector<std::pair<Eigen::Index, double>> entries;
-    for (int i = 0; i < K; ++i) entries.emplace_back(KnotColumn(i), gauge(i, g));
-    add(0, std::move(entries), targets(g));
+    PriorRow row{0, {}, targets(g)};
+    // The sweeps carry the gauge in their stages (FillSweep): no entries here.
+    if (factorization_ != InnerFactorization::kSweep)
+      for (int i = 0; i < K; ++i) row.entries.emplace_back(KnotColumn(i), gauge(i, g));
+    rows.push_back(std::move(row));
   }
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
       const Eigen::VectorXd& start = s == 0 ? start_q0_[c] : start_q1_[c];
-      for (int j = 2; j < n_; ++j) add(c, {{QIndex(c, s) + j, inv_bridge}}, inv_bridge * start(j));
+      for (int j = 2; j < n_; ++j)
+        rows.push_back({c, {{QIndex(c, s) + j, inv_bridge}}, inv_bridge * start(j)});
     }
   }
-  CHECK_EQ(row, rows_);
+  CHECK_EQ(measurement_rows_ + static_cast<Eigen::Index>(rows.size()), rows_);
+  return rows;
+}
+
+void OutputErrorProblem::AddSweepRow(Eigen::Index row, int crossing,
+                                     std::vector<std::pair<Eigen::Index, double>> entries,
+                                     SweepQR* sweep) const {
+  for (auto& entry : entries) entry.first = sweep_column_[crossing][entry.first];
+  sweep->AddRow(row_position_[row] - group_row0_[crossing], std::move(entries));
+}
+
+void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const {
+  Linearization& L = *lin;
+  const int K = num_coefficients_;
+  Eigen::Index row = measurement_rows_;
+  for (PriorRow& prior : PriorRows()) {
+    (*b)(row_position_[row]) = prior.rhs;
+    if (factorization_ == InnerFactorization::kSweep) {
+      if (!prior.entries.empty()) {
+        AddSweepRow(row, prior.crossing, std::move(prior.entries),
+                    L.sweep ? L.sweep.get() : &L.qr.GroupSweep(prior.crossing));
+      }
+    } else {
+      Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(prior.crossing));
+      for (const auto& [j, value] : prior.entries) {
+        const Eigen::Index local =
+            j < K ? j : StartColumn(prior.crossing) + (j - QIndex(prior.crossing, 0));
+        A(row_local_[row], local) = value;
+      }
+    }
+    ++row;
+  }
 }
 
 void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
@@ -862,6 +876,7 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
   // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
+  L.sensitivity = E;
   L.ApplyQTranspose(E);
   L.coupling = L.SolveR(E.topRows(nz_));
   E.topRows(nz_).setZero();
@@ -1103,9 +1118,25 @@ Eigen::VectorXd OutputErrorProblem::ProfileStdAtKnots() const {
   return variance.cwiseSqrt();
 }
 
-std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUnderSpectrumPrior(
-    const SpectrumShape& shape, double reference_x0_m, double reference_x1_m) const {
-  CHECK(at_) << "ProfileUnderSpectrumPrior before a solve";
+// The search's centre: the German low-disturbance level (the data move it by decades).
+constexpr double kGermanLowAv_m2radpm = 4.032e-7;
+
+// The coefficients' posterior under the spectrum prior: its level, mean and what the reported
+// profile's stds are formed from.
+struct OutputErrorProblem::SpectrumPosteriorOfCoefficients {
+  SpectrumLevel level;
+  Eigen::VectorXd mean;            // the coefficients'
+  Eigen::VectorXd value_variance;  // diag(V H^-1 V^T): the knot values' (V: their map)
+  // H^-1 x for x on the coefficients (a few columns).
+  std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)> solve;
+  // The coefficients' sensitivity to the free parameters under this prior (coefficients x free;
+  // empty without free parameters): H^-1 of the right-hand side's movement.
+  Eigen::MatrixXd shift;
+};
+
+std::optional<OutputErrorProblem::SpectrumPosteriorOfCoefficients>
+OutputErrorProblem::SpectrumPosteriorDense(const Eigen::SparseMatrix<double>& G,
+                                           const Eigen::SparseMatrix<double>& V) const {
   const int nc = num_coefficients_;
   // The inner problem reduced to the coefficients (the crossings' start states eliminated): its
   // information S, the Schur complement of the states' block in R^T R (the coefficients come
@@ -1133,22 +1164,110 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   for (int i = 1; i + 1 < nc; ++i)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) M(i - 1 + a, i - 1 + b) -= w * stencil[a] * stencil[b];
+  std::optional<SpectrumPosterior> posterior =
+      PosteriorWithEstimatedLevel(M, h, G, kGermanLowAv_m2radpm);
+  if (!posterior) return std::nullopt;
+  SpectrumPosteriorOfCoefficients out;
+  out.level = {posterior->Av, posterior->at_bound, posterior->evaluations};
+  out.value_variance = PosteriorVariances(*posterior, V);
+  if (at_->coupling.size() > 0)
+    out.shift = posterior->factor.solve(S * at_->coupling.topRows(nc).colwise().reverse());
+  out.mean = std::move(posterior->mean);
+  auto factor = std::make_shared<Eigen::LLT<Eigen::MatrixXd>>(std::move(posterior->factor));
+  out.solve = [factor](const Eigen::MatrixXd& x) { return Eigen::MatrixXd(factor->solve(x)); };
+  return out;
+}
+
+std::optional<OutputErrorProblem::SpectrumPosteriorOfCoefficients>
+OutputErrorProblem::SpectrumPosteriorBySweep(const Eigen::SparseMatrix<double>& G,
+                                             const Eigen::SparseMatrix<double>& V) const {
+  const int nc = num_coefficients_;
+  const Eigen::Index spectrum_rows = G.rows();
+  // The same data under the spectrum prior: a sweep on the solution's stages with G's rows,
+  // scaled by Av^-1/2, in place of the roughness rows (as many, with the same numbers and no
+  // right-hand side either), the other priors' rows as they were.
+  const SweepQR& solved = *at_->sweep;
+  std::vector<PriorRow> priors = PriorRows();
+  CHECK_EQ(spectrum_rows, nc - 2) << "SpectrumPosteriorBySweep: the roughness rows' count";
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> G_rows = G, V_rows = V;
+  const auto on_z = [&](const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, Eigen::Index i,
+                        double scale) {
+    SweepQR::Combination entries;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(A, i); it; ++it)
+      entries.emplace_back(KnotColumn(static_cast<int>(it.col())), scale * it.value());
+    return entries;
+  };
+  // The variances wanted at each level: G's rows (for the level's slope), then the knot values.
+  std::vector<SweepQR::Combination> combinations;
+  for (Eigen::Index i = 0; i < spectrum_rows; ++i) combinations.push_back(on_z(G_rows, i, 1.0));
+  for (Eigen::Index i = 0; i < nc; ++i) combinations.push_back(on_z(V_rows, i, 1.0));
+  std::shared_ptr<SweepQR> latest;
+  Eigen::VectorXd mean, variance;
+  const auto spread = [&](double u) -> std::optional<double> {
+    auto sweep = std::make_shared<SweepQR>(solved.SameStages());
+    const double scale = std::exp(-0.5 * u);
+    Eigen::Index row = measurement_rows_;
+    for (size_t r = 0; r < priors.size(); ++r, ++row) {
+      if (static_cast<Eigen::Index>(r) < spectrum_rows) {
+        AddSweepRow(row, 0, on_z(G_rows, static_cast<Eigen::Index>(r), scale), sweep.get());
+      } else if (!priors[r].entries.empty()) {
+        AddSweepRow(row, priors[r].crossing, priors[r].entries, sweep.get());
+      }
+    }
+    if (!sweep->Factorize()) return std::nullopt;
+    const Eigen::VectorXd diagonal = sweep->AbsDiagonal();
+    if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return std::nullopt;
+    Eigen::MatrixXd y = at_->b;
+    sweep->ApplyQTranspose(y);
+    mean = sweep->SolveR(y.topRows(nz_)).col(0).head(nc).reverse();
+    variance = sweep->Variances(combinations);
+    CHECK(variance.allFinite()) << "SpectrumPosteriorBySweep: a combination not read at a stage";
+    latest = std::move(sweep);
+    return (G * mean).squaredNorm() + variance.head(spectrum_rows).sum();
+  };
+  const std::optional<SpectrumLevel> level =
+      FindSpectrumLevel(spread, static_cast<double>(spectrum_rows), kGermanLowAv_m2radpm);
+  if (!level) return std::nullopt;
+  SpectrumPosteriorOfCoefficients out;
+  out.level = *level;
+  out.mean = std::move(mean);
+  out.value_variance = variance.tail(nc);
+  const Eigen::Index nz = nz_;
+  // H^-1 = the coefficients' block of (A^T A)^-1 = R^-1 R^-T over z (columns backwards).
+  out.solve = [latest, nc, nz](const Eigen::MatrixXd& x) {
+    Eigen::MatrixXd padded = Eigen::MatrixXd::Zero(nz, x.cols());
+    padded.topRows(nc) = x.colwise().reverse();
+    return Eigen::MatrixXd(
+        latest->SolveR(latest->SolveRTranspose(padded)).topRows(nc).colwise().reverse());
+  };
+  if (at_->sensitivity.size() > 0) {  // the least-squares solution for the right-hand side E
+    Eigen::MatrixXd e = at_->sensitivity;
+    latest->ApplyQTranspose(e);
+    out.shift = latest->SolveR(e.topRows(nz_)).topRows(nc).colwise().reverse();
+  }
+  return out;
+}
+
+std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUnderSpectrumPrior(
+    const SpectrumShape& shape, double reference_x0_m, double reference_x1_m) const {
+  CHECK(at_) << "ProfileUnderSpectrumPrior before a solve";
+  const int nc = num_coefficients_;
   // The knot values of the coefficients, banded: a knot's value reads three coefficients.
   const Eigen::SparseMatrix<double> V = ValuesOfCoefficients().sparseView(0.0, 0.0);
   const Eigen::SparseMatrix<double> G = SpectrumPriorRows(nc, grid_.spacing_m(), shape) * V;
-  // The search's centre: the German low-disturbance level (the data move it by decades).
-  constexpr double kGermanLowAv_m2radpm = 4.032e-7;
-  const std::optional<SpectrumPosterior> posterior =
-      PosteriorWithEstimatedLevel(M, h, G, kGermanLowAv_m2radpm);
+  // One crossing's sweep is solved again at each level (linear in the knots); otherwise the
+  // inner problem is reduced to the coefficients' dense information first.
+  const std::optional<SpectrumPosteriorOfCoefficients> posterior =
+      at_->sweep ? SpectrumPosteriorBySweep(G, V) : SpectrumPosteriorDense(G, V);
   if (!posterior) return std::nullopt;
   SpectrumProfile out;
-  out.Av = posterior->Av;
-  out.Av_at_bound = posterior->at_bound;
+  out.Av = posterior->level.Av;
+  out.Av_at_bound = posterior->level.at_bound;
   // Only the diagonal of the knot values' covariance, relative to the reference line, is
   // reported: it is formed from solves with V and with a few columns, never as knots x knots
   // products.
   out.values_m = V * posterior->mean;
-  Eigen::VectorXd variance = PosteriorVariances(*posterior, V);  // diag(V P V^T)
+  Eigen::VectorXd variance = posterior->value_variance;  // diag(V P V^T)
   // Relative to the least-squares line over the reference knots: T = I - U Bw^T with
   // U = B (Bw^T Bw)^-1, so that diag(T Cov T^T) = diag(Cov) - 2 rowsums(U o (Cov Bw))
   // + rowsums((U Bw^T Cov Bw) o U), o the entrywise product.
@@ -1161,13 +1280,10 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   }
   const Eigen::Matrix2d BwBw = Bw.transpose() * Bw;
   CHECK(BwBw.determinant() > 0.0) << "ProfileUnderSpectrumPrior: fewer than two reference knots";
-  Eigen::MatrixX2d covariance_Bw = V * posterior->factor.solve(V.transpose() * Bw).eval();
+  Eigen::MatrixX2d covariance_Bw = V * posterior->solve(V.transpose() * Bw);
   if (const auto C = ParameterCovariance()) {
-    // The coefficients' sensitivity to the free parameters under this prior: the right-hand
-    // side moves by S X_c (X_c: the coupling's coefficient rows), the solution by H^-1 of that;
-    // their share of the covariance is Y C Y^T.
-    const Eigen::MatrixXd Y =
-        V * posterior->factor.solve(S * at_->coupling.topRows(nc).colwise().reverse());
+    // The free parameters' share of the covariance: Y C Y^T, Y the knot values' sensitivity.
+    const Eigen::MatrixXd Y = V * posterior->shift;
     variance += (Y * *C).cwiseProduct(Y).rowwise().sum();
     covariance_Bw += Y * (*C * (Y.transpose() * Bw));
   }

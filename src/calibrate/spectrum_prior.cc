@@ -7,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include "railvbi/core/brent_minimum.h"
 #include "railvbi/core/constants.h"
 
 namespace railvbi {
@@ -30,58 +29,91 @@ Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
   return G;
 }
 
-namespace {
-
-// -2 log p(data | Av) up to a constant, and the factor it came from.
-struct LevelEvaluation {
-  double value = INFINITY;
-  Eigen::LLT<Eigen::MatrixXd> llt;
-};
-
-// Into *e, whose storage is reused (a fresh knots x knots factor each time costs a sixth more).
-void Evaluate(const Eigen::MatrixXd& M, const Eigen::MatrixXd& P0, const Eigen::VectorXd& h,
-              double rows, double log_Av, LevelEvaluation* e) {
-  e->value = INFINITY;
-  e->llt.compute(M + std::exp(-log_Av) * P0);
-  if (e->llt.info() != Eigen::Success) return;
-  const double log_det = 2.0 * e->llt.matrixLLT().diagonal().array().log().sum();
-  e->value = -e->llt.matrixL().solve(h).squaredNorm() + log_det + rows * log_Av;  // h^T H^-1 h
-  if (!std::isfinite(e->value)) e->value = INFINITY;
+std::optional<SpectrumLevel> FindSpectrumLevel(
+    const std::function<std::optional<double>(double)>& spread, double rows, double Av_guess,
+    double log_range) {
+  CHECK(Av_guess > 0.0 && log_range > 0.0 && rows > 0.0) << "FindSpectrumLevel: bad range";
+  const double lo = std::log(Av_guess) - log_range, hi = std::log(Av_guess) + log_range;
+  // The root of g(u) = log(spread(u) / rows) - u (the slope's sign reversed and made nearly
+  // linear: the fixed point of u <- log(spread(u) / rows), the EM update of the level) lies in
+  // [a, b]: g > 0 below it. A failed evaluation (H not positive definite: a prior too weak for
+  // the data's null space) counts as above it.
+  double a = lo, b = hi;
+  bool a_open = true, b_open = true;  // a (b) is the range's edge, not yet evaluated
+  bool failed_above = false;          // b is where an evaluation failed
+  SpectrumLevel out;
+  double u = std::log(Av_guess);
+  std::optional<double> g, previous_u, previous_g;
+  const auto evaluate = [&](double at) -> std::optional<double> {
+    ++out.evaluations;
+    const std::optional<double> value = spread(at);
+    if (!value || !(*value > 0.0) || !std::isfinite(*value)) return std::nullopt;
+    return std::log(*value / rows) - at;
+  };
+  g = evaluate(u);
+  for (;;) {
+    double next;
+    if (!g) {
+      b = u;
+      b_open = false;
+      failed_above = true;
+      next = 0.5 * (a + b);
+    } else {
+      if (*g > 0.0) {
+        a = u;
+        a_open = false;
+      } else {
+        b = u;
+        b_open = false;
+        failed_above = false;
+      }
+      // The secant through the last two points, else the EM step (converged when it is below
+      // the tolerance), kept to the range; bisection when it leaves the bracket (whose ends
+      // count as inside while they are the range's own, unevaluated).
+      next = previous_g && *previous_g != *g ? u - *g * (u - *previous_u) / (*g - *previous_g)
+                                             : u + *g;
+      if (std::abs(next - u) < kSpectrumLevelTolerance) break;
+      next = std::clamp(next, lo, hi);
+      const bool inside =
+          (next > a || (a_open && next == a)) && (next < b || (b_open && next == b));
+      if (!inside) next = 0.5 * (a + b);
+    }
+    if (std::abs(next - u) < kSpectrumLevelTolerance) break;
+    CHECK_LT(out.evaluations, kMaxLevelEvaluations) << "FindSpectrumLevel: no convergence";
+    if (g) {
+      previous_u = u;
+      previous_g = g;
+    }
+    u = next;
+    g = evaluate(u);
+  }
+  if (!g) return std::nullopt;
+  out.Av = std::exp(u);
+  out.at_bound = u - lo < 1e-2 || hi - u < 1e-2 || (failed_above && b - u < 1e-2);
+  return out;
 }
-
-}  // namespace
 
 std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::MatrixXd& M,
                                                              const Eigen::VectorXd& h,
                                                              const Eigen::SparseMatrix<double>& G,
                                                              double Av_guess, double log_range) {
-  CHECK(Av_guess > 0.0 && log_range > 0.0) << "PosteriorWithEstimatedLevel: bad search range";
   const Eigen::MatrixXd P0 = Eigen::MatrixXd(G.transpose() * G);
-  const double rows = static_cast<double>(G.rows());
-  // The search keeps the lowest evaluation's factor (the latest of equal ones, as the search's
-  // point is), so the posterior needs no factorization of its own.
-  LevelEvaluation best, trial;
-  double best_u = 0.0;
-  const auto f = [&](double u) {
-    Evaluate(M, P0, h, rows, u, &trial);
-    const double value = trial.value;
-    if (value <= best.value) {
-      std::swap(best, trial);
-      best_u = u;
-    }
-    return value;
+  // Each evaluation into `latest`, whose storage is reused (a fresh knots x knots factor each
+  // time costs a sixth more); the search ends on the level it returns.
+  SpectrumPosterior latest;
+  const auto spread = [&](double u) -> std::optional<double> {
+    latest.factor.compute(M + std::exp(-u) * P0);
+    if (latest.factor.info() != Eigen::Success) return std::nullopt;
+    latest.mean = latest.factor.solve(h);
+    return (G * latest.mean).squaredNorm() + PosteriorVariances(latest, G).sum();
   };
-  const double lo = std::log(Av_guess) - log_range, hi = std::log(Av_guess) + log_range;
-  const ScalarMinimum minimum = MinimizeByBrent(f, lo, hi, kSpectrumLevelTolerance);
-  if (!std::isfinite(best.value)) return std::nullopt;
-  CHECK_EQ(best_u, minimum.x)
-      << "PosteriorWithEstimatedLevel: the kept factor is not the minimum's";
-  SpectrumPosterior out;
-  out.Av = std::exp(minimum.x);
-  out.at_bound = minimum.x - lo < 1e-2 || hi - minimum.x < 1e-2;
-  out.factor = std::move(best.llt);
-  out.mean = out.factor.solve(h);
-  out.evaluations = minimum.evaluations;
+  const std::optional<SpectrumLevel> level =
+      FindSpectrumLevel(spread, static_cast<double>(G.rows()), Av_guess, log_range);
+  if (!level) return std::nullopt;
+  SpectrumPosterior out = std::move(latest);
+  out.Av = level->Av;
+  out.at_bound = level->at_bound;
+  out.evaluations = level->evaluations;
   return out;
 }
 

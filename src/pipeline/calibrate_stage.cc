@@ -218,7 +218,17 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   options.substeps = config.calibration.substeps;
   OutputErrorOptions solve_options;
   solve_options.max_iterations = options.max_iterations;
-  OutputErrorProblem problem(model, inputs, options);
+  // The fine problem does not depend on the coarse stage's theta: built in a second thread
+  // (given more than one) while the coarse stage runs (its sensitivity pass, one crossing's,
+  // leaves a core idle). An error in either surfaces once both are done (the future's
+  // destructor waits).
+  const auto policy =
+      ThreadCount(options.num_threads) > 1 ? std::launch::async : std::launch::deferred;
+  auto building = std::async(policy, [&model, &inputs, &options] {
+    return std::make_unique<OutputErrorProblem>(model, inputs, options);
+  });
+  std::optional<Eigen::VectorXd> coarse_theta;
+  std::vector<Eigen::VectorXd> coarse_weights;
   std::string coarse_note;
   double coarse_time_s = 0.0;
   const int coarse_modes = config.calibration.coarse_modes_per_span;
@@ -233,14 +243,17 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     const OutputErrorSummary s =
         CalibrateRobustly(&coarse_problem, options.huber_scale, solve_options, nullptr);
     if (s.usable) {
-      problem.set_theta(coarse_problem.theta());
-      if (options.huber_scale > 0.0)
-        problem.set_measurement_weights(coarse_problem.measurement_weights());
+      coarse_theta = coarse_problem.theta();
+      if (options.huber_scale > 0.0) coarse_weights = coarse_problem.measurement_weights();
     }
     coarse_time_s = s.time_s;
     coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
                   " modes per span): " + std::to_string(s.iterations) + " steps, " + s.termination;
   }
+  const std::unique_ptr<OutputErrorProblem> fine = building.get();
+  OutputErrorProblem& problem = *fine;
+  if (coarse_theta) problem.set_theta(*coarse_theta);
+  if (!coarse_weights.empty()) problem.set_measurement_weights(coarse_weights);
   int downweighted = -1;
   OutputErrorSummary s =
       CalibrateRobustly(&problem, options.huber_scale, solve_options, &downweighted);

@@ -68,11 +68,66 @@ double LevelSlope(const Eigen::MatrixXd& M, const Eigen::VectorXd& h,
   return G.rows() - std::exp(-u) * ((G * x).squaredNorm() + W.squaredNorm());
 }
 
+// The search on spreads whose fixed point is known: log(spread / rows) - u linear (the secant's
+// second step is exact), and spread = rows (e^c + e^u / 2), fixed point c + log 2, found from
+// either side; a fixed point beyond the range gives its edge, flagged; evaluations that fail
+// above a level are bisected away from, and a fixed point beyond them gives where they start,
+// flagged too.
+TEST(SpectrumPrior, LevelSearchFindsTheFixedPointAndFlagsTheEdges) {
+  const double rows = 500.0, guess = 4e-7, centre = std::log(guess);
+  const auto linear = [&](double c) {
+    return [&, c](double u) -> std::optional<double> {
+      return rows * std::exp(c + 0.3 * (u - c));
+    };
+  };
+  const auto curved = [&](double c) {
+    return [&, c](double u) -> std::optional<double> {
+      return rows * (std::exp(c) + 0.5 * std::exp(u));
+    };
+  };
+  for (const double c : {centre - 5.0, centre - 0.1, centre + 3.0}) {
+    for (const bool is_linear : {true, false}) {
+      const std::optional<SpectrumLevel> level =
+          is_linear ? FindSpectrumLevel(linear(c), rows, guess)
+                    : FindSpectrumLevel(curved(c), rows, guess);
+      ASSERT_TRUE(level.has_value());
+      const double root = is_linear ? c : c + std::log(2.0);
+      EXPECT_NEAR(std::log(level->Av), root, kSpectrumLevelTolerance) << c << " " << is_linear;
+      EXPECT_FALSE(level->at_bound);
+      // The curved spread is flat far above its fixed point (the EM step stalls at -log 2, the
+      // secant overshoots): still fewer evaluations than Brent's minimization took (13-14).
+      EXPECT_LE(level->evaluations, is_linear ? 4 : 12) << c - centre << " " << is_linear;
+    }
+  }
+  for (const double beyond : {-20.0, 20.0}) {
+    const std::optional<SpectrumLevel> level = FindSpectrumLevel(linear(centre + beyond), rows,
+                                                                 guess, 12.0);
+    ASSERT_TRUE(level.has_value());
+    EXPECT_NEAR(std::log(level->Av), centre + std::copysign(12.0, beyond), 1e-2);
+    EXPECT_TRUE(level->at_bound);
+  }
+  const double fails_above = centre + 1.0;
+  const auto failing = [&](double c) {
+    return [&, c](double u) -> std::optional<double> {
+      if (u > fails_above) return std::nullopt;
+      return rows * std::exp(c + 0.3 * (u - c));
+    };
+  };
+  const std::optional<SpectrumLevel> below = FindSpectrumLevel(failing(centre + 0.5), rows, guess);
+  ASSERT_TRUE(below.has_value());
+  EXPECT_NEAR(std::log(below->Av), centre + 0.5, kSpectrumLevelTolerance);
+  EXPECT_FALSE(below->at_bound);
+  const std::optional<SpectrumLevel> beyond = FindSpectrumLevel(failing(centre + 3.0), rows, guess);
+  ASSERT_TRUE(beyond.has_value());
+  EXPECT_NEAR(std::log(beyond->Av), fails_above, 1e-2);
+  EXPECT_TRUE(beyond->at_bound);
+}
+
 // Profiles drawn from the prior itself (white noise of level Av through the rows' inverse, the
 // first two knots at zero), observed with white noise: the level that maximizes the marginal
 // likelihood is the one that drew them, found to the search's tolerance (the likelihood's slope
 // changes sign within it) in fewer evaluations than golden sections need (27 for this range and
-// tolerance, 23 for the 1e-3 bracket they were run to), and the posterior's 95% band holds about
+// tolerance; the secant from the EM step takes 3-5), and the posterior's 95% band holds about
 // 95% of the knots.
 TEST(SpectrumPrior, EstimatedLevelIsTheDrawnOneAndTheStdsHold) {
   const int n = 800;
@@ -102,7 +157,7 @@ TEST(SpectrumPrior, EstimatedLevelIsTheDrawnOneAndTheStdsHold) {
     EXPECT_NEAR(std::log(p->Av / Av), 0.0, 0.2) << "drawn " << Av << ", estimated " << p->Av;
     EXPECT_LT(LevelSlope(M, rhs, G, std::log(p->Av) - kSpectrumLevelTolerance), 0.0);
     EXPECT_GT(LevelSlope(M, rhs, G, std::log(p->Av) + kSpectrumLevelTolerance), 0.0);
-    EXPECT_LT(p->evaluations, 23);
+    EXPECT_LE(p->evaluations, 8);
     // The posterior mean is the regularized least-squares solution at that level.
     const Eigen::MatrixXd H = M + Eigen::MatrixXd(G.transpose() * G) / p->Av;
     const Eigen::VectorXd direct = H.ldlt().solve(rhs);

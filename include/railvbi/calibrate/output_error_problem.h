@@ -2,6 +2,7 @@
 #define RAILVBI_CALIBRATE_OUTPUT_ERROR_PROBLEM_H_
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <memory>
 #include <optional>
 #include <string>
@@ -214,6 +215,27 @@ class OutputErrorProblem {
   void FillSweep(int crossing, const StepTerms& terms, int threads, const Linearization& lin,
                  SweepQR* sweep, Eigen::VectorXd* b) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
+  // The priors' rows in Linearize's order (after the measurements'): the roughness rows (one per
+  // interior knot), the gauge's two, the bridge's start states' (per crossing); each its
+  // crossing (the group it belongs to), its entries on z and its right-hand side.
+  struct PriorRow {
+    int crossing = 0;
+    std::vector<std::pair<Eigen::Index, double>> entries;
+    double rhs = 0.0;
+  };
+  std::vector<PriorRow> PriorRows() const;
+  // ProfileUnderSpectrumPrior's posterior of the coefficients: with one crossing's sweep, by the
+  // sweep solved again under the spectrum prior at each level of the search; otherwise from the
+  // inner problem's R reduced to the coefficients' dense information. G: the prior's rows, V:
+  // the knot values' map, both on the coefficients.
+  struct SpectrumPosteriorOfCoefficients;
+  std::optional<SpectrumPosteriorOfCoefficients> SpectrumPosteriorDense(
+      const Eigen::SparseMatrix<double>& G, const Eigen::SparseMatrix<double>& V) const;
+  std::optional<SpectrumPosteriorOfCoefficients> SpectrumPosteriorBySweep(
+      const Eigen::SparseMatrix<double>& G, const Eigen::SparseMatrix<double>& V) const;
+  // Row `row` (Linearize's number) with `entries` on z added to crossing's sweep.
+  void AddSweepRow(Eigen::Index row, int crossing,
+                   std::vector<std::pair<Eigen::Index, double>> entries, SweepQR* sweep) const;
   // A measurement row's right-hand side: crossing's sample (1 .. samples - 2) and channel,
   // weighted and whitened, less what the states' response at zero z (phi) gives there.
   double MeasurementRhs(int crossing, int sample, int channel, double phi_second_difference) const;

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <functional>
 #include <optional>
 
 namespace railvbi {
@@ -29,15 +30,36 @@ struct SpectrumShape {
 Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
                                               const SpectrumShape& shape);
 
-// The posterior of a linear-Gaussian problem in x under the prior |G x|^2 / Av, with the level
-// Av chosen where the data's marginal likelihood is largest (empirical Bayes):
-//   -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) log Av + const,  H = M + G^T G / Av,
-// for the data's information M and right-hand side h (everything but this prior; M must hold
-// what pins G's null space). The search runs over log Av within `log_range` either side of
-// `Av_guess` by Brent's method (MinimizeByBrent), to kSpectrumLevelTolerance in log Av. The
-// covariance H^-1 is not formed but applied through H's Cholesky factor: the knots x knots
-// inverse costs six factorizations, where its users need a diagonal and a few columns.
+// The level Av of the prior |G x|^2 / Av on a linear-Gaussian problem in x where the data's
+// marginal likelihood is largest (empirical Bayes). With H = M + G^T G / Av the posterior
+// information (M the data's, everything but this prior; it must hold what pins G's null space),
+// m its mean and u = log Av:
+//   -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) u + const,
+//   its slope in u:       rows(G) - e^-u spread(u),  spread = |G m|^2 + tr(G H^-1 G^T),
+// so the level is the fixed point of u <- log(spread(u) / rows) (the EM update, whose steps
+// shrink only linearly), found by the secant method on log(spread / rows) - u from Av_guess,
+// safeguarded by bisection within `log_range` either side of it, to kSpectrumLevelTolerance in
+// log Av. `spread(u)` evaluates the posterior at level e^u (nothing when H cannot be
+// factorized); the search's last evaluation is at the level it returns, so a caller may keep what
+// that evaluation computed. Nothing when the search ends on a level that cannot be evaluated.
 constexpr double kSpectrumLevelTolerance = 1e-4;  // in log Av: 0.01% in Av
+constexpr int kMaxLevelEvaluations = 100;         // bisection alone needs 18 over 24 decades
+struct SpectrumLevel {
+  double Av = 0.0;
+  // The likelihood still rose at the search's edge: the range's, or where H stopped being
+  // factorizable.
+  bool at_bound = false;
+  int evaluations = 0;
+};
+std::optional<SpectrumLevel> FindSpectrumLevel(
+    const std::function<std::optional<double>(double)>& spread, double rows, double Av_guess,
+    double log_range = 12.0);
+
+// The posterior of the problem above at the level FindSpectrumLevel chooses, for the data's
+// information M and right-hand side h (H m = h) given dense: each evaluation a Cholesky
+// factorization of H and tr(G H^-1 G^T) by PosteriorVariances. The covariance H^-1 is not formed
+// but applied through H's Cholesky factor: the knots x knots inverse costs six factorizations,
+// where its users need a diagonal and a few columns.
 struct SpectrumPosterior {
   double Av = 0.0;                     // the chosen level
   bool at_bound = false;               // the likelihood still rose at the search's edge
