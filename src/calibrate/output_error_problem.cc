@@ -107,7 +107,9 @@ struct OutputErrorProblem::Linearization {
   std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep, one crossing)
   mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
-  Eigen::VectorXd b;  // the right-hand side, in the row layout
+  // One crossing's sweep only (the spectrum prior solves it again): the right-hand side, in the
+  // row layout.
+  Eigen::VectorXd b;
   Eigen::VectorXd z;
   Eigen::VectorXd residual;  // A z - b
   double cost = 0.0;         // 0.5 |residual|^2 + the parameters' prior
@@ -115,8 +117,8 @@ struct OutputErrorProblem::Linearization {
   // q_{k+1} = T_previous q_{k-1} + T_current q_k - J_next^-1 (the rest), in its coupled blocks.
   std::vector<std::vector<SplitRecurrenceStep>> steps;
   int threads = 1;  // for the crossings' passes (Linearize's and the sensitivity's)
-  // With the sensitivity: E = d residual / d theta at fixed z, D = P_perp E (rows x free) and
-  // X = (A^T A)^-1 A^T E (nz x free).
+  // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free), E =
+  // d residual / d theta at fixed z (kept for one crossing's sweep only, as b).
   Eigen::MatrixXd sensitivity, reduced_jacobian, coupling;
 };
 
@@ -408,7 +410,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
   Eigen::MatrixXd y = b;
-  L.b = std::move(b);
+  if (L.sweep) L.b = std::move(b);
   L.ApplyQTranspose(y);
   L.z = L.SolveR(y.topRows(nz_));
   y.topRows(nz_).setZero();
@@ -876,7 +878,7 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   });
   if (std::find(evaluated.begin(), evaluated.end(), 0) != evaluated.end()) return false;
   // Kaufman's Jacobian D = (I - Q1 Q1^T) E, and X = R^-1 Q1^T E.
-  L.sensitivity = E;
+  if (L.sweep) L.sensitivity = E;
   L.ApplyQTranspose(E);
   L.coupling = L.SolveR(E.topRows(nz_));
   E.topRows(nz_).setZero();
@@ -1203,7 +1205,8 @@ OutputErrorProblem::SpectrumPosteriorBySweep(const Eigen::SparseMatrix<double>& 
   for (Eigen::Index i = 0; i < nc; ++i) combinations.push_back(on_z(V_rows, i, 1.0));
   std::shared_ptr<SweepQR> latest;
   Eigen::VectorXd mean, variance;
-  const auto spread = [&](double u) -> std::optional<double> {
+  const double rows = static_cast<double>(spectrum_rows);
+  const auto evaluate = [&](double u) -> std::optional<SpectrumLevelPoint> {
     auto sweep = std::make_shared<SweepQR>(solved.SameStages());
     const double scale = std::exp(-0.5 * u);
     Eigen::Index row = measurement_rows_;
@@ -1214,19 +1217,28 @@ OutputErrorProblem::SpectrumPosteriorBySweep(const Eigen::SparseMatrix<double>& 
         AddSweepRow(row, priors[r].crossing, priors[r].entries, sweep.get());
       }
     }
+    // No rank test relative to the largest pivot (Linearize's): the prior's rows, heavy at a
+    // low level, raise it without the data's columns getting weaker. The prior pins every
+    // coefficient but its null space, which the gauge pins.
     if (!sweep->Factorize()) return std::nullopt;
     const Eigen::VectorXd diagonal = sweep->AbsDiagonal();
-    if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return std::nullopt;
+    if (!(diagonal.minCoeff() > 0.0)) return std::nullopt;
     Eigen::MatrixXd y = at_->b;
     sweep->ApplyQTranspose(y);
     mean = sweep->SolveR(y.topRows(nz_)).col(0).head(nc).reverse();
     variance = sweep->Variances(combinations);
-    CHECK(variance.allFinite()) << "SpectrumPosteriorBySweep: a combination not read at a stage";
+    CHECK(variance.allFinite() || !mean.allFinite())
+        << "SpectrumPosteriorBySweep: a combination not read at a stage";
     latest = std::move(sweep);
-    return (G * mean).squaredNorm() + variance.head(spectrum_rows).sum();
+    // -2 log p(data | Av) up to a constant: the residual's square and log det of the whole
+    // information (the start states' block, which the prior does not touch, is the constant).
+    const double value = y.bottomRows(y.rows() - nz_).squaredNorm() +
+                         2.0 * diagonal.array().log().sum() + rows * u;
+    return SpectrumLevelPoint{(G * mean).squaredNorm() + variance.head(spectrum_rows).sum(),
+                              value};
   };
   const std::optional<SpectrumLevel> level =
-      FindSpectrumLevel(spread, static_cast<double>(spectrum_rows), kGermanLowAv_m2radpm);
+      FindSpectrumLevel(evaluate, rows, kGermanLowAv_m2radpm);
   if (!level) return std::nullopt;
   SpectrumPosteriorOfCoefficients out;
   out.level = *level;

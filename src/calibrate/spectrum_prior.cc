@@ -29,37 +29,52 @@ Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
   return G;
 }
 
-std::optional<SpectrumLevel> FindSpectrumLevel(
-    const std::function<std::optional<double>(double)>& spread, double rows, double Av_guess,
-    double log_range) {
-  CHECK(Av_guess > 0.0 && log_range > 0.0 && rows > 0.0) << "FindSpectrumLevel: bad range";
-  const double lo = std::log(Av_guess) - log_range, hi = std::log(Av_guess) + log_range;
-  // The root of g(u) = log(spread(u) / rows) - u (the slope's sign reversed and made nearly
-  // linear: the fixed point of u <- log(spread(u) / rows), the EM update of the level) lies in
-  // [a, b]: g > 0 below it. A failed evaluation (H not positive definite: a prior too weak for
-  // the data's null space) counts as above it.
+namespace {
+
+// Where one search ended: on a level it evaluated last (or nothing when none of its evaluations
+// succeeded, or it did not converge).
+struct SearchEnd {
+  double u = 0.0;
+  double value = 0.0;
+  bool at_bound = false;
+};
+
+// The root of g(u) = log(spread(u) / rows) - u (the slope's sign reversed and made nearly
+// linear: the fixed point of u <- log(spread(u) / rows), the EM update of the level) from
+// `start`, kept in the bracket [a, b] (g > 0 below the root) within [lo, hi]: the EM step first,
+// then the secant through the last two points, converged when a secant step is below the
+// tolerance (an EM step alone underestimates the distance when the data are weak); bisection
+// when a step leaves the bracket (whose ends count as inside while they are the range's own,
+// unevaluated) or, the bracket closed, is not below half the step before last (Brent's
+// safeguard: the steps must shrink). A failed evaluation (H not positive definite: a prior too
+// weak for the data's null space) counts as above the root.
+std::optional<SearchEnd> SearchFrom(
+    double start, double lo, double hi, double rows,
+    const std::function<std::optional<SpectrumLevelPoint>(double)>& evaluate, int* evaluations) {
   double a = lo, b = hi;
-  bool a_open = true, b_open = true;  // a (b) is the range's edge, not yet evaluated
-  bool failed_above = false;          // b is where an evaluation failed
-  SpectrumLevel out;
-  double u = std::log(Av_guess);
-  std::optional<double> g, previous_u, previous_g;
-  const auto evaluate = [&](double at) -> std::optional<double> {
-    ++out.evaluations;
-    const std::optional<double> value = spread(at);
-    if (!value || !(*value > 0.0) || !std::isfinite(*value)) return std::nullopt;
-    return std::log(*value / rows) - at;
+  bool a_open = true, b_open = true, failed_above = false;
+  double latest_step = INFINITY, earlier_step = INFINITY;
+  std::optional<double> previous_u, previous_g;
+  double u = start;
+  const auto at = [&](double level) {
+    ++*evaluations;
+    std::optional<SpectrumLevelPoint> point = evaluate(level);
+    if (point && !(point->spread > 0.0 && std::isfinite(point->spread) &&
+                   std::isfinite(point->value)))
+      point.reset();
+    return point;
   };
-  g = evaluate(u);
+  std::optional<SpectrumLevelPoint> point = at(u);
   for (;;) {
     double next;
-    if (!g) {
+    if (!point) {
       b = u;
       b_open = false;
       failed_above = true;
       next = 0.5 * (a + b);
     } else {
-      if (*g > 0.0) {
+      const double g = std::log(point->spread / rows) - u;
+      if (g > 0.0) {
         a = u;
         a_open = false;
       } else {
@@ -67,29 +82,77 @@ std::optional<SpectrumLevel> FindSpectrumLevel(
         b_open = false;
         failed_above = false;
       }
-      // The secant through the last two points, else the EM step (converged when it is below
-      // the tolerance), kept to the range; bisection when it leaves the bracket (whose ends
-      // count as inside while they are the range's own, unevaluated).
-      next = previous_g && *previous_g != *g ? u - *g * (u - *previous_u) / (*g - *previous_g)
-                                             : u + *g;
-      if (std::abs(next - u) < kSpectrumLevelTolerance) break;
+      const bool secant = previous_g && *previous_g != g;
+      next = secant ? u - g * (u - *previous_u) / (g - *previous_g)
+                    : u + std::copysign(std::max(std::abs(g), 10.0 * kSpectrumLevelTolerance), g);
+      if (secant && std::abs(next - u) < kSpectrumLevelTolerance) break;
       next = std::clamp(next, lo, hi);
       const bool inside =
           (next > a || (a_open && next == a)) && (next < b || (b_open && next == b));
-      if (!inside) next = 0.5 * (a + b);
-    }
-    if (std::abs(next - u) < kSpectrumLevelTolerance) break;
-    CHECK_LT(out.evaluations, kMaxLevelEvaluations) << "FindSpectrumLevel: no convergence";
-    if (g) {
+      const bool shrinking = a_open || b_open || std::abs(next - u) < 0.5 * earlier_step;
+      if (!inside || !shrinking) next = 0.5 * (a + b);
       previous_u = u;
       previous_g = g;
     }
+    earlier_step = latest_step;
+    latest_step = std::abs(next - u);
+    if (b - a < kSpectrumLevelTolerance) break;
+    if (*evaluations >= kMaxLevelEvaluations) return std::nullopt;
     u = next;
-    g = evaluate(u);
+    point = at(u);
   }
-  if (!g) return std::nullopt;
-  out.Av = std::exp(u);
-  out.at_bound = u - lo < 1e-2 || hi - u < 1e-2 || (failed_above && b - u < 1e-2);
+  if (!point) {  // ended on a failure: the level is the bracket's lower end, evaluated again
+    if (a_open) return std::nullopt;
+    u = a;
+    point = at(u);
+    if (!point) return std::nullopt;
+  }
+  return SearchEnd{u, point->value,
+                   u - lo < 1e-2 || hi - u < 1e-2 || (failed_above && b - u < 1e-2)};
+}
+
+}  // namespace
+
+std::optional<SpectrumLevel> FindSpectrumLevel(
+    const std::function<std::optional<SpectrumLevelPoint>(double)>& evaluate, double rows,
+    double Av_guess, double log_range) {
+  CHECK(Av_guess > 0.0 && log_range > 0.0 && rows > 0.0) << "FindSpectrumLevel: bad range";
+  const double centre = std::log(Av_guess), lo = centre - log_range, hi = centre + log_range;
+  SpectrumLevel out;
+  double last = NAN;  // the level evaluated last
+  const auto evaluate_at = [&](double u) {
+    last = u;
+    return evaluate(u);
+  };
+  std::optional<SearchEnd> end = SearchFrom(centre, lo, hi, rows, evaluate_at, &out.evaluations);
+  // Ended at an edge (of the range or of where H can be factorized): the likelihood may have a
+  // lower interior minimum the search did not reach (a plateau towards the edge, a maximum
+  // between). The value scanned over the range, and a search from the scan's lowest point when
+  // that is below the edge's; the lower of the two ends kept.
+  if (!end || end->at_bound) {
+    std::optional<double> best_u, best_value;
+    for (double u = lo; u <= hi + 1e-9; u += kLevelScanStep) {
+      ++out.evaluations;
+      const std::optional<SpectrumLevelPoint> point = evaluate_at(u);
+      if (point && std::isfinite(point->value) && (!best_value || point->value < *best_value)) {
+        best_u = u;
+        best_value = point->value;
+      }
+    }
+    if (best_value && (!end || *best_value < end->value)) {
+      const std::optional<SearchEnd> second =
+          SearchFrom(*best_u, lo, hi, rows, evaluate_at, &out.evaluations);
+      if (second && (!end || second->value < end->value)) end = second;
+    }
+    // The caller keeps what the last evaluation computed: the chosen level's again.
+    if (end && last != end->u) {
+      ++out.evaluations;
+      if (!evaluate_at(end->u)) return std::nullopt;
+    }
+  }
+  if (!end) return std::nullopt;
+  out.Av = std::exp(end->u);
+  out.at_bound = end->at_bound;
   return out;
 }
 
@@ -101,14 +164,17 @@ std::optional<SpectrumPosterior> PosteriorWithEstimatedLevel(const Eigen::Matrix
   // Each evaluation into `latest`, whose storage is reused (a fresh knots x knots factor each
   // time costs a sixth more); the search ends on the level it returns.
   SpectrumPosterior latest;
-  const auto spread = [&](double u) -> std::optional<double> {
+  const double rows = static_cast<double>(G.rows());
+  const auto evaluate = [&](double u) -> std::optional<SpectrumLevelPoint> {
     latest.factor.compute(M + std::exp(-u) * P0);
     if (latest.factor.info() != Eigen::Success) return std::nullopt;
     latest.mean = latest.factor.solve(h);
-    return (G * latest.mean).squaredNorm() + PosteriorVariances(latest, G).sum();
+    const double log_det = 2.0 * latest.factor.matrixLLT().diagonal().array().log().sum();
+    return SpectrumLevelPoint{
+        (G * latest.mean).squaredNorm() + PosteriorVariances(latest, G).sum(),
+        -h.dot(latest.mean) + log_det + rows * u};
   };
-  const std::optional<SpectrumLevel> level =
-      FindSpectrumLevel(spread, static_cast<double>(G.rows()), Av_guess, log_range);
+  const std::optional<SpectrumLevel> level = FindSpectrumLevel(evaluate, rows, Av_guess, log_range);
   if (!level) return std::nullopt;
   SpectrumPosterior out = std::move(latest);
   out.Av = level->Av;

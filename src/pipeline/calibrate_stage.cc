@@ -7,6 +7,7 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
@@ -110,6 +111,15 @@ std::vector<LikelihoodInterval> LikelihoodIntervals(const OutputErrorProblem& pr
   for (int j = 0; 2 * j < scans; ++j)
     intervals.push_back(MergeSides(sides[2 * j], sides[2 * j + 1]));
   return intervals;
+}
+
+// Runs `build` in a second thread when there is more than one (else when its result is asked
+// for): a stage's set-up beside another stage's solve. An error in either surfaces once both are
+// done (the future's destructor waits).
+template <class Build>
+auto BuildBeside(int num_threads, Build build) {
+  return std::async(ThreadCount(num_threads) > 1 ? std::launch::async : std::launch::deferred,
+                    std::move(build));
 }
 
 // The robust loss's reweighting rounds at most (each one calibration from the last solution).
@@ -218,13 +228,9 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   options.substeps = config.calibration.substeps;
   OutputErrorOptions solve_options;
   solve_options.max_iterations = options.max_iterations;
-  // The fine problem does not depend on the coarse stage's theta: built in a second thread
-  // (given more than one) while the coarse stage runs (its sensitivity pass, one crossing's,
-  // leaves a core idle). An error in either surfaces once both are done (the future's
-  // destructor waits).
-  const auto policy =
-      ThreadCount(options.num_threads) > 1 ? std::launch::async : std::launch::deferred;
-  auto building = std::async(policy, [&model, &inputs, &options] {
+  // The fine problem does not depend on the coarse stage's theta: built beside it (the coarse
+  // stage's sensitivity pass, one crossing's, leaves a core idle).
+  auto building = BuildBeside(options.num_threads, [&model, &inputs, &options] {
     return std::make_unique<OutputErrorProblem>(model, inputs, options);
   });
   std::optional<Eigen::VectorXd> coarse_theta;
@@ -307,13 +313,9 @@ CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
   if (config.calibration.formulation == "strong")
     return CalibrateOutputError(config, model, inputs, options);
   CalibrationOutcome out;
-  // The full problem and its calibrator's set-up do not depend on theta: built in a second
-  // thread (given more than one) while the coarse stage runs (single-threaded but for its
-  // residual evaluations). An error in either surfaces once both are done (the future's
-  // destructor waits).
-  const auto policy =
-      ThreadCount(options.num_threads) > 1 ? std::launch::async : std::launch::deferred;
-  auto building = std::async(policy, [&model, &inputs, &options] {
+  // The full problem and its calibrator's set-up do not depend on theta: built beside the
+  // coarse stage (single-threaded but for its residual evaluations).
+  auto building = BuildBeside(options.num_threads, [&model, &inputs, &options] {
     auto built = std::make_unique<CrossingProblem>(model, inputs, options);
     if (built->calibrating()) built->PrepareCalibration();
     return built;

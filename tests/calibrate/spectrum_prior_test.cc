@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <random>
 
 #include "railvbi/core/constants.h"
@@ -68,31 +70,50 @@ double LevelSlope(const Eigen::MatrixXd& M, const Eigen::VectorXd& h,
   return G.rows() - std::exp(-u) * ((G * x).squaredNorm() + W.squaredNorm());
 }
 
+// A level search's evaluation for a spread given as a function of u: the value (-2 log p up to a
+// constant) its slope's integral, rows u - integral of e^-u spread (by the trapezium rule on a
+// fine grid from the range's lower end; only differences matter).
+std::function<std::optional<SpectrumLevelPoint>(double)> FromSpread(
+    std::function<std::optional<double>(double)> spread, double rows, double lo) {
+  return [spread, rows, lo](double u) -> std::optional<SpectrumLevelPoint> {
+    const std::optional<double> at = spread(u);
+    if (!at) return std::nullopt;
+    const int steps = 4000;
+    double integral = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const double v0 = lo + (u - lo) * k / steps, v1 = lo + (u - lo) * (k + 1) / steps;
+      const std::optional<double> s0 = spread(v0), s1 = spread(v1);
+      if (!s0 || !s1) return std::nullopt;
+      integral += 0.5 * (std::exp(-v0) * *s0 + std::exp(-v1) * *s1) * (v1 - v0);
+    }
+    return SpectrumLevelPoint{*at, rows * u - integral};
+  };
+}
+
 // The search on spreads whose fixed point is known: log(spread / rows) - u linear (the secant's
 // second step is exact), and spread = rows (e^c + e^u / 2), fixed point c + log 2, found from
 // either side; a fixed point beyond the range gives its edge, flagged; evaluations that fail
-// above a level are bisected away from, and a fixed point beyond them gives where they start,
-// flagged too.
+// above a level are bisected away from, and a fixed point beyond where they start gives that
+// edge, flagged too, wherever it is.
 TEST(SpectrumPrior, LevelSearchFindsTheFixedPointAndFlagsTheEdges) {
-  const double rows = 500.0, guess = 4e-7, centre = std::log(guess);
+  const double rows = 500.0, guess = 4e-7, centre = std::log(guess), lo = centre - 12.0;
   const auto linear = [&](double c) {
-    return [&, c](double u) -> std::optional<double> {
+    return FromSpread([rows, c](double u) -> std::optional<double> {
       return rows * std::exp(c + 0.3 * (u - c));
-    };
+    }, rows, lo);
   };
   const auto curved = [&](double c) {
-    return [&, c](double u) -> std::optional<double> {
+    return FromSpread([rows, c](double u) -> std::optional<double> {
       return rows * (std::exp(c) + 0.5 * std::exp(u));
-    };
+    }, rows, lo);
   };
   for (const double c : {centre - 5.0, centre - 0.1, centre + 3.0}) {
     for (const bool is_linear : {true, false}) {
       const std::optional<SpectrumLevel> level =
-          is_linear ? FindSpectrumLevel(linear(c), rows, guess)
-                    : FindSpectrumLevel(curved(c), rows, guess);
+          FindSpectrumLevel(is_linear ? linear(c) : curved(c), rows, guess);
       ASSERT_TRUE(level.has_value());
       const double root = is_linear ? c : c + std::log(2.0);
-      EXPECT_NEAR(std::log(level->Av), root, kSpectrumLevelTolerance) << c << " " << is_linear;
+      EXPECT_NEAR(std::log(level->Av), root, kSpectrumLevelTolerance) << c - centre;
       EXPECT_FALSE(level->at_bound);
       // The curved spread is flat far above its fixed point (the EM step stalls at -log 2, the
       // secant overshoots): still fewer evaluations than Brent's minimization took (13-14).
@@ -106,21 +127,45 @@ TEST(SpectrumPrior, LevelSearchFindsTheFixedPointAndFlagsTheEdges) {
     EXPECT_NEAR(std::log(level->Av), centre + std::copysign(12.0, beyond), 1e-2);
     EXPECT_TRUE(level->at_bound);
   }
-  const double fails_above = centre + 1.0;
-  const auto failing = [&](double c) {
-    return [&, c](double u) -> std::optional<double> {
-      if (u > fails_above) return std::nullopt;
-      return rows * std::exp(c + 0.3 * (u - c));
+  for (int k = 0; k < 40; ++k) {
+    const double fails_above = centre + 0.05 + 0.125 * k;
+    const auto failing = [&](double c) {
+      return FromSpread([rows, c, fails_above](double u) -> std::optional<double> {
+        if (u > fails_above) return std::nullopt;
+        return rows * std::exp(c + 0.3 * (u - c));
+      }, rows, lo);
     };
+    const double inside = fails_above - 0.3;
+    const std::optional<SpectrumLevel> below = FindSpectrumLevel(failing(inside), rows, guess);
+    ASSERT_TRUE(below.has_value()) << fails_above - centre;
+    EXPECT_NEAR(std::log(below->Av), inside, kSpectrumLevelTolerance) << fails_above - centre;
+    EXPECT_FALSE(below->at_bound) << fails_above - centre;
+    const std::optional<SpectrumLevel> beyond =
+        FindSpectrumLevel(failing(fails_above + 1.0 + 0.1 * k), rows, guess);
+    ASSERT_TRUE(beyond.has_value()) << fails_above - centre;
+    EXPECT_NEAR(std::log(beyond->Av), fails_above, 1e-2) << fails_above - centre;
+    EXPECT_TRUE(beyond->at_bound) << fails_above - centre;
+  }
+}
+
+// A likelihood with a plateau towards the lower edge and a maximum between it and an interior
+// minimum, the guess near the maximum on the plateau's side: the first search runs to the lower
+// edge, the second, from the upper end, finds the interior minimum, whose value is lower.
+TEST(SpectrumPrior, LevelSearchLooksBeyondAnEdgeForALowerMinimum) {
+  const double rows = 100.0, guess = 4e-7, centre = std::log(guess), lo = centre - 12.0;
+  // g(u) = log(spread / rows) - u: positive (descending) on (centre - 0.5, centre + 4),
+  // negative below centre - 0.5 (towards the plateau) and above centre + 4.
+  const auto g = [centre](double u) {
+    const double x = u - centre;
+    return -0.02 * (x + 0.5) * (x - 4.0) * (x < -0.5 ? std::exp(x + 0.5) : 1.0);
   };
-  const std::optional<SpectrumLevel> below = FindSpectrumLevel(failing(centre + 0.5), rows, guess);
-  ASSERT_TRUE(below.has_value());
-  EXPECT_NEAR(std::log(below->Av), centre + 0.5, kSpectrumLevelTolerance);
-  EXPECT_FALSE(below->at_bound);
-  const std::optional<SpectrumLevel> beyond = FindSpectrumLevel(failing(centre + 3.0), rows, guess);
-  ASSERT_TRUE(beyond.has_value());
-  EXPECT_NEAR(std::log(beyond->Av), fails_above, 1e-2);
-  EXPECT_TRUE(beyond->at_bound);
+  const auto evaluate = FromSpread(
+      [rows, g](double u) -> std::optional<double> { return rows * std::exp(u + g(u)); }, rows,
+      lo);
+  const std::optional<SpectrumLevel> level = FindSpectrumLevel(evaluate, rows, guess * 0.5);
+  ASSERT_TRUE(level.has_value());
+  EXPECT_NEAR(std::log(level->Av), centre + 4.0, kSpectrumLevelTolerance);
+  EXPECT_FALSE(level->at_bound);
 }
 
 // Profiles drawn from the prior itself (white noise of level Av through the rows' inverse, the

@@ -104,7 +104,7 @@ class OutputErrorProblem {
   Eigen::VectorXd ProfileStdAtKnots() const;
   // The profile at the solution's theta under the track spectrum's prior of `shape`
   // (SpectrumPriorRows on the knot values) in place of the roughness prior, its level Av
-  // estimated from the data (PosteriorWithEstimatedLevel): the knot values and their stds,
+  // estimated from the data (FindSpectrumLevel): the knot values and their stds,
   // marginal over the free parameters, relative to the profile's least-squares line over the
   // knots in [reference_x0_m, reference_x1_m] (the profile's level and slope are not in the
   // car body's accelerations). Nothing when the posterior cannot be factorized.

@@ -34,16 +34,26 @@ Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
 // marginal likelihood is largest (empirical Bayes). With H = M + G^T G / Av the posterior
 // information (M the data's, everything but this prior; it must hold what pins G's null space),
 // m its mean and u = log Av:
-//   -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) u + const,
-//   its slope in u:       rows(G) - e^-u spread(u),  spread = |G m|^2 + tr(G H^-1 G^T),
-// so the level is the fixed point of u <- log(spread(u) / rows) (the EM update, whose steps
-// shrink only linearly), found by the secant method on log(spread / rows) - u from Av_guess,
-// safeguarded by bisection within `log_range` either side of it, to kSpectrumLevelTolerance in
-// log Av. `spread(u)` evaluates the posterior at level e^u (nothing when H cannot be
-// factorized); the search's last evaluation is at the level it returns, so a caller may keep what
-// that evaluation computed. Nothing when the search ends on a level that cannot be evaluated.
+//   value(u) = -2 log p(data | Av) = -h^T H^-1 h + log det H + rows(G) u + const,
+//   its slope in u:                  rows(G) - e^-u spread(u),  spread = |G m|^2 + tr(G H^-1 G^T),
+// so the level is a fixed point of u <- log(spread(u) / rows) (the EM update, whose steps
+// shrink only linearly). The search: from Av_guess, the EM step, then the secant method on
+// log(spread / rows) - u, safeguarded by bisection within `log_range` either side of Av_guess, to
+// kSpectrumLevelTolerance in log Av; when it ends at an edge (of the range, or of where H can be
+// factorized) the value scanned over the range every kLevelScanStep, a second search from the
+// scan's lowest point and the lower value of the two ends. It is local otherwise: of two interior
+// minima, the one the guess leads to. `evaluate(u)` gives the
+// spread and the value at level e^u (the value up to a constant of the caller's choosing;
+// nothing when H cannot be factorized there); the search's last evaluation is at the level it
+// returns, so a caller may keep what that evaluation computed. Nothing when no level could be
+// evaluated or the search did not converge in kMaxLevelEvaluations.
 constexpr double kSpectrumLevelTolerance = 1e-4;  // in log Av: 0.01% in Av
-constexpr int kMaxLevelEvaluations = 100;         // bisection alone needs 18 over 24 decades
+constexpr int kMaxLevelEvaluations = 100;         // bisection alone needs 18 over 24 in log Av
+constexpr double kLevelScanStep = 2.0;            // in log Av: 13 levels over the default range
+struct SpectrumLevelPoint {
+  double spread = 0.0;
+  double value = 0.0;
+};
 struct SpectrumLevel {
   double Av = 0.0;
   // The likelihood still rose at the search's edge: the range's, or where H stopped being
@@ -52,8 +62,8 @@ struct SpectrumLevel {
   int evaluations = 0;
 };
 std::optional<SpectrumLevel> FindSpectrumLevel(
-    const std::function<std::optional<double>(double)>& spread, double rows, double Av_guess,
-    double log_range = 12.0);
+    const std::function<std::optional<SpectrumLevelPoint>(double)>& evaluate, double rows,
+    double Av_guess, double log_range = 12.0);
 
 // The posterior of the problem above at the level FindSpectrumLevel chooses, for the data's
 // information M and right-hand side h (H m = h) given dense: each evaluation a Cholesky

@@ -48,6 +48,11 @@ class SweepQR {
   };
 
   explicit SweepQR(Eigen::Index cols) : cols_(cols) {}
+  // Not copied (a copy would share the stages: SameStages says so where it is meant).
+  SweepQR(const SweepQR&) = delete;
+  SweepQR& operator=(const SweepQR&) = delete;
+  SweepQR(SweepQR&&) = default;
+  SweepQR& operator=(SweepQR&&) = default;
   // A sweep on this one's stages (shared, not copied; no stage may be added to either) without
   // its sparse rows, not factorized: the same data under other priors (AddRow, then Factorize).
   SweepQR SameStages() const;
