@@ -155,7 +155,7 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"FullFidelity", 2, 4, Fidelity::kFull, Innovation::kProjected, 0.0},
         Variant{"Literal", 3, 3, Fidelity::kPaper, Innovation::kLiteral, 0.0},
         Variant{"PierSprings", 3, 3, Fidelity::kPaper, Innovation::kProjected, 5e9}),
-    [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<Variant>& variant) { return variant.param.name; });
 
 }  // namespace
 }  // namespace railvbi
