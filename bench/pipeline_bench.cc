@@ -85,13 +85,12 @@ Config WrongStartJob() {
   return config;
 }
 
-void BM_CalibrateExample2(benchmark::State& state) {
-  Config config = WrongStartJob();
-  config.calibration.profile_intervals = state.range(1) != 0;
-  config.calibration.threads = static_cast<int>(state.range(2));
-  const int crossings = static_cast<int>(state.range(0));
+// `crossings` simulated crossings of `config` with the paper's filter's estimate each, at speeds
+// spread over 150-250 km/h (one: the config's), each with its own noise; *samples their total.
+std::vector<SmoothingCrossing> FilteredCrossings(const Config& config, int crossings,
+                                                 int* samples) {
   std::vector<SmoothingCrossing> inputs;
-  int samples = 0;
+  *samples = 0;
   for (int i = 0; i < crossings; ++i) {
     Config at = config;
     if (crossings > 1) at.run.speed_kmh = 150.0 + 100.0 * i / (crossings - 1);
@@ -101,8 +100,18 @@ void BM_CalibrateExample2(benchmark::State& state) {
     const Eigen::Matrix2d P = Covariance(sim);
     inputs.push_back(
         {"", sim.measured, P, RunFilterMethods(at, sim.measured, P, &notes).front(), true});
-    samples += sim.measured.num_samples();
+    *samples += sim.measured.num_samples();
   }
+  return inputs;
+}
+
+void BM_CalibrateExample2(benchmark::State& state) {
+  Config config = WrongStartJob();
+  config.calibration.profile_intervals = state.range(1) != 0;
+  config.calibration.threads = static_cast<int>(state.range(2));
+  int samples = 0;
+  const std::vector<SmoothingCrossing> inputs =
+      FilteredCrossings(config, static_cast<int>(state.range(0)), &samples);
   CalibrationOutcome outcome;
   for (auto _ : state) {
     outcome = RunCalibration(config, inputs);
@@ -148,6 +157,30 @@ void BM_CalibrateSpans(benchmark::State& state) {
   state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
 }
 BENCHMARK(BM_CalibrateSpans)
+    ->ArgName("spans")
+    ->Arg(2)
+    ->Arg(8)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+// The same on three crossings (150, 200, 250 km/h): several crossings' triangles are stacked
+// dense over the knots (GroupedQR), so their cost per sample still grows with the bridge's
+// length (docs/performance.md).
+void BM_CalibrateSpansThreeCrossings(benchmark::State& state) {
+  Config config = WrongStartJob();
+  config.bridge.spans = static_cast<int>(state.range(0));
+  config.run.modes_per_span = config.estimator.modes_per_span;
+  config.calibration.profile_intervals = false;
+  int samples = 0;
+  const std::vector<SmoothingCrossing> inputs = FilteredCrossings(config, 3, &samples);
+  for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["samples"] = samples;
+  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+}
+BENCHMARK(BM_CalibrateSpansThreeCrossings)
     ->ArgName("spans")
     ->Arg(2)
     ->Arg(8)
