@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <utility>
+
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/calibrate/projected_cost_function.h"
@@ -85,6 +87,14 @@ Config WrongStartJob() {
   return config;
 }
 
+// The samples a benchmark ran on and the process's peak resident memory, as its counters.
+void CountSamplesAndPeakMemory(int samples, benchmark::State* state) {
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  state->counters["samples"] = samples;
+  state->counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+}
+
 // `crossings` simulated crossings of `config` with the paper's filter's estimate each, at speeds
 // spread over 150-250 km/h (one: the config's), each with its own noise; *samples their total.
 std::vector<SmoothingCrossing> FilteredCrossings(const Config& config, int crossings,
@@ -120,10 +130,7 @@ void BM_CalibrateExample2(benchmark::State& state) {
   // The solver's own clocks: both stages, and the covariances with the intervals.
   state.counters["solve_s"] = outcome.smoother.report.solve_time_s;
   state.counters["covariance_s"] = outcome.smoother.report.covariance_time_s;
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  state.counters["samples"] = samples;
-  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+  CountSamplesAndPeakMemory(samples, &state);
 }
 BENCHMARK(BM_CalibrateExample2)
     ->ArgNames({"crossings", "intervals", "threads"})
@@ -140,53 +147,37 @@ BENCHMARK(BM_CalibrateExample2)
 // the intervals) on a bridge of `spans` default spans: how its cost grows with the bridge's
 // length (issue 11). The truth is simulated with the estimator's modes per span, not twice
 // them, so that 8 spans simulate in seconds.
-void BM_CalibrateSpans(benchmark::State& state) {
+Config SpansJob(int spans) {
   Config config = WrongStartJob();
-  config.bridge.spans = static_cast<int>(state.range(0));
+  config.bridge.spans = spans;
   config.run.modes_per_span = config.estimator.modes_per_span;
   config.calibration.profile_intervals = false;
-  const SimulatedCrossing sim = SimulateFromConfig(config);
-  std::vector<std::string> notes;
-  const Eigen::Matrix2d P = Covariance(sim);
-  const std::vector<SmoothingCrossing> inputs = {
-      {"", sim.measured, P, RunFilterMethods(config, sim.measured, P, &notes).front(), true}};
-  for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  state.counters["samples"] = sim.measured.num_samples();
-  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+  return config;
 }
-BENCHMARK(BM_CalibrateSpans)
-    ->ArgName("spans")
-    ->Arg(2)
-    ->Arg(8)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
 
-// The same on three crossings (150, 200, 250 km/h): several crossings' triangles are stacked
-// dense over the knots (GroupedQR), so their cost per sample still grows with the bridge's
-// length (docs/performance.md).
-void BM_CalibrateSpansThreeCrossings(benchmark::State& state) {
-  Config config = WrongStartJob();
-  config.bridge.spans = static_cast<int>(state.range(0));
-  config.run.modes_per_span = config.estimator.modes_per_span;
-  config.calibration.profile_intervals = false;
+void CalibrateSpans(benchmark::State& state, int crossings) {
+  const Config config = SpansJob(static_cast<int>(state.range(0)));
   int samples = 0;
-  const std::vector<SmoothingCrossing> inputs = FilteredCrossings(config, 3, &samples);
+  const std::vector<SmoothingCrossing> inputs = FilteredCrossings(config, crossings, &samples);
   for (auto _ : state) benchmark::DoNotOptimize(RunCalibration(config, inputs));
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  state.counters["samples"] = samples;
-  state.counters["peak_rss_MB"] = usage.ru_maxrss / 1024.0;
+  CountSamplesAndPeakMemory(samples, &state);
 }
-BENCHMARK(BM_CalibrateSpansThreeCrossings)
-    ->ArgName("spans")
-    ->Arg(2)
-    ->Arg(8)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+// BM_CalibrateSpans: one crossing; BM_CalibrateSpansThreeCrossings: three (150, 200, 250 km/h),
+// whose triangles are stacked dense over the knots (GroupedQR), so that their cost per sample
+// still grows with the bridge's length (docs/performance.md).
+const bool kCalibrateSpansRegistered = [] {
+  for (const auto& [name, crossings] :
+       {std::pair{"BM_CalibrateSpans", 1}, std::pair{"BM_CalibrateSpansThreeCrossings", 3}}) {
+    benchmark::RegisterBenchmark(name, CalibrateSpans, crossings)
+        ->ArgName("spans")
+        ->Arg(2)
+        ->Arg(8)
+        ->Unit(benchmark::kSecond)
+        ->Iterations(1)
+        ->UseRealTime();
+  }
+  return true;
+}();
 
 // Issue 9's comparison of outer loops on the default job's fine problem (4 modes per span, two
 // substeps, k 0.8, mc 1.2, E 0.85 in the estimator, no coarse stage): argument 0 the
