@@ -43,7 +43,8 @@ struct SearchEnd {
 // linear: the fixed point of u <- log(spread(u) / rows), the EM update of the level) from
 // `start`, kept in the bracket [a, b] (g > 0 below the root) within [lo, hi]: the EM step first,
 // then the secant through the last two points, converged when a secant step is below the
-// tolerance (an EM step alone underestimates the distance when the data are weak); bisection
+// tolerance (an EM step alone underestimates the distance when the data are weak; on a flat
+// stretch, where g repeats itself to the last digit, the steps double instead); bisection
 // when a step leaves the bracket (whose ends count as inside while they are the range's own,
 // unevaluated) or, the bracket closed, is not below half the step before last (Brent's
 // safeguard: the steps must shrink). A failed evaluation (H not positive definite: a prior too
@@ -52,12 +53,14 @@ std::optional<SearchEnd> SearchFrom(
     double start, double lo, double hi, double rows,
     const std::function<std::optional<SpectrumLevelPoint>(double)>& evaluate, int* evaluations) {
   double a = lo, b = hi;
-  bool a_open = true, b_open = true, failed_above = false;
+  bool a_open = true, b_open = true, failed_above = false, converged = false;
+  int own_evaluations = 0;  // this search's, against kMaxLevelEvaluations
   double latest_step = INFINITY, earlier_step = INFINITY;
   std::optional<double> previous_u, previous_g;
   double u = start;
   const auto at = [&](double level) {
     ++*evaluations;
+    ++own_evaluations;
     std::optional<SpectrumLevelPoint> point = evaluate(level);
     if (point && !(point->spread > 0.0 && std::isfinite(point->spread) &&
                    std::isfinite(point->value)))
@@ -83,9 +86,14 @@ std::optional<SearchEnd> SearchFrom(
         failed_above = false;
       }
       const bool secant = previous_g && *previous_g != g;
+      const double shortest =
+          previous_u ? 2.0 * std::abs(u - *previous_u) : 10.0 * kSpectrumLevelTolerance;
       next = secant ? u - g * (u - *previous_u) / (g - *previous_g)
-                    : u + std::copysign(std::max(std::abs(g), 10.0 * kSpectrumLevelTolerance), g);
-      if (secant && std::abs(next - u) < kSpectrumLevelTolerance) break;
+                    : u + std::copysign(std::max(std::abs(g), shortest), g);
+      if (secant && std::abs(next - u) < kSpectrumLevelTolerance) {
+        converged = true;
+        break;
+      }
       next = std::clamp(next, lo, hi);
       const bool inside =
           (next > a || (a_open && next == a)) && (next < b || (b_open && next == b));
@@ -97,7 +105,7 @@ std::optional<SearchEnd> SearchFrom(
     earlier_step = latest_step;
     latest_step = std::abs(next - u);
     if (b - a < kSpectrumLevelTolerance) break;
-    if (*evaluations >= kMaxLevelEvaluations) return std::nullopt;
+    if (own_evaluations >= kMaxLevelEvaluations) return std::nullopt;
     u = next;
     point = at(u);
   }
@@ -107,8 +115,9 @@ std::optional<SearchEnd> SearchFrom(
     point = at(u);
     if (!point) return std::nullopt;
   }
+  // At the factorizable region's edge unless a secant step converged there (a genuine root).
   return SearchEnd{u, point->value,
-                   u - lo < 1e-2 || hi - u < 1e-2 || (failed_above && b - u < 1e-2)};
+                   u - lo < 1e-2 || hi - u < 1e-2 || (failed_above && !converged && b - u < 1e-2)};
 }
 
 }  // namespace

@@ -168,6 +168,46 @@ TEST(SpectrumPrior, LevelSearchLooksBeyondAnEdgeForALowerMinimum) {
   EXPECT_FALSE(level->at_bound);
 }
 
+// A likelihood flat to the last digit of g on the way from the guess to its minimum (g rounds
+// to the same number at every level there): the steps double across it instead of crawling.
+TEST(SpectrumPrior, LevelSearchCrossesAFlatStretch) {
+  const double rows = 100.0, guess = 4e-7, centre = std::log(guess), lo = centre - 12.0;
+  const auto g = [centre](double u) { return u < centre + 2.0 ? 1e-15 : centre + 3.0 - u; };
+  const auto evaluate = FromSpread(
+      [rows, g](double u) -> std::optional<double> { return rows * std::exp(u + g(u)); }, rows,
+      lo);
+  const std::optional<SpectrumLevel> level = FindSpectrumLevel(evaluate, rows, guess);
+  ASSERT_TRUE(level.has_value());
+  EXPECT_NEAR(std::log(level->Av), centre + 3.0, kSpectrumLevelTolerance);
+  EXPECT_FALSE(level->at_bound);
+  EXPECT_LE(level->evaluations, 20);
+}
+
+// Data with nothing but noise put the level at the range's lower edge, after the scan and a
+// second search have evaluated elsewhere: the posterior returned is still the one at the
+// returned level (its mean and factor those of a fresh factorization there).
+TEST(SpectrumPrior, AnEdgeLevelKeepsItsOwnFactorization) {
+  const int n = 300;
+  const double noise = 5e-5;
+  const Eigen::SparseMatrix<double> G = SpectrumPriorRows(n, 0.25, SpectrumShape());
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) y(i) = noise * normal(rng);
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n) / (noise * noise);
+  const Eigen::VectorXd rhs = y / (noise * noise);
+  const std::optional<SpectrumPosterior> p = PosteriorWithEstimatedLevel(M, rhs, G, kGermanLowAv);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(p->at_bound);
+  EXPECT_GT(p->evaluations, 13);  // the scan ran
+  const Eigen::MatrixXd H = M + Eigen::MatrixXd(G.transpose() * G) / p->Av;
+  const Eigen::LLT<Eigen::MatrixXd> fresh(H);
+  const Eigen::MatrixXd L = fresh.matrixL(), kept = p->factor.matrixL();
+  EXPECT_LT((kept - L).cwiseAbs().maxCoeff(), 1e-9 * L.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd direct = fresh.solve(rhs);
+  EXPECT_LT((p->mean - direct).cwiseAbs().maxCoeff(), 1e-9 * direct.cwiseAbs().maxCoeff());
+}
+
 // Profiles drawn from the prior itself (white noise of level Av through the rows' inverse, the
 // first two knots at zero), observed with white noise: the level that maximizes the marginal
 // likelihood is the one that drew them, found to the search's tolerance (the likelihood's slope

@@ -46,7 +46,7 @@ Eigen::SparseMatrix<double> SpectrumPriorRows(int num_knots, double spacing_m,
 // spread and the value at level e^u (the value up to a constant of the caller's choosing;
 // nothing when H cannot be factorized there); the search's last evaluation is at the level it
 // returns, so a caller may keep what that evaluation computed. Nothing when no level could be
-// evaluated or the search did not converge in kMaxLevelEvaluations.
+// evaluated or no search converged in kMaxLevelEvaluations of its own.
 constexpr double kSpectrumLevelTolerance = 1e-4;  // in log Av: 0.01% in Av
 constexpr int kMaxLevelEvaluations = 100;         // bisection alone needs 18 over 24 in log Av
 constexpr double kLevelScanStep = 2.0;            // in log Av: 13 levels over the default range
