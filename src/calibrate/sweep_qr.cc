@@ -15,6 +15,45 @@ SweepQR SweepQR::SameStages() const {
   return out;
 }
 
+SweepQR::Stage SweepQR::SideBySide(std::vector<Stage> parts) {
+  if (parts.size() == 1) return std::move(parts.front());
+  Stage out;
+  Eigen::Index rows = 0, next_state = 0;
+  for (const Stage& part : parts) {
+    out.state_size += part.state_size;
+    rows += part.rows.rows();
+    next_state += part.transition.rows();
+    for (const Eigen::Index j : part.columns)
+      if (std::find(out.columns.begin(), out.columns.end(), j) == out.columns.end())
+        out.columns.push_back(j);
+  }
+  const Eigen::Index width = out.state_size + static_cast<Eigen::Index>(out.columns.size());
+  out.rows = Eigen::MatrixXd::Zero(rows, width);
+  out.transition = Eigen::MatrixXd::Zero(next_state, width);
+  Eigen::Index state = 0, row = 0, next_row = 0;
+  for (Stage& part : parts) {
+    const int d = part.state_size;
+    // Each block's state columns, then its columns at their places in the union.
+    const auto place = [&](const Eigen::MatrixXd& block, Eigen::Index row0, Eigen::MatrixXd* to) {
+      to->block(row0, state, block.rows(), d) = block.leftCols(d);
+      for (size_t k = 0; k < part.columns.size(); ++k) {
+        const Eigen::Index j = std::find(out.columns.begin(), out.columns.end(), part.columns[k]) -
+                               out.columns.begin();
+        to->col(out.state_size + j).segment(row0, block.rows()) = block.col(d + k);
+      }
+    };
+    CHECK_EQ(part.rows.rows(), static_cast<Eigen::Index>(part.row_index.size()))
+        << "SweepQR::SideBySide: a part's rows and their numbers";
+    if (part.rows.rows() > 0) place(part.rows, row, &out.rows);
+    if (part.transition.rows() > 0) place(part.transition, next_row, &out.transition);
+    out.row_index.insert(out.row_index.end(), part.row_index.begin(), part.row_index.end());
+    state += d;
+    row += part.rows.rows();
+    next_row += part.transition.rows();
+  }
+  return out;
+}
+
 void SweepQR::AddStage(Stage stage) {
   CHECK_EQ(stages_.use_count(), 1) << "SweepQR: a stage added to stages another sweep shares";
   CHECK_EQ(stage.rows.rows(), static_cast<Eigen::Index>(stage.row_index.size()))
@@ -47,8 +86,8 @@ bool SweepQR::Factorize() {
   // The rows' numbers a permutation of [0, rows), the columns inside z.
   std::vector<char> numbered(rows_, 0);
   const auto number = [&](Eigen::Index row) {
-    CHECK(row >= 0 && row < rows_ && !numbered[row]) << "SweepQR: row number " << row
-                                                     << " out of range or taken twice";
+    CHECK(row >= 0 && row < rows_ && !numbered[row])
+        << "SweepQR: row number " << row << " out of range or taken twice";
     numbered[row] = 1;
   };
   const auto inside = [&](Eigen::Index j) {
@@ -79,9 +118,9 @@ bool SweepQR::Factorize() {
   position_.assign(cols_, -1);
   column_at_.assign(cols_, -1);
   Eigen::Index next_position = 0;
-  Eigen::MatrixXd frontier(0, 0);              // over [x_{s+1}; frontier_columns]
+  Eigen::MatrixXd frontier(0, 0);  // over [x_{s+1}; frontier_columns]
   std::vector<Eigen::Index> frontier_columns;
-  std::vector<Eigen::Index> slot(cols_, -1);   // a global column's place in the stacked matrix
+  std::vector<Eigen::Index> slot(cols_, -1);  // a global column's place in the stacked matrix
   for (int s = S - 1; s >= 0; --s) {
     const Stage& stage = (*stages_)[s];
     Step& step = steps_[s];
@@ -136,8 +175,7 @@ bool SweepQR::Factorize() {
     const Eigen::Index rank_rows = std::min(height, width);
     step.eliminated = E;
     step.frontier_out = rank_rows - E;
-    const Eigen::MatrixXd R =
-        step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd R = step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
     step.final_rows = R.topRows(E);
     frontier = R.block(E, E, step.frontier_out, width - E);
     frontier_columns = step.frontier_columns;
@@ -199,8 +237,7 @@ void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
   Eigen::MatrixXd frontier(0, m);
   for (size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const Eigen::Index height =
-        step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
+    const Eigen::Index height = step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
     Eigen::MatrixXd v(height, m);
     for (Eigen::Index i = 0; i < step.eliminated; ++i)
       v.row(i) = coordinates.row(position_[step.eliminated_columns[i]]);
@@ -253,8 +290,8 @@ Eigen::MatrixXd SweepQR::SolveRTranspose(const Eigen::MatrixXd& x) const {
   // what they read themselves (frontier columns, x_s) taken off in turn.
   const Eigen::Index m = x.cols();
   Eigen::MatrixXd y(cols_, m);
-  Eigen::MatrixXd left = x;                 // x less the solved rows' share, by z's columns
-  Eigen::MatrixXd state_share(0, m);        // the solved rows' share of x_{s+1}
+  Eigen::MatrixXd left = x;           // x less the solved rows' share, by z's columns
+  Eigen::MatrixXd state_share(0, m);  // the solved rows' share of x_{s+1}
   for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
     const Step& step = steps_[s];
     const Stage& stage = (*stages_)[s];

@@ -27,7 +27,8 @@ SweepQR Factorized(const SweepProblem& p) {
   return qr;
 }
 
-void ExpectEqualsTheDenseQR(const SweepProblem& p) {
+// `knots`: how many of z's first columns are knots (by default, RandomSweepProblem's).
+void ExpectEqualsTheDenseQR(const SweepProblem& p, Eigen::Index knots = -1) {
   const SweepQR qr = Factorized(p);
   const Eigen::Index nz = p.A.cols(), rows = p.A.rows();
   ASSERT_EQ(qr.rows(), rows);
@@ -83,14 +84,15 @@ void ExpectEqualsTheDenseQR(const SweepProblem& p) {
     combinations.push_back(std::move(e));
   };
   for (Eigen::Index j = 0; j < nz; ++j) add({{j, 1.0}});
-  const Eigen::Index knots = nz - kFirstStarts - 2 * kEntering;
+  if (knots < 0) knots = nz - kFirstStarts - 2 * kEntering;
   for (Eigen::Index i = 1; i + 1 < knots; ++i) add({{i - 1, 1.0 / 6}, {i, 4.0 / 6}, {i + 1, -0.3}});
   const Eigen::VectorXd variance = qr.Variances(combinations);
   const Eigen::VectorXd expected_variance =
       R_dense.transpose().triangularView<Eigen::Lower>().solve(weights).colwise().squaredNorm();
   ASSERT_EQ(variance.size(), expected_variance.size());
   for (Eigen::Index c = 0; c < variance.size(); ++c)
-    EXPECT_NEAR(variance(c), expected_variance(c), 1e-9 * expected_variance(c)) << "combination " << c;
+    EXPECT_NEAR(variance(c), expected_variance(c), 1e-9 * expected_variance(c))
+        << "combination " << c;
 
   // R^-T: (A^T A)^-1 X = R^-1 R^-T X, and |R^-T x|^2 = x^T (A^T A)^-1 x.
   const Eigen::MatrixXd Y = qr.SolveRTranspose(X.topRows(nz));
@@ -107,6 +109,41 @@ class SweepQRTest : public ::testing::TestWithParam<std::tuple<int, int>> {};
 TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
   const auto [stages, knots] = GetParam();
   ExpectEqualsTheDenseQR(RandomSweepProblem(stages, knots, 11u + stages));
+}
+
+// Two independent chains on the same knots (two crossings of one track: their own states and
+// start states, the knots shared), the second begun a stage later and ended a stage earlier,
+// taken side by side stage by stage, equal the dense QR of their rows stacked.
+TEST(SweepQR, ChainsSideBySideEqualTheDenseQROfBoth) {
+  constexpr int kKnots = 40, kStages = 6;
+  const SweepProblem first = RandomSweepProblem(kStages, kKnots, 5u),
+                     second = RandomSweepProblem(kStages - 2, kKnots, 6u);
+  const Eigen::Index nz1 = first.A.cols(), starts2 = second.A.cols() - kKnots;
+  const Eigen::Index rows1 = first.A.rows(), rows2 = second.A.rows();
+  // The second chain's start states after the first's; its rows after the first's.
+  const auto column = [&](Eigen::Index j) { return j < kKnots ? j : j + nz1 - kKnots; };
+  SweepProblem both;
+  both.A = Eigen::MatrixXd::Zero(rows1 + rows2, nz1 + starts2);
+  both.A.topLeftCorner(rows1, nz1) = first.A;
+  for (Eigen::Index j = 0; j < second.A.cols(); ++j)
+    both.A.col(column(j)).tail(rows2) = second.A.col(j);
+  both.b.resize(rows1 + rows2);
+  both.b << first.b, second.b;
+  both.sparse = first.sparse;
+  for (auto [row, entries] : second.sparse) {
+    for (auto& entry : entries) entry.first = column(entry.first);
+    both.sparse.emplace_back(row + rows1, entries);
+  }
+  for (int s = 0; s < kStages; ++s) {
+    SweepQR::Stage part;
+    if (s >= 1 && s <= kStages - 2) {
+      part = second.stages[s - 1];
+      for (Eigen::Index& j : part.columns) j = column(j);
+      for (Eigen::Index& row : part.row_index) row += rows1;
+    }
+    both.stages.push_back(SweepQR::SideBySide({first.stages[s], part}));
+  }
+  ExpectEqualsTheDenseQR(both, kKnots);
 }
 
 // A sweep on the same (shared) stages under other sparse rows (here the priors' rows three times

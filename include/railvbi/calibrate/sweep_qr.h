@@ -40,12 +40,17 @@ namespace railvbi {
 class SweepQR {
  public:
   struct Stage {
-    int state_size = 0;                        // d_s (0 for the first stage)
-    std::vector<Eigen::Index> columns;         // columns_s, distinct
-    Eigen::MatrixXd rows;                      // r_s x (d_s + |columns_s|)
-    std::vector<Eigen::Index> row_index;       // r_s, the caller's numbers of those rows
-    Eigen::MatrixXd transition;                // d_{s+1} x (d_s + |columns_s|); none for the last
+    int state_size = 0;                   // d_s (0 for the first stage)
+    std::vector<Eigen::Index> columns;    // columns_s, distinct
+    Eigen::MatrixXd rows;                 // r_s x (d_s + |columns_s|)
+    std::vector<Eigen::Index> row_index;  // r_s, the caller's numbers of those rows
+    Eigen::MatrixXd transition;           // d_{s+1} x (d_s + |columns_s|); none for the last
   };
+  // One stage of independent chains on shared columns (several crossings of one track) taken
+  // side by side: the state the parts' states one after another, the columns their union (in the
+  // order first named), the rows the parts' rows one after another on it, the transition block
+  // diagonal. A part may be empty (no state, columns or rows: a chain not begun or ended there).
+  static Stage SideBySide(std::vector<Stage> parts);
 
   explicit SweepQR(Eigen::Index cols) : cols_(cols) {}
   // Not copied (a copy would share the stages: SameStages says so where it is meant).
@@ -111,15 +116,15 @@ class SweepQR {
   // the sparse rows'), their QR, how many of its rows became R's (`eliminated`) and the next
   // frontier's, and R's rows for the eliminated columns.
   struct Step {
-    Eigen::Index frontier_in = 0;               // the carried frontier's rows, on top
-    std::vector<Eigen::Index> appended;         // the caller's rows stacked below, in order
+    Eigen::Index frontier_in = 0;        // the carried frontier's rows, on top
+    std::vector<Eigen::Index> appended;  // the caller's rows stacked below, in order
     Eigen::HouseholderQR<Eigen::MatrixXd> qr;
     Eigen::Index eliminated = 0, frontier_out = 0;
-    int state_size = 0;                         // d_s: the stacked matrix's local columns
+    int state_size = 0;  // d_s: the stacked matrix's local columns
     // Columns of the stacked matrix: the eliminated ones (global), then d_s local, then the
     // frontier's global ones.
     std::vector<Eigen::Index> eliminated_columns, frontier_columns;
-    Eigen::MatrixXd final_rows;                 // eliminated x (all the stacked columns)
+    Eigen::MatrixXd final_rows;  // eliminated x (all the stacked columns)
   };
 
   Eigen::Index cols_;
