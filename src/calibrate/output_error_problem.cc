@@ -32,23 +32,27 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // below the profile likelihood's thresholds (0.5 and 1.92).
 constexpr double kProfiledCostTolerance = 2e-2;
 
-// The sweep's stages (InnerFactorization::kSweep), in samples: long enough that a stage's rows
+// The sweeps' stages, in samples: long enough that a stage's rows
 // outnumber the frontier it adds to, short enough that its pass carries few knots.
 constexpr int kSweepStageSamples = 64;
 
-// A crossing's steps cut into the sweep's stages: of kSweepStageSamples samples each, the last
-// one up to twice that (a short last stage could have fewer rows than the columns it is first to
-// read).
-struct SweepStages {
-  SweepStages(size_t num_steps, int substeps)
-      : steps(num_steps),
-        length(static_cast<size_t>(kSweepStageSamples) * substeps),
-        count(static_cast<int>(std::max<size_t>(1, num_steps / length))) {}
-  size_t Begin(int s) const { return s >= count ? steps : s * length; }
-  int Of(size_t k) const { return static_cast<int>(std::min<size_t>(count - 1, k / length)); }
-  size_t steps, length;
-  int count;
-};
+// A crossing's steps cut into the sweep's stages of kSweepStageSamples samples each, the last one
+// up to twice that (a short last stage could have fewer rows than the columns it is first to
+// read): each stage's first step, then the number of steps.
+std::vector<size_t> UniformStages(size_t num_steps, int substeps) {
+  const size_t length = static_cast<size_t>(kSweepStageSamples) * substeps;
+  const size_t count = std::max<size_t>(1, num_steps / length);
+  std::vector<size_t> begin(count + 1, num_steps);
+  for (size_t s = 0; s < count; ++s) begin[s] = s * length;
+  return begin;
+}
+
+// The stage (of `begin`'s) that holds step k: the last one beginning at or before it (stages may
+// be empty).
+int StageOf(const std::vector<size_t>& begin, size_t k) {
+  const int s = static_cast<int>(std::upper_bound(begin.begin(), begin.end(), k) - begin.begin()) - 1;
+  return std::clamp(s, 0, static_cast<int>(begin.size()) - 2);
+}
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -104,7 +108,8 @@ struct OutputErrorProblem::Linearization {
   MatrixPool* pool;  // the problem's: the factor's matrix comes from it and goes back to it
   Eigen::VectorXd theta;
   GroupedQR qr;
-  std::unique_ptr<SweepQR> sweep;  // instead of qr (InnerFactorization::kSweep, one crossing)
+  // Instead of qr: one crossing's sweep, or the joint one (InnerFactorization::kJointSweep).
+  std::unique_ptr<SweepQR> sweep;
   mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
   // One crossing's sweep only (the spectrum prior solves it again): the right-hand side, in the
@@ -185,38 +190,84 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     first_coupled_.push_back(std::move(first));
     coupled_until_.push_back(std::move(until));
   }
-  factorization_ =
-      SweepsHaveTheRows() ? InnerFactorization::kSweep : InnerFactorization::kStaircase;
+  factorization_ = !SweepsHaveTheRows(InnerFactorization::kSweep) ? InnerFactorization::kStaircase
+                   : num_crossings() > 1 && SweepsHaveTheRows(InnerFactorization::kJointSweep) &&
+                           JointSweepIsCheaper()
+                       ? InnerFactorization::kJointSweep
+                       : InnerFactorization::kSweep;
   OrderRows();
 }
 
-bool OutputErrorProblem::SweepsHaveTheRows() const {
+std::vector<std::vector<size_t>> OutputErrorProblem::SweepStageBegins(
+    InnerFactorization factorization) const {
+  std::vector<std::vector<size_t>> begins;
+  for (int c = 0; c < num_crossings(); ++c)
+    begins.push_back(UniformStages(residuals_[c].size(), substeps_));
+  if (factorization != InnerFactorization::kJointSweep) return begins;
+  // The knot the axles have reached by each step (the largest read so far).
+  const auto reached = [&](int c) {
+    std::vector<int> out;
+    int knot = -1;
+    for (const auto& residual : residuals_[c]) {
+      for (const int k : residual->knots()) knot = std::max(knot, k);
+      out.push_back(knot);
+    }
+    return out;
+  };
+  const std::vector<int> reached_0 = reached(0);
+  const std::vector<size_t>& begin_0 = begins[0];
+  for (int c = 1; c < num_crossings(); ++c) {
+    const std::vector<int> reached_c = reached(c);
+    std::vector<size_t>& begin = begins[c];
+    begin.assign(begin_0.size(), reached_c.size());
+    begin[0] = 0;
+    for (size_t s = 1; s + 1 < begin_0.size(); ++s) {
+      begin[s] = std::lower_bound(reached_c.begin(), reached_c.end(), reached_0[begin_0[s]]) -
+                 reached_c.begin();
+    }
+  }
+  return begins;
+}
+
+bool OutputErrorProblem::JointSweepIsCheaper() const { return false; }
+
+bool OutputErrorProblem::SweepsHaveTheRows(InnerFactorization factorization) const {
   // The first crossing's roughness rows (one per knot) are due with the knots they read, and an
   // entering mode's two start rows with its two start states; a later crossing's knots have only
-  // its measurements, two rows per sample.
+  // its measurements, two rows per sample (in the joint sweep, the later crossings' together at
+  // each stage).
+  const std::vector<std::vector<size_t>> begins = SweepStageBegins(factorization);
+  const int S = static_cast<int>(begins[0].size()) - 1;
+  std::vector<int> rows(S, 0), columns(S, 0);
   for (int c = 1; c < num_crossings(); ++c) {
     const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
-    const SweepStages stages(residuals.size(), substeps_);
-    std::vector<int> rows(stages.count, 0), columns(stages.count, 0);
+    const int stages = static_cast<int>(begins[c].size()) - 1;
+    if (factorization != InnerFactorization::kJointSweep) {
+      rows.assign(stages, 0);
+      columns.assign(stages, 0);
+    }
     std::vector<char> read(num_coefficients_, 0);
     for (size_t k = 0; k < residuals.size(); ++k) {
-      const int s = stages.Of(k);
+      const int s = StageOf(begins[c], k);
       if ((k + 1) % substeps_ == 0) rows[s] += 2;
       for (const int knot : residuals[k]->knots()) {
         if (!read[knot]) ++columns[s];
         read[knot] = 1;
       }
     }
-    columns[0] += 4;  // the car body's start states: no prior row reads them
-    for (int s = 0; s < stages.count; ++s)
-      if (rows[s] < columns[s]) return false;
+    columns[StageOf(begins[c], 0)] += 4;  // the car body's start states: no prior row reads them
+    if (factorization != InnerFactorization::kJointSweep)
+      for (int s = 0; s < stages; ++s)
+        if (rows[s] < columns[s]) return false;
   }
+  for (int s = 0; s < S && factorization == InnerFactorization::kJointSweep; ++s)
+    if (rows[s] < columns[s]) return false;
   return true;
 }
 
 void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
-  CHECK(factorization == InnerFactorization::kStaircase || SweepsHaveTheRows())
-      << "set_factorization: a crossing's sweep would have fewer rows than columns at a stage";
+  CHECK(factorization == InnerFactorization::kStaircase || SweepsHaveTheRows(factorization))
+      << "set_factorization: a sweep would have fewer rows than columns at a stage";
   factorization_ = factorization;
   OrderRows();
   at_.reset();
@@ -224,6 +275,35 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
 
 void OutputErrorProblem::OrderRows() {
   const int C = num_crossings(), K = num_coefficients_;
+  if (factorization_ != InnerFactorization::kStaircase) {
+    stage_begin_ = SweepStageBegins(factorization_);
+    stage_knots_.assign(C, {});
+    for (int c = 0; c < C; ++c) {
+      const std::vector<size_t>& begin = stage_begin_[c];
+      for (size_t s = 0; s + 1 < begin.size(); ++s) {
+        std::vector<int> knots;
+        for (size_t k = begin[s]; k < begin[s + 1]; ++k) {
+          const std::vector<int>& read = residuals_[c][k]->knots();
+          knots.insert(knots.end(), read.begin(), read.end());
+        }
+        std::sort(knots.begin(), knots.end());
+        knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+        stage_knots_[c].push_back(std::move(knots));
+      }
+    }
+  }
+  if (factorization_ == InnerFactorization::kJointSweep) {
+    // One sweep on all of z, its rows numbered in Linearize's order.
+    std::vector<Eigen::Index> all(nz_);
+    std::iota(all.begin(), all.end(), Eigen::Index{0});
+    groups_.assign(1, {});
+    groups_[0].columns = all;
+    sweep_column_.assign(C, all);
+    group_row0_.assign(C, 0);
+    row_position_.resize(rows_);
+    std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
+    return;
+  }
   if (factorization_ == InnerFactorization::kSweep) {
     // A group per crossing: its measurement rows, (the first's) the roughness and gauge rows,
     // its start rows, each in Linearize's order (with one crossing, that order itself); on the
@@ -389,13 +469,35 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   StepTerms terms;
   if (!EvaluateSteps(theta, threads, &L, &terms)) return nullptr;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
-  if (factorization_ == InnerFactorization::kSweep) {
-    std::vector<std::unique_ptr<SweepQR>> sweeps;
-    for (int c = 0; c < num_crossings(); ++c) {
-      sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
-      FillSweep(c, terms, threads, L, sweeps.back().get(), &b);
+  if (factorization_ != InnerFactorization::kStaircase) {
+    // Each crossing's stages; the first's sweep (or the joint one) carries the gauge, over the
+    // knots its stages read.
+    const int C = num_crossings();
+    std::vector<std::vector<SweepQR::Stage>> parts(C);
+    for (int c = 0; c < C; ++c) parts[c] = CrossingStages(c, terms, threads, L, &b);
+    const bool joint = factorization_ == InnerFactorization::kJointSweep || C == 1;
+    std::vector<std::vector<int>> knots_read = stage_knots_[0];
+    for (int c = 1; c < C && joint; ++c) {
+      for (size_t s = 0; s < knots_read.size(); ++s) {
+        std::vector<int>& knots = knots_read[s];
+        knots.insert(knots.end(), stage_knots_[c][s].begin(), stage_knots_[c][s].end());
+        std::sort(knots.begin(), knots.end());
+        knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+      }
     }
-    if (num_crossings() == 1) {
+    std::vector<SweepQR::Stage> gauge = GaugeStages(knots_read, 0);
+    std::vector<std::unique_ptr<SweepQR>> sweeps;
+    for (int c = 0; c < (joint ? 1 : C); ++c) {
+      sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
+      for (size_t s = 0; s < parts[c].size(); ++s) {
+        std::vector<SweepQR::Stage> side;
+        for (int p = joint ? 0 : c; p < (joint ? C : c + 1); ++p)
+          side.push_back(std::move(parts[p][s]));
+        if (c == 0) side.push_back(std::move(gauge[s]));
+        sweeps.back()->AddStage(SweepQR::SideBySide(std::move(side)));
+      }
+    }
+    if (joint) {
       L.sweep = std::move(sweeps.front());
     } else {
       L.qr.StartSweeps(nz_, groups_, std::move(sweeps), &pool_);
@@ -576,7 +678,7 @@ std::vector<OutputErrorProblem::PriorRow> OutputErrorProblem::PriorRows() const 
   for (int g = 0; g < 2; ++g) {
     PriorRow row{0, {}, targets(g)};
     // The sweeps carry the gauge in their stages (FillSweep): no entries here.
-    if (factorization_ != InnerFactorization::kSweep)
+    if (factorization_ == InnerFactorization::kStaircase)
       for (int i = 0; i < K; ++i) row.entries.emplace_back(KnotColumn(i), gauge(i, g));
     rows.push_back(std::move(row));
   }
@@ -605,7 +707,7 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
   Eigen::Index row = measurement_rows_;
   for (PriorRow& prior : PriorRows()) {
     (*b)(row_position_[row]) = prior.rhs;
-    if (factorization_ == InnerFactorization::kSweep) {
+    if (factorization_ != InnerFactorization::kStaircase) {
       if (!prior.entries.empty()) {
         AddSweepRow(row, prior.crossing, std::move(prior.entries),
                     L.sweep ? L.sweep.get() : &L.qr.GroupSweep(prior.crossing));
@@ -622,9 +724,9 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
   }
 }
 
-void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
-                                   const Linearization& L, SweepQR* sweep,
-                                   Eigen::VectorXd* b) const {
+std::vector<SweepQR::Stage> OutputErrorProblem::CrossingStages(int c, const StepTerms& terms,
+                                                               int threads, const Linearization& L,
+                                                               Eigen::VectorXd* b) const {
   const int n = n_;
   const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
   const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
@@ -634,17 +736,14 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
   const CrossingDynamics& dynamics = *dynamics_[c];
   const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
   const Eigen::Vector2d& w = measurement_info_[c];
-  const SweepStages stages_of(num_steps, substeps_);
-  const int S = stages_of.count;
-  const auto boundary = [&](int s) { return stages_of.Begin(s); };
+  const std::vector<size_t>& begin = stage_begin_[c];
+  const int S = static_cast<int>(begin.size()) - 1;
   // A measurement row's number (Linearize's order) from its step; a row's number in the sweep.
   const auto measurement_row = [&](size_t k, int d) {
     return measurement_row0_[c] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
   };
   const auto sweep_row = [&](Eigen::Index row) { return row_position_[row] - group_row0_[c]; };
   const auto column = [&](Eigen::Index j) { return sweep_column_[c][j]; };
-  // The first crossing carries the gauge.
-  const bool gauge = c == 0;
 
   // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows).
   {
@@ -666,17 +765,17 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
       std::swap(phi[1], phi[2]);
     }
   }
-  // A state first coupled after the first stage vibrates freely until then: free_map is the map
-  // from its (q_0, q_1) to its first two steps' values in the stage it enters, by its own row of
-  // each step's recurrence.
+  // A state first coupled after the crossing's first steps vibrates freely until then: free_map
+  // is the map from its (q_0, q_1) to its first two steps' values in the stage it enters, by its
+  // own row of each step's recurrence.
   std::vector<Eigen::Matrix2d> free_map(n, Eigen::Matrix2d::Identity());
   for (int i = 0; i < n; ++i) {
-    if (first[i] < boundary(1) || first[i] >= num_steps) continue;
-    const size_t entry = boundary(stages_of.Of(first[i]));
+    if (first[i] >= num_steps) continue;
+    const size_t entry = begin[StageOf(begin, first[i])];
     Eigen::Matrix2d& F = free_map[i];  // rows: the values at steps k and k + 1
     for (size_t k = 0; k < entry; ++k) {
       const std::optional<std::pair<double, double>> row = steps[k].FreeRow(i);
-      CHECK(row) << "FillSweep: state " << i << " coupled at step " << k << " before its stage";
+      CHECK(row) << "CrossingStages: state " << i << " coupled at step " << k << " before its stage";
       const auto [a, b_k] = *row;
       const Eigen::RowVector2d next = a * F.row(0) + b_k * F.row(1);
       F.row(0) = F.row(1);
@@ -686,46 +785,24 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
 
   // Each stage's rows and transition, from its own pass (the stages side by side). Its local
   // state: the states coupled before its first step and again at or after it (the car body, the
-  // modes of the spans the axles are on or have just left), at its first two steps, and the
-  // gauge's two running sums; a state first coupled within the stage reads z's start states
-  // through free_map; a span's modes drop out once no later step couples them; the knots its
-  // steps read are its columns of z. The gauge, a sum over every knot, is carried as sums in the
-  // stages' states (each knot added by the first stage that reads it, the knots no stage reads
-  // by the first) and is the last stage's two rows: no row of the sweep reads every knot. (With
-  // several crossings, the first's sweep carries the gauge.)
-  std::vector<std::vector<int>> stage_knots(S);
-  std::vector<int> owner(num_coefficients_, 0);
-  for (int s = S - 1; s >= 0; --s) {
-    std::vector<int>& knots = stage_knots[s];
-    for (size_t k = boundary(s); k < boundary(s + 1); ++k)
-      knots.insert(knots.end(), residuals[k]->knots().begin(), residuals[k]->knots().end());
-    std::sort(knots.begin(), knots.end());
-    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
-    for (const int knot : knots) owner[knot] = s;
-  }
-  std::vector<char> read(num_coefficients_, 0);
-  for (const std::vector<int>& knots : stage_knots)
-    for (const int knot : knots) read[knot] = 1;
-  std::vector<int> unread;
-  for (int knot = 0; knot < num_coefficients_; ++knot)
-    if (!read[knot]) unread.push_back(knot);
-  Eigen::MatrixX2d gauge_coefficients;
-  Eigen::Vector2d gauge_targets;
-  GaugeRows(&gauge_coefficients, &gauge_targets);
-  const Eigen::Index gauge_row = measurement_rows_ + (num_coefficients_ - 2);
+  // modes of the spans the axles are on or have just left), at its first two steps; a state first
+  // coupled within the stage reads z's start states through free_map; a span's modes drop out
+  // once no later step couples them; the knots its steps read are its columns of z. A stage
+  // before the crossing's first step or after its last (the joint sweep's) is empty.
   std::vector<SweepQR::Stage> stages(S);
   ParallelFor(S, threads, [&](int s) {
-    const size_t k0 = boundary(s), k1 = boundary(s + 1);
+    const size_t k0 = begin[s], k1 = begin[s + 1];
+    const bool last = k1 >= num_steps;
     std::vector<int> local, entering, next_local;
     for (int i = 0; i < n; ++i) {
-      if (s > 0 && first[i] < k0 && until[i] > k0) {
+      if (first[i] < k0 && until[i] > k0 && k0 < num_steps) {
         local.push_back(i);
-      } else if (first[i] < k1 && (s == 0 || first[i] >= k0)) {
+      } else if (first[i] >= k0 && first[i] < k1) {
         entering.push_back(i);
       }
-      if (s + 1 < S && first[i] < k1 && until[i] > k1) next_local.push_back(i);
+      if (!last && first[i] < k1 && until[i] > k1) next_local.push_back(i);
     }
-    const std::vector<int>& knots = stage_knots[s];
+    const std::vector<int>& knots = stage_knots_[c][s];
     const Eigen::Index nl = static_cast<Eigen::Index>(local.size()),
                        ne = static_cast<Eigen::Index>(entering.size()),
                        nk = static_cast<Eigen::Index>(knots.size());
@@ -770,56 +847,71 @@ void OutputErrorProblem::FillSweep(int c, const StepTerms& terms, int threads,
       transition.row(a) = q[0].row(next_local[a]);
       transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
     }
-    // In the stage's form: [the local state, the gauge's sums; z's columns: the entering states'
-    // start states (their two columns turned into those by free_map), the knots read, (the first
-    // stage) the knots no stage reads].
-    const Eigen::Index sums = s > 0 && gauge ? 2 : 0, state_size = 2 * nl + sums;
-    const std::vector<int> no_knots;
-    const std::vector<int>& extra = s == 0 && gauge ? unread : no_knots;
-    const Eigen::Index globals = 2 * ne + nk + static_cast<Eigen::Index>(extra.size());
+    // In the stage's form: [the local state; z's columns: the entering states' start states
+    // (their two columns turned into those by free_map), the knots read].
+    const Eigen::Index globals = 2 * ne + nk;
     const auto in_z = [&](const Eigen::MatrixXd& pass) {
-      Eigen::MatrixXd out = Eigen::MatrixXd::Zero(pass.rows(), state_size + globals);
+      Eigen::MatrixXd out(pass.rows(), 2 * nl + globals);
       out.leftCols(2 * nl) = pass.leftCols(2 * nl);
       for (Eigen::Index e = 0; e < ne; ++e) {
         const Eigen::Matrix2d& F = free_map[entering[e]];
         const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
-        out.col(state_size + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
-        out.col(state_size + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
+        out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
+        out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
       }
-      out.middleCols(state_size + 2 * ne, nk) = pass.rightCols(nk);
+      out.rightCols(nk) = pass.rightCols(nk);
       return out;
     };
-    // The gauge's sums after this stage: what they held and the knots the stage owns (none
-    // without the gauge).
-    Eigen::MatrixXd sums_after = Eigen::MatrixXd::Zero(gauge ? 2 : 0, state_size + globals);
-    if (sums > 0) sums_after.block(0, 2 * nl, 2, 2).setIdentity();
-    for (Eigen::Index j = 0; j < nk && gauge; ++j) {
-      if (owner[knots[j]] == s)
-        sums_after.col(state_size + 2 * ne + j) = gauge_coefficients.row(knots[j]).transpose();
-    }
-    for (size_t j = 0; j < extra.size(); ++j)
-      sums_after.col(state_size + 2 * ne + nk + j) = gauge_coefficients.row(extra[j]).transpose();
-    stage.state_size = static_cast<int>(state_size);
+    stage.state_size = static_cast<int>(2 * nl);
     for (const int i : entering) {
       stage.columns.push_back(column(QIndex(c, 0) + i));
       stage.columns.push_back(column(QIndex(c, 1) + i));
     }
     for (const int knot : knots) stage.columns.push_back(column(KnotColumn(knot)));
-    for (const int knot : extra) stage.columns.push_back(column(KnotColumn(knot)));
-    if (s + 1 < S) {
-      stage.rows = in_z(rows.topRows(row));
-      stage.transition.resize(transition.rows() + sums_after.rows(), state_size + globals);
-      stage.transition << in_z(transition), sums_after;
-    } else {
-      stage.rows.resize(row + sums_after.rows(), state_size + globals);
-      stage.rows << in_z(rows.topRows(row)), sums_after;
-      if (gauge) {  // the gauge's rows
-        stage.row_index.push_back(sweep_row(gauge_row));
-        stage.row_index.push_back(sweep_row(gauge_row + 1));
-      }
-    }
+    stage.rows = in_z(rows.topRows(row));
+    if (!last) stage.transition = in_z(transition);
   });
-  for (SweepQR::Stage& stage : stages) sweep->AddStage(std::move(stage));
+  return stages;
+}
+
+std::vector<SweepQR::Stage> OutputErrorProblem::GaugeStages(
+    const std::vector<std::vector<int>>& knots_read, int c) const {
+  // The gauge, a sum over every knot, is carried as two running sums in the stages' states and
+  // is the last stage's two rows: no row of the sweep reads every knot.
+  const int S = static_cast<int>(knots_read.size());
+  std::vector<int> owner(num_coefficients_, -1);
+  for (int s = S - 1; s >= 0; --s)
+    for (const int knot : knots_read[s]) owner[knot] = s;
+  Eigen::MatrixX2d gauge;
+  Eigen::Vector2d targets;
+  GaugeRows(&gauge, &targets);
+  const Eigen::Index gauge_row = measurement_rows_ + (num_coefficients_ - 2);
+  std::vector<SweepQR::Stage> stages(S);
+  for (int s = 0; s < S; ++s) {
+    SweepQR::Stage& stage = stages[s];
+    stage.state_size = s > 0 ? 2 : 0;
+    std::vector<int> added;
+    for (const int knot : knots_read[s])
+      if (owner[knot] == s) added.push_back(knot);
+    for (int knot = 0; knot < num_coefficients_ && s == 0; ++knot)
+      if (owner[knot] < 0) added.push_back(knot);
+    // The sums after this stage: what they held and the knots it adds.
+    Eigen::MatrixXd sums(2, stage.state_size + static_cast<Eigen::Index>(added.size()));
+    if (s > 0) sums.leftCols(2).setIdentity();
+    for (size_t j = 0; j < added.size(); ++j) {
+      stage.columns.push_back(sweep_column_[c][KnotColumn(added[j])]);
+      sums.col(stage.state_size + static_cast<Eigen::Index>(j)) = gauge.row(added[j]).transpose();
+    }
+    if (s + 1 < S) {
+      stage.rows.resize(0, sums.cols());
+      stage.transition = std::move(sums);
+    } else {
+      stage.rows = std::move(sums);
+      const auto sweep_row = [&](Eigen::Index row) { return row_position_[row] - group_row0_[c]; };
+      stage.row_index = {sweep_row(gauge_row), sweep_row(gauge_row + 1)};
+    }
+  }
+  return stages;
 }
 
 bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {

@@ -165,7 +165,8 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
 // with the recurrence on the samples, and on 3 spans (spans entered and left mid-crossing, modes
 // that enter through their free vibration) with two steps per sample interval and the robust
 // loss's weights on the samples (a few lost); two crossings (a second one faster, with other
-// noise: each crossing's sweep, their triangles stacked) on 2 spans and, with the weights, on 3.
+// noise: each crossing's sweep, their triangles stacked, and the joint sweep over both) on 2
+// spans and, with the weights, on 3.
 // The bars are the two evaluations' rounding, not the factorizations': each forms the
 // measurement rows (second differences of states, over dt^2) along its own path (the sweep from
 // every stage's start, the staircase from the crossing's), whose rounding is about
@@ -188,52 +189,76 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     SmootherOptions options = s.options;
     options.substeps = spans == 2 ? 1 : 2;
     const VbiModel model = MakeEstimatorModel(s.config, true);
-    OutputErrorProblem sweep(model, inputs, options), staircase(model, inputs, options);
-    ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
+    OutputErrorProblem staircase(model, inputs, options);
     staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+    // With two crossings, the sweeps per crossing (triangles stacked) and the joint sweep.
+    std::vector<OutputErrorProblem::InnerFactorization> sweeps = {
+        OutputErrorProblem::InnerFactorization::kSweep};
+    if (num_crossings == 2) sweeps.push_back(OutputErrorProblem::InnerFactorization::kJointSweep);
     const std::string which =
         std::to_string(spans) + " spans, " + std::to_string(num_crossings) + " crossings";
     if (spans == 3) {  // the robust loss's weights, lost samples among them
-      std::vector<Eigen::VectorXd> weights = sweep.measurement_weights();
+      std::vector<Eigen::VectorXd> weights = staircase.measurement_weights();
       std::mt19937 rng(9);
       std::uniform_real_distribution<double> unit(0.0, 1.0);
       for (Eigen::VectorXd& w : weights)
         for (Eigen::Index k = 0; k < w.size(); ++k)
           w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
-      sweep.set_measurement_weights(weights);
       staircase.set_measurement_weights(weights);
     }
-    Eigen::VectorXd theta = sweep.theta();
+    Eigen::VectorXd theta = staircase.theta();
     theta(kSpringK) = 0.05;
     theta(kBodyMassMc) = -0.03;
     theta(kModulusE) = 0.04;
-    const std::optional<double> cost = sweep.CostAt(theta), expected = staircase.CostAt(theta);
-    ASSERT_TRUE(cost && expected) << which;
-    EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << which;
-    const auto near = [&](const auto& a, const auto& b, double tolerance, const char* what) {
-      ASSERT_EQ(a.size(), b.size()) << what;
-      EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
-          << what << ", " << which;
-    };
-    near(sweep.ProfileAtKnots(), staircase.ProfileAtKnots(), 5e-7, "profile");
-    near(sweep.ProfileStdAtKnots(), staircase.ProfileStdAtKnots(), 1e-9, "profile std");
-    near(sweep.ReducedGradient(), staircase.ReducedGradient(), 1e-8, "gradient");
-    near(*sweep.ParameterCovariance(), *staircase.ParameterCovariance(), 1e-9, "covariance");
-    for (int c = 0; c < num_crossings; ++c) {
-      near(sweep.WhitenedMeasurementResiduals()[c], staircase.WhitenedMeasurementResiduals()[c],
-           2e-8, "residuals");
-      near(sweep.NullResiduals(2)[1][c], staircase.NullResiduals(2)[1][c], 1e-8, "null residuals");
-    }
-    const auto spectrum = sweep.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
+    const std::optional<double> expected = staircase.CostAt(theta);
+    ASSERT_TRUE(expected) << which;
+    const Eigen::VectorXd profile = staircase.ProfileAtKnots(),
+                          profile_std = staircase.ProfileStdAtKnots(),
+                          gradient = staircase.ReducedGradient();
+    const Eigen::MatrixXd covariance = *staircase.ParameterCovariance();
+    const std::vector<Eigen::MatrixX2d> residuals = staircase.WhitenedMeasurementResiduals(),
+                                        null_residuals = staircase.NullResiduals(2)[1];
     const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
-    ASSERT_TRUE(spectrum && spectrum_expected) << which;
-    EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << which;
-    near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
-    near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
-    const OutputErrorSummary a = sweep.Calibrate(), b = staircase.Calibrate();
-    // The steps' gain ratios can round apart near the minimum; the minimum is the same.
-    EXPECT_NEAR(a.iterations, b.iterations, 1) << which;
-    near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
+    ASSERT_TRUE(spectrum_expected) << which;
+    const OutputErrorSummary expected_summary = staircase.Calibrate();
+    for (const OutputErrorProblem::InnerFactorization factorization : sweeps) {
+      OutputErrorProblem sweep(model, inputs, options);
+      if (factorization == OutputErrorProblem::InnerFactorization::kSweep) {
+        ASSERT_EQ(sweep.factorization(), factorization) << which;
+      } else {
+        sweep.set_factorization(factorization);
+      }
+      const std::string what =
+          which + (factorization == OutputErrorProblem::InnerFactorization::kSweep
+                       ? ", per crossing"
+                       : ", joint");
+      sweep.set_measurement_weights(staircase.measurement_weights());
+      const std::optional<double> cost = sweep.CostAt(theta);
+      ASSERT_TRUE(cost) << what;
+      EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << what;
+      const auto near = [&](const auto& a, const auto& b, double tolerance, const char* quantity) {
+        ASSERT_EQ(a.size(), b.size()) << quantity;
+        EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
+            << quantity << ", " << what;
+      };
+      near(sweep.ProfileAtKnots(), profile, 5e-7, "profile");
+      near(sweep.ProfileStdAtKnots(), profile_std, 1e-9, "profile std");
+      near(sweep.ReducedGradient(), gradient, 1e-8, "gradient");
+      near(*sweep.ParameterCovariance(), covariance, 1e-9, "covariance");
+      for (int c = 0; c < num_crossings; ++c) {
+        near(sweep.WhitenedMeasurementResiduals()[c], residuals[c], 2e-8, "residuals");
+        near(sweep.NullResiduals(2)[1][c], null_residuals[c], 1e-8, "null residuals");
+      }
+      const auto spectrum = sweep.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
+      ASSERT_TRUE(spectrum) << what;
+      EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << what;
+      near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
+      near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
+      const OutputErrorSummary a = sweep.Calibrate();
+      // The steps' gain ratios can round apart near the minimum; the minimum is the same.
+      EXPECT_NEAR(a.iterations, expected_summary.iterations, 1) << what;
+      near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
+    }
   }
 }
 

@@ -65,13 +65,18 @@ struct OutputErrorOptions {
 // recursion of the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
-  // The inner problem's factorization, both exact: staircases over the whole single-shooting
-  // matrix (their work grows with the square of a crossing's length), or each crossing by
-  // SweepQR over the crossing cut into stages (multiple shooting: its work grows with the
-  // length); with several crossings either is a GroupedQR, one group per crossing. The
-  // constructor takes the sweep unless a crossing's sweep would be short of rows
-  // (SweepsHaveTheRows).
-  enum class InnerFactorization { kStaircase, kSweep };
+  // The inner problem's factorization, all exact: staircases over the whole single-shooting
+  // matrix (their work grows with the square of a crossing's length); or each crossing by SweepQR
+  // over the crossing cut into stages (multiple shooting: its work grows with the length), with
+  // several crossings a GroupedQR, one group per crossing, whose stacked triangles are dense over
+  // the knots (their work grows with the cube of the profile's length); or one SweepQR over the
+  // track for every crossing (kJointSweep): the crossings cut into stages at the same track
+  // positions, each stage every crossing's rows side by side on their states and the knots
+  // there, so the work grows linearly with the length and, per stage, with the square of the
+  // crossings' states. With one crossing the two sweeps are the same. The constructor takes a
+  // sweep unless a crossing's would be short of rows (SweepsHaveTheRows), the joint one when
+  // JointSweepIsCheaper.
+  enum class InnerFactorization { kStaircase, kSweep, kJointSweep };
   void set_factorization(InnerFactorization factorization);
   InnerFactorization factorization() const { return factorization_; }
 
@@ -200,9 +205,17 @@ class OutputErrorProblem {
   // the first has only its measurements for its knots, two rows per sample: a low sample rate at
   // a high speed (more knots passed per sample than two) leaves it short, and the staircases,
   // which take every crossing's rows together in that case, are used instead.
-  bool SweepsHaveTheRows() const;
+  bool SweepsHaveTheRows(InnerFactorization factorization) const;
+  // Per crossing its sweep stages' first steps, then its number of steps: kSweepStageSamples
+  // samples each; for the joint sweep the first crossing's so, and every other crossing's cut
+  // where its axles reach the knot the first crossing's had reached there.
+  std::vector<std::vector<size_t>> SweepStageBegins(InnerFactorization factorization) const;
+  // Whether the joint sweep's estimated work per factorization (its stages' dense QRs) is below
+  // the per-crossing sweeps' (each crossing's triangle written out and the stacked triangles').
+  bool JointSweepIsCheaper() const;
   // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
-  // sweeps sweep_column_ and group_row0_ (the rows' structure does not depend on theta).
+  // sweeps sweep_column_, group_row0_, stage_begin_ and stage_knots_ (the rows' structure does not
+  // depend on theta).
   void OrderRows();
   // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
   // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
@@ -212,8 +225,14 @@ class OutputErrorProblem {
                      StepTerms* terms) const;
   void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
                      Eigen::VectorXd* b) const;
-  void FillSweep(int crossing, const StepTerms& terms, int threads, const Linearization& lin,
-                 SweepQR* sweep, Eigen::VectorXd* b) const;
+  // A crossing's part of each sweep stage (its own states, its start states and knots; z's
+  // columns numbered as its sweep's), and the gauge's part: its two running sums over the knots
+  // (each added at the first of `knots_read`'s stages that reads it, the knots none reads at the
+  // first) and, at the last stage, its two rows.
+  std::vector<SweepQR::Stage> CrossingStages(int crossing, const StepTerms& terms, int threads,
+                                             const Linearization& lin, Eigen::VectorXd* b) const;
+  std::vector<SweepQR::Stage> GaugeStages(const std::vector<std::vector<int>>& knots_read,
+                                          int crossing) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
   // The priors' rows in Linearize's order (after the measurements'): the roughness rows (one per
   // interior knot), the gauge's two, the bridge's start states' (per crossing); each its
@@ -277,6 +296,10 @@ class OutputErrorProblem {
   // row in the row layout.
   std::vector<std::vector<Eigen::Index>> sweep_column_;
   std::vector<Eigen::Index> group_row0_;
+  // Per crossing its stages' first steps (SweepStageBegins) and per stage the knots its steps
+  // read, sorted.
+  std::vector<std::vector<size_t>> stage_begin_;
+  std::vector<std::vector<std::vector<int>>> stage_knots_;
   // The linearizations' factor matrices, reused: as many as a calibration step holds at once
   // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
   // group and the stacked one. Before at_, which returns its matrices to it when destroyed.
