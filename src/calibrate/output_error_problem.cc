@@ -17,10 +17,10 @@
 #include "railvbi/calibrate/refined_kinematics.h"
 #include "railvbi/calibrate/split_recurrence_step.h"
 #include "railvbi/calibrate/sweep_qr.h"
+#include "railvbi/core/input_error.h"
 #include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
 #include "railvbi/core/triangular_gram.h"
-#include "railvbi/core/input_error.h"
 
 namespace railvbi {
 namespace {
@@ -36,6 +36,11 @@ constexpr double kProfiledCostTolerance = 2e-2;
 // outnumber the frontier it adds to, short enough that its pass carries few knots.
 constexpr int kSweepStageSamples = 64;
 
+// JointSweepIsCheaper's estimates of the two factorizations' work are in this ratio where the
+// two calibrations measured equally fast (ten crossings on 2 spans: 7.92 s and 7.91 s, the
+// estimates 2.9e8 and 5.8e8); the joint sweep is taken below it.
+constexpr double kJointSweepWorkRatio = 0.5;
+
 // A crossing's steps cut into the sweep's stages of kSweepStageSamples samples each, the last one
 // up to twice that (a short last stage could have fewer rows than the columns it is first to
 // read): each stage's first step, then the number of steps.
@@ -50,7 +55,8 @@ std::vector<size_t> UniformStages(size_t num_steps, int substeps) {
 // The stage (of `begin`'s) that holds step k: the last one beginning at or before it (stages may
 // be empty).
 int StageOf(const std::vector<size_t>& begin, size_t k) {
-  const int s = static_cast<int>(std::upper_bound(begin.begin(), begin.end(), k) - begin.begin()) - 1;
+  const int s =
+      static_cast<int>(std::upper_bound(begin.begin(), begin.end(), k) - begin.begin()) - 1;
   return std::clamp(s, 0, static_cast<int>(begin.size()) - 2);
 }
 
@@ -99,8 +105,8 @@ struct OutputErrorProblem::Linearization {
   // the first caller (safe from concurrent ones).
   const Eigen::MatrixXd& UpperR() const {
     std::call_once(upper_r_formed, [this] {
-      upper_r = sweep ? sweep->UpperR()
-                      : Eigen::MatrixXd(qr.RBlock().triangularView<Eigen::Upper>());
+      upper_r =
+          sweep ? sweep->UpperR() : Eigen::MatrixXd(qr.RBlock().triangularView<Eigen::Upper>());
     });
     return upper_r;
   }
@@ -229,7 +235,36 @@ std::vector<std::vector<size_t>> OutputErrorProblem::SweepStageBegins(
   return begins;
 }
 
-bool OutputErrorProblem::JointSweepIsCheaper() const { return false; }
+bool OutputErrorProblem::JointSweepIsCheaper() const {
+  // A factorization's work, roughly: a joint stage is a dense QR of about its width cubed (every
+  // crossing's state there and the knots alive at it: read at it, or before and after it); the
+  // stacked triangles' QR about C K^3 (each dense over the knots).
+  const std::vector<std::vector<size_t>> begins = SweepStageBegins(InnerFactorization::kJointSweep);
+  const int C = num_crossings(), K = num_coefficients_, S = static_cast<int>(begins[0].size()) - 1;
+  std::vector<int> first_stage(K, S), last_stage(K, -1);
+  std::vector<double> width(S, 0.0);
+  for (int c = 0; c < C; ++c) {
+    const size_t num_steps = residuals_[c].size();
+    for (size_t k = 0; k < num_steps; ++k) {
+      const int s = StageOf(begins[c], k);
+      for (const int knot : residuals_[c][k]->knots()) {
+        first_stage[knot] = std::min(first_stage[knot], s);
+        last_stage[knot] = std::max(last_stage[knot], s);
+      }
+    }
+    for (int s = 0; s < S; ++s) {
+      const size_t k0 = begins[c][s];
+      for (int i = 0; i < n_ && k0 < num_steps; ++i)
+        if (first_coupled_[c][i] < k0 && coupled_until_[c][i] > k0) width[s] += 2.0;
+    }
+  }
+  for (int knot = 0; knot < K; ++knot)
+    for (int s = first_stage[knot]; s <= last_stage[knot]; ++s) width[s] += 1.0;
+  double joint = 0.0;
+  for (const double w : width) joint += w * w * w;
+  const double stacked = C * std::pow(static_cast<double>(K), 3);
+  return joint < kJointSweepWorkRatio * stacked;
+}
 
 bool OutputErrorProblem::SweepsHaveTheRows(InnerFactorization factorization) const {
   // The first crossing's roughness rows (one per knot) are due with the knots they read, and an
@@ -529,7 +564,6 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   return lin;
 }
 
-
 void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
                                        Eigen::VectorXd* b_out) const {
   Linearization& L = *lin;
@@ -598,7 +632,8 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
       for (const int i : step.coupled()) reads_knots[i] = 1;
       for (int i = 0; i < n; ++i) reads_knots[i] = reads_knots[i] && alive[i];
       if (from < hi)
-        step.Advance(knots_of[0], knots_of[1], from, hi - from, &reads_knots, &scratch, knots_of[2]);
+        step.Advance(knots_of[0], knots_of[1], from, hi - from, &reads_knots, &scratch,
+                     knots_of[2]);
       for (size_t i = 0; i < knots.size(); ++i) {
         const Eigen::Index column = KnotColumn(knots[i]);
         if (column >= lo && column < hi)
@@ -619,8 +654,9 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
           const Eigen::Index at = row_local_[row];
           if (from < hi) {
             const auto carried = Eigen::seq(from, hi - 1);
-            A.row(at)(carried) = wd * (knots_of[2].row(d)(carried) -
-                                       2.0 * knots_of[1].row(d)(carried) + knots_of[0].row(d)(carried));
+            A.row(at)(carried) =
+                wd * (knots_of[2].row(d)(carried) - 2.0 * knots_of[1].row(d)(carried) +
+                      knots_of[0].row(d)(carried));
           }
           if (!carries_starts) continue;
           A.row(at).segment(StartColumn(c), 2 * n) =
@@ -644,7 +680,8 @@ double OutputErrorProblem::MeasurementRhs(int crossing, int sample, int channel,
   const double weighted =
       sqrt_weights_[crossing](sample - 1) * measurement_info_[crossing](channel);
   const double dt = dynamics_[crossing]->dt_s(), inv_dt2 = 1.0 / (dt * dt);
-  return weighted * measured_[crossing](sample, channel) - weighted * inv_dt2 * phi_second_difference;
+  return weighted * measured_[crossing](sample, channel) -
+         weighted * inv_dt2 * phi_second_difference;
 }
 
 void OutputErrorProblem::GaugeRows(Eigen::MatrixX2d* coefficients, Eigen::Vector2d* targets) const {
@@ -775,7 +812,8 @@ std::vector<SweepQR::Stage> OutputErrorProblem::CrossingStages(int c, const Step
     Eigen::Matrix2d& F = free_map[i];  // rows: the values at steps k and k + 1
     for (size_t k = 0; k < entry; ++k) {
       const std::optional<std::pair<double, double>> row = steps[k].FreeRow(i);
-      CHECK(row) << "CrossingStages: state " << i << " coupled at step " << k << " before its stage";
+      CHECK(row) << "CrossingStages: state " << i << " coupled at step " << k
+                 << " before its stage";
       const auto [a, b_k] = *row;
       const Eigen::RowVector2d next = a * F.row(0) + b_k * F.row(1);
       F.row(0) = F.row(1);
@@ -1018,8 +1056,9 @@ OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& optio
     const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
     // The undamped (Gauss-Newton) step within step_tolerance stds: the minimum is here to within
     // the tolerance, and what a step would still gain is down at the cost's rounding.
-    const bool at_minimum = (H.ldlt().solve(-g).cwiseAbs().array() <=
-                             options.step_tolerance * posterior_std.array()).all();
+    const bool at_minimum =
+        (H.ldlt().solve(-g).cwiseAbs().array() <= options.step_tolerance * posterior_std.array())
+            .all();
     const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
     const auto along = [&](double alpha) {
       Eigen::VectorXd t = theta_;
@@ -1324,10 +1363,9 @@ OutputErrorProblem::SpectrumPosteriorBySweep(const Eigen::SparseMatrix<double>& 
     latest = std::move(sweep);
     // -2 log p(data | Av) up to a constant: the residual's square and log det of the whole
     // information (the start states' block, which the prior does not touch, is the constant).
-    const double value = y.bottomRows(y.rows() - nz_).squaredNorm() +
-                         2.0 * diagonal.array().log().sum() + rows * u;
-    return SpectrumLevelPoint{(G * mean).squaredNorm() + variance.head(spectrum_rows).sum(),
-                              value};
+    const double value =
+        y.bottomRows(y.rows() - nz_).squaredNorm() + 2.0 * diagonal.array().log().sum() + rows * u;
+    return SpectrumLevelPoint{(G * mean).squaredNorm() + variance.head(spectrum_rows).sum(), value};
   };
   const std::optional<SpectrumLevel> level =
       FindSpectrumLevel(evaluate, rows, kGermanLowAv_m2radpm);

@@ -44,7 +44,17 @@ SweepQR::Stage SweepQR::SideBySide(std::vector<Stage> parts) {
     };
     CHECK_EQ(part.rows.rows(), static_cast<Eigen::Index>(part.row_index.size()))
         << "SweepQR::SideBySide: a part's rows and their numbers";
-    if (part.rows.rows() > 0) place(part.rows, row, &out.rows);
+    if (part.rows.rows() > 0) {
+      place(part.rows, row, &out.rows);
+      Stage::Block block{row, part.rows.rows(), {}};
+      for (int i = 0; i < d; ++i) block.reads.push_back(state + i);
+      for (const Eigen::Index j : part.columns)
+        block.reads.push_back(
+            out.state_size +
+            (std::find(out.columns.begin(), out.columns.end(), j) - out.columns.begin()));
+      std::sort(block.reads.begin(), block.reads.end());
+      out.blocks.push_back(std::move(block));
+    }
     if (part.transition.rows() > 0) place(part.transition, next_row, &out.transition);
     out.row_index.insert(out.row_index.end(), part.row_index.begin(), part.row_index.end());
     state += d;
@@ -148,9 +158,48 @@ bool SweepQR::Factorize() {
 
     step.state_size = d;
     step.frontier_in = frontier.rows();
-    step.appended = stage.row_index;
+    // The stage's rows: the blocks of more rows than they read reduced to their triangles (on the
+    // stage's local columns), then the other rows as they are.
+    const Eigen::Index local_width = stage.rows.cols();
+    std::vector<char> in_reduced(stage.rows.rows(), 0);
+    std::vector<Eigen::MatrixXd> triangles;  // on the stage's local columns
+    step.reduced.clear();
+    step.reduced_kept = step.reduced_dropped = 0;
+    for (const Stage::Block& block : stage.blocks) {
+      const Eigen::Index reads = static_cast<Eigen::Index>(block.reads.size());
+      if (block.rows <= reads) continue;
+      ReducedBlock reduced;
+      Eigen::MatrixXd local(block.rows, reads);
+      for (Eigen::Index k = 0; k < reads; ++k)
+        local.col(k) = stage.rows.col(block.reads[k]).segment(block.row0, block.rows);
+      reduced.qr.compute(local);
+      reduced.kept = reads;
+      const Eigen::MatrixXd R = reduced.qr.matrixQR().topRows(reads).triangularView<Eigen::Upper>();
+      Eigen::MatrixXd& triangle = triangles.emplace_back(Eigen::MatrixXd::Zero(reads, local_width));
+      for (Eigen::Index k = 0; k < reads; ++k) triangle.col(block.reads[k]) = R.col(k);
+      for (Eigen::Index i = block.row0; i < block.row0 + block.rows; ++i) {
+        reduced.rows.push_back(stage.row_index[i]);
+        in_reduced[i] = 1;
+      }
+      step.reduced_kept += reads;
+      step.reduced_dropped += block.rows - reads;
+      step.reduced.push_back(std::move(reduced));
+    }
+    Eigen::MatrixXd stage_rows(step.reduced_kept + stage.rows.rows(), local_width);
+    Eigen::Index stage_row = 0;
+    for (const Eigen::MatrixXd& triangle : triangles) {
+      stage_rows.middleRows(stage_row, triangle.rows()) = triangle;
+      stage_row += triangle.rows();
+    }
+    step.appended.clear();
+    for (Eigen::Index i = 0; i < stage.rows.rows(); ++i) {
+      if (in_reduced[i]) continue;
+      stage_rows.row(stage_row++) = stage.rows.row(i);
+      step.appended.push_back(stage.row_index[i]);
+    }
+    stage_rows.conservativeResize(stage_row, local_width);
     for (const int g : rows_at[s]) step.appended.push_back(sparse_rows_[g].row_index);
-    const Eigen::Index height = step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
+    const Eigen::Index height = step.height();
     Eigen::MatrixXd W = Eigen::MatrixXd::Zero(height, width);
     // The frontier, carried back through x_{s+1} = T_s [x_s; z(columns_s)].
     const auto scatter = [&](const Eigen::MatrixXd& block, Eigen::Index row0) {
@@ -164,8 +213,8 @@ bool SweepQR::Factorize() {
       for (size_t i = 0; i < frontier_columns.size(); ++i)
         W.col(slot[frontier_columns[i]]).head(step.frontier_in) += frontier.col(next_d + i);
     }
-    scatter(stage.rows, step.frontier_in);
-    Eigen::Index row = step.frontier_in + stage.rows.rows();
+    scatter(stage_rows, step.frontier_in);
+    Eigen::Index row = step.frontier_in + stage_rows.rows();
     for (const int g : rows_at[s]) {
       for (const auto& [j, value] : sparse_rows_[g].entries) W(row, slot[j]) += value;
       ++row;
@@ -204,10 +253,20 @@ void SweepQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
   Eigen::MatrixXd frontier(0, m);
   for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
     const Step& step = steps_[s];
-    Eigen::MatrixXd v(step.frontier_in + static_cast<Eigen::Index>(step.appended.size()), m);
+    Eigen::MatrixXd v(step.height(), m);
     v.topRows(step.frontier_in) = frontier;
-    for (size_t i = 0; i < step.appended.size(); ++i)
-      v.row(step.frontier_in + i) = x.row(step.appended[i]);
+    Eigen::Index row = step.frontier_in;
+    for (const ReducedBlock& reduced : step.reduced) {  // its triangle's rows in v, the rest below
+      const Eigen::Index r = static_cast<Eigen::Index>(reduced.rows.size());
+      Eigen::MatrixXd u(r, m);
+      for (Eigen::Index i = 0; i < r; ++i) u.row(i) = x.row(reduced.rows[i]);
+      u.applyOnTheLeft(reduced.qr.householderQ().adjoint());
+      v.middleRows(row, reduced.kept) = u.topRows(reduced.kept);
+      row += reduced.kept;
+      out.middleRows(rest, r - reduced.kept) = u.bottomRows(r - reduced.kept);
+      rest += r - reduced.kept;
+    }
+    for (size_t i = 0; i < step.appended.size(); ++i) v.row(row + i) = x.row(step.appended[i]);
     v.applyOnTheLeft(step.qr.householderQ().adjoint());
     for (Eigen::Index i = 0; i < step.eliminated; ++i)
       out.row(position_[step.eliminated_columns[i]]) = v.row(i);
@@ -230,24 +289,33 @@ void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
   for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
     const Step& step = steps_[s];
     rest_at[s] = rest;
-    rest += step.frontier_in + static_cast<Eigen::Index>(step.appended.size()) - step.eliminated -
-            step.frontier_out;
+    rest += step.reduced_dropped + step.height() - step.eliminated - step.frontier_out;
   }
   Eigen::MatrixXd out(rows_, m);
   Eigen::MatrixXd frontier(0, m);
   for (size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const Eigen::Index height = step.frontier_in + static_cast<Eigen::Index>(step.appended.size());
+    const Eigen::Index height = step.height();
     Eigen::MatrixXd v(height, m);
     for (Eigen::Index i = 0; i < step.eliminated; ++i)
       v.row(i) = coordinates.row(position_[step.eliminated_columns[i]]);
     v.middleRows(step.eliminated, step.frontier_out) = frontier;
     const Eigen::Index below = height - step.eliminated - step.frontier_out;
-    v.bottomRows(below) = x.middleRows(rest_at[s], below);
+    v.bottomRows(below) = x.middleRows(rest_at[s] + step.reduced_dropped, below);
     v.applyOnTheLeft(step.qr.householderQ());
     frontier = v.topRows(step.frontier_in);
-    for (size_t i = 0; i < step.appended.size(); ++i)
-      out.row(step.appended[i]) = v.row(step.frontier_in + i);
+    Eigen::Index row = step.frontier_in, dropped = rest_at[s];
+    for (const ReducedBlock& reduced : step.reduced) {
+      const Eigen::Index r = static_cast<Eigen::Index>(reduced.rows.size());
+      Eigen::MatrixXd u(r, m);
+      u.topRows(reduced.kept) = v.middleRows(row, reduced.kept);
+      u.bottomRows(r - reduced.kept) = x.middleRows(dropped, r - reduced.kept);
+      u.applyOnTheLeft(reduced.qr.householderQ());
+      for (Eigen::Index i = 0; i < r; ++i) out.row(reduced.rows[i]) = u.row(i);
+      row += reduced.kept;
+      dropped += r - reduced.kept;
+    }
+    for (size_t i = 0; i < step.appended.size(); ++i) out.row(step.appended[i]) = v.row(row + i);
   }
   x = out;
 }

@@ -17,9 +17,9 @@
 #include "railvbi/evaluate/parameter_figure.h"
 #include "railvbi/io/parameters_files.h"
 #include "railvbi/io/smoother_files.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
-#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/smoother_stage.h"
 #include "railvbi/pipeline/smoother_start.h"
 
@@ -274,11 +274,16 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   r.initial_cost = s.initial_cost;
   r.final_cost = s.final_cost;
   r.solve_time_s = s.time_s;
-  const bool swept = problem.factorization() == OutputErrorProblem::InnerFactorization::kSweep;
+  using Factorization = OutputErrorProblem::InnerFactorization;
+  const Factorization factorization = problem.factorization();
   r.linear_solver =
-      !swept ? "output error: staircase Householder QR of the inner problem"
+      factorization == Factorization::kStaircase
+          ? "output error: staircase Householder QR of the inner problem"
       : problem.num_crossings() == 1
           ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
+      : factorization == Factorization::kJointSweep
+          ? "output error: Householder QR of the inner problem, swept over the track's stages, "
+            "the crossings side by side"
           : "output error: Householder QR of the inner problem, swept over each crossing's "
             "stages, the crossings' triangles stacked";
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
@@ -300,7 +305,8 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   ReadEstimates(problem, config, &out);
   ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)
-    AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std, options.num_threads), &*out.report);
+    AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std, options.num_threads),
+                           &*out.report);
   r.covariance_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

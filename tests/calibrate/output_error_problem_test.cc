@@ -15,11 +15,11 @@
 #include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/core/interpolation.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/compare_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/simulation.h"
-#include "railvbi/io/solver_options.h"
 #include "railvbi/pipeline/smoother_stage.h"
 
 namespace railvbi {
@@ -165,8 +165,8 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
 // with the recurrence on the samples, and on 3 spans (spans entered and left mid-crossing, modes
 // that enter through their free vibration) with two steps per sample interval and the robust
 // loss's weights on the samples (a few lost); two crossings (a second one faster, with other
-// noise: each crossing's sweep, their triangles stacked, and the joint sweep over both) on 2
-// spans and, with the weights, on 3.
+// noise, starting further along and ending further along: each crossing's sweep, their triangles
+// stacked, and the joint sweep over both) on 2 spans and, with the weights, on 3.
 // The bars are the two evaluations' rounding, not the factorizations': each forms the
 // measurement rows (second differences of states, over dt^2) along its own path (the sweep from
 // every stage's start, the staircase from the crossing's), whose rounding is about
@@ -181,6 +181,9 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     Config faster = config;
     faster.run.speed_kmh = 330.0;
     faster.run.tail_s = 0.4;  // further along the track: knots of its own at the end
+    // Starting 12 m on (the stages are 10 m long at the first crossing's speed): the joint
+    // sweep's first stage without it.
+    faster.run.start_x_m = config.run.start_x_m + 12.0;
     faster.measurement.seed = 4;
     const SmallProblem s(config), second(faster);
     std::vector<SmoothingCrossing> crossings = s.crossings;
@@ -223,11 +226,11 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     const OutputErrorSummary expected_summary = staircase.Calibrate();
     for (const OutputErrorProblem::InnerFactorization factorization : sweeps) {
       OutputErrorProblem sweep(model, inputs, options);
-      if (factorization == OutputErrorProblem::InnerFactorization::kSweep) {
-        ASSERT_EQ(sweep.factorization(), factorization) << which;
-      } else {
-        sweep.set_factorization(factorization);
-      }
+      // The constructor takes a sweep (with one crossing the only one).
+      ASSERT_NE(sweep.factorization(), OutputErrorProblem::InnerFactorization::kStaircase) << which;
+      if (num_crossings == 1)
+        ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep) << which;
+      sweep.set_factorization(factorization);
       const std::string what =
           which + (factorization == OutputErrorProblem::InnerFactorization::kSweep
                        ? ", per crossing"

@@ -28,13 +28,14 @@ struct SweepProblem {
   std::vector<std::pair<Eigen::Index, std::vector<std::pair<Eigen::Index, double>>>> sparse;
 };
 
-inline SweepProblem RandomSweepProblem(int num_stages, int knots, unsigned seed) {
+inline SweepProblem RandomSweepProblem(int num_stages, int knots, unsigned seed,
+                                       int rows_per_stage = kRowsPerStage) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
   std::uniform_int_distribution<int> state(2, 6);
   const Eigen::Index nz = knots + kFirstStarts + 2 * kEntering;
   const Eigen::Index rows =
-      kRowsPerStage * num_stages + (knots - 2) + (kFirstStarts + 2 * kEntering);
+      rows_per_stage * num_stages + (knots - 2) + (kFirstStarts + 2 * kEntering);
   std::vector<Eigen::Index> number(rows);  // the caller's numbering: a shuffle
   std::iota(number.begin(), number.end(), 0);
   std::shuffle(number.begin(), number.end(), rng);
@@ -59,7 +60,7 @@ inline SweepProblem RandomSweepProblem(int num_stages, int knots, unsigned seed)
       for (int j = 0; j < 2; ++j) stage.columns.push_back(knots + kFirstStarts + 2 * (s - 1) + j);
     }
     const Eigen::Index width = d + static_cast<Eigen::Index>(stage.columns.size());
-    stage.rows = Eigen::MatrixXd::NullaryExpr(kRowsPerStage, width, [&] { return normal(rng); });
+    stage.rows = Eigen::MatrixXd::NullaryExpr(rows_per_stage, width, [&] { return normal(rng); });
     const int next = s + 1 < num_stages ? state(rng) : 0;
     stage.transition = Eigen::MatrixXd::NullaryExpr(next, width, [&] { return normal(rng); });
     const auto written_out = [&](const Eigen::MatrixXd& local) {
@@ -69,7 +70,7 @@ inline SweepProblem RandomSweepProblem(int num_stages, int knots, unsigned seed)
       return out;
     };
     const Eigen::MatrixXd written = written_out(stage.rows);
-    for (Eigen::Index i = 0; i < kRowsPerStage; ++i) {
+    for (Eigen::Index i = 0; i < rows_per_stage; ++i) {
       stage.row_index.push_back(number[next_row++]);
       p.A.row(stage.row_index.back()) = written.row(i);
     }

@@ -113,37 +113,42 @@ TEST_P(SweepQRTest, EqualsTheDenseQROfTheWholeMatrix) {
 
 // Two independent chains on the same knots (two crossings of one track: their own states and
 // start states, the knots shared), the second begun a stage later and ended a stage earlier,
-// taken side by side stage by stage, equal the dense QR of their rows stacked.
+// taken side by side stage by stage, equal the dense QR of their rows stacked: with as few rows
+// per stage as a part reads, and with three times as many (each part's block then reduced to its
+// triangle before the stage is stacked).
 TEST(SweepQR, ChainsSideBySideEqualTheDenseQROfBoth) {
   constexpr int kKnots = 40, kStages = 6;
-  const SweepProblem first = RandomSweepProblem(kStages, kKnots, 5u),
-                     second = RandomSweepProblem(kStages - 2, kKnots, 6u);
-  const Eigen::Index nz1 = first.A.cols(), starts2 = second.A.cols() - kKnots;
-  const Eigen::Index rows1 = first.A.rows(), rows2 = second.A.rows();
-  // The second chain's start states after the first's; its rows after the first's.
-  const auto column = [&](Eigen::Index j) { return j < kKnots ? j : j + nz1 - kKnots; };
-  SweepProblem both;
-  both.A = Eigen::MatrixXd::Zero(rows1 + rows2, nz1 + starts2);
-  both.A.topLeftCorner(rows1, nz1) = first.A;
-  for (Eigen::Index j = 0; j < second.A.cols(); ++j)
-    both.A.col(column(j)).tail(rows2) = second.A.col(j);
-  both.b.resize(rows1 + rows2);
-  both.b << first.b, second.b;
-  both.sparse = first.sparse;
-  for (auto [row, entries] : second.sparse) {
-    for (auto& entry : entries) entry.first = column(entry.first);
-    both.sparse.emplace_back(row + rows1, entries);
-  }
-  for (int s = 0; s < kStages; ++s) {
-    SweepQR::Stage part;
-    if (s >= 1 && s <= kStages - 2) {
-      part = second.stages[s - 1];
-      for (Eigen::Index& j : part.columns) j = column(j);
-      for (Eigen::Index& row : part.row_index) row += rows1;
+  for (const int rows_per_stage : {kRowsPerStage, 3 * kRowsPerStage}) {
+    SCOPED_TRACE(rows_per_stage);
+    const SweepProblem first = RandomSweepProblem(kStages, kKnots, 5u, rows_per_stage),
+                       second = RandomSweepProblem(kStages - 2, kKnots, 6u, rows_per_stage);
+    const Eigen::Index nz1 = first.A.cols(), starts2 = second.A.cols() - kKnots;
+    const Eigen::Index rows1 = first.A.rows(), rows2 = second.A.rows();
+    // The second chain's start states after the first's; its rows after the first's.
+    const auto column = [&](Eigen::Index j) { return j < kKnots ? j : j + nz1 - kKnots; };
+    SweepProblem both;
+    both.A = Eigen::MatrixXd::Zero(rows1 + rows2, nz1 + starts2);
+    both.A.topLeftCorner(rows1, nz1) = first.A;
+    for (Eigen::Index j = 0; j < second.A.cols(); ++j)
+      both.A.col(column(j)).tail(rows2) = second.A.col(j);
+    both.b.resize(rows1 + rows2);
+    both.b << first.b, second.b;
+    both.sparse = first.sparse;
+    for (auto [row, entries] : second.sparse) {
+      for (auto& entry : entries) entry.first = column(entry.first);
+      both.sparse.emplace_back(row + rows1, entries);
     }
-    both.stages.push_back(SweepQR::SideBySide({first.stages[s], part}));
+    for (int s = 0; s < kStages; ++s) {
+      SweepQR::Stage part;
+      if (s >= 1 && s <= kStages - 2) {
+        part = second.stages[s - 1];
+        for (Eigen::Index& j : part.columns) j = column(j);
+        for (Eigen::Index& row : part.row_index) row += rows1;
+      }
+      both.stages.push_back(SweepQR::SideBySide({first.stages[s], part}));
+    }
+    ExpectEqualsTheDenseQR(both, kKnots);
   }
-  ExpectEqualsTheDenseQR(both, kKnots);
 }
 
 // A sweep on the same (shared) stages under other sparse rows (here the priors' rows three times

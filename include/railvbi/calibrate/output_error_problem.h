@@ -60,9 +60,9 @@ struct OutputErrorOptions {
 // state), is a linear least-squares problem solved by Householder QR (no normal equations: the
 // gauge and the priors span 1e12 in scale), in staircase form (StaircaseQR): a state depends
 // only on the knots the axles have reached, so with the rows backwards in time and the knots
-// backwards in x each row starts where its crossing's axles had got to. theta takes Levenberg-Marquardt
-// steps on the reduced cost (variable projection, Kaufman's Jacobian from the sensitivity
-// recursion of the states to theta), under the Gaussian prior of SmootherOptions.
+// backwards in x each row starts where its crossing's axles had got to. theta takes
+// Levenberg-Marquardt steps on the reduced cost (variable projection, Kaufman's Jacobian from the
+// sensitivity recursion of the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
   // The inner problem's factorization, all exact: staircases over the whole single-shooting

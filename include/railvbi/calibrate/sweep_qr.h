@@ -45,6 +45,15 @@ class SweepQR {
     Eigen::MatrixXd rows;                 // r_s x (d_s + |columns_s|)
     std::vector<Eigen::Index> row_index;  // r_s, the caller's numbers of those rows
     Eigen::MatrixXd transition;           // d_{s+1} x (d_s + |columns_s|); none for the last
+    // Optional (SideBySide's parts): blocks of consecutive rows each reading only some of the
+    // stage's local columns (indices into [x_s; columns_s], increasing). A block of more rows than
+    // it reads is reduced to its triangle by a QR of its own before the stage is stacked: a wide
+    // stage of many parts stacks their triangles, not their rows.
+    struct Block {
+      Eigen::Index row0 = 0, rows = 0;
+      std::vector<Eigen::Index> reads;
+    };
+    std::vector<Block> blocks;
   };
   // One stage of independent chains on shared columns (several crossings of one track) taken
   // side by side: the state the parts' states one after another, the columns their union (in the
@@ -112,12 +121,24 @@ class SweepQR {
     Eigen::Index row_index;
     std::vector<std::pair<Eigen::Index, double>> entries;
   };
-  // What the sweep did at one stage: the rows it stacked (the frontier's, then the stage's and
-  // the sparse rows'), their QR, how many of its rows became R's (`eliminated`) and the next
-  // frontier's, and R's rows for the eliminated columns.
+  // A stage's block reduced to its triangle: its rows (the caller's numbers), their QR, and how
+  // many rows it keeps (the rest are zero on every column).
+  struct ReducedBlock {
+    std::vector<Eigen::Index> rows;
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+    Eigen::Index kept = 0;
+  };
+  // What the sweep did at one stage: the rows it stacked (the frontier's, the reduced blocks'
+  // triangles, then the stage's other rows and the sparse rows'), their QR, how many of its rows
+  // became R's (`eliminated`) and the next frontier's, and R's rows for the eliminated columns.
   struct Step {
-    Eigen::Index frontier_in = 0;        // the carried frontier's rows, on top
+    Eigen::Index frontier_in = 0;                        // the carried frontier's rows, on top
+    std::vector<ReducedBlock> reduced;                   // their triangles next
+    Eigen::Index reduced_kept = 0, reduced_dropped = 0;  // their rows kept and left below
     std::vector<Eigen::Index> appended;  // the caller's rows stacked below, in order
+    Eigen::Index height() const {
+      return frontier_in + reduced_kept + static_cast<Eigen::Index>(appended.size());
+    }
     Eigen::HouseholderQR<Eigen::MatrixXd> qr;
     Eigen::Index eliminated = 0, frontier_out = 0;
     int state_size = 0;  // d_s: the stacked matrix's local columns
