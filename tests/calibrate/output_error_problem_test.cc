@@ -228,8 +228,9 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
       OutputErrorProblem sweep(model, inputs, options);
       // The constructor takes a sweep (with one crossing the only one).
       ASSERT_NE(sweep.factorization(), OutputErrorProblem::InnerFactorization::kStaircase) << which;
-      if (num_crossings == 1)
+      if (num_crossings == 1) {
         ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep) << which;
+      }
       sweep.set_factorization(factorization);
       const std::string what =
           which + (factorization == OutputErrorProblem::InnerFactorization::kSweep
