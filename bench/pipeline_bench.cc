@@ -163,8 +163,9 @@ void CalibrateSpans(benchmark::State& state, int crossings) {
   CountSamplesAndPeakMemory(samples, &state);
 }
 // BM_CalibrateSpans: one crossing; BM_CalibrateSpansThreeCrossings: three (150, 200, 250 km/h),
-// whose triangles are stacked dense over the knots (GroupedQR), so that their cost per sample
-// still grows with the bridge's length (docs/performance.md).
+// by the joint sweep over the track (each crossing's own sweep, their triangles stacked dense
+// over the knots, would grow with the bridge's length: docs/performance.md). 16 spans: the
+// growth beyond.
 const bool kCalibrateSpansRegistered = [] {
   for (const auto& [name, crossings] :
        {std::pair{"BM_CalibrateSpans", 1}, std::pair{"BM_CalibrateSpansThreeCrossings", 3}}) {
@@ -172,6 +173,7 @@ const bool kCalibrateSpansRegistered = [] {
         ->ArgName("spans")
         ->Arg(2)
         ->Arg(8)
+        ->Arg(16)
         ->Unit(benchmark::kSecond)
         ->Iterations(1)
         ->UseRealTime();

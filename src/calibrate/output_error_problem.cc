@@ -118,7 +118,7 @@ struct OutputErrorProblem::Linearization {
   std::unique_ptr<SweepQR> sweep;
   mutable std::once_flag upper_r_formed;
   mutable Eigen::MatrixXd upper_r;
-  // One crossing's sweep only (the spectrum prior solves it again): the right-hand side, in the
+  // A single sweep only (the spectrum prior solves it again): the right-hand side, in the
   // row layout.
   Eigen::VectorXd b;
   Eigen::VectorXd z;
@@ -129,7 +129,7 @@ struct OutputErrorProblem::Linearization {
   std::vector<std::vector<SplitRecurrenceStep>> steps;
   int threads = 1;  // for the crossings' passes (Linearize's and the sensitivity's)
   // With the sensitivity: D = P_perp E (rows x free) and X = (A^T A)^-1 A^T E (nz x free), E =
-  // d residual / d theta at fixed z (kept for one crossing's sweep only, as b).
+  // d residual / d theta at fixed z (kept for a single sweep only, as b).
   Eigen::MatrixXd sensitivity, reduced_jacobian, coupling;
 };
 
@@ -1397,8 +1397,9 @@ std::optional<OutputErrorProblem::SpectrumProfile> OutputErrorProblem::ProfileUn
   // The knot values of the coefficients, banded: a knot's value reads three coefficients.
   const Eigen::SparseMatrix<double> V = ValuesOfCoefficients().sparseView(0.0, 0.0);
   const Eigen::SparseMatrix<double> G = SpectrumPriorRows(nc, grid_.spacing_m(), shape) * V;
-  // One crossing's sweep is solved again at each level (linear in the knots); otherwise the
-  // inner problem is reduced to the coefficients' dense information first.
+  // A single sweep (one crossing's or the joint one) is solved again at each level (linear in the
+  // knots); the stacked triangles of several crossings' own sweeps are reduced to the
+  // coefficients' dense information first.
   const std::optional<SpectrumPosteriorOfCoefficients> posterior =
       at_->sweep ? SpectrumPosteriorBySweep(G, V) : SpectrumPosteriorDense(G, V);
   if (!posterior) return std::nullopt;

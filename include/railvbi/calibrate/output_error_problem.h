@@ -243,8 +243,9 @@ class OutputErrorProblem {
     double rhs = 0.0;
   };
   std::vector<PriorRow> PriorRows() const;
-  // ProfileUnderSpectrumPrior's posterior of the coefficients: with one crossing's sweep, by the
-  // sweep solved again under the spectrum prior at each level of the search; otherwise from the
+  // ProfileUnderSpectrumPrior's posterior of the coefficients: with a single sweep (one crossing's
+  // or the joint one), by the sweep solved again under the spectrum prior at each level of the
+  // search; otherwise (several crossings' sweeps, their triangles stacked; the staircases) from the
   // inner problem's R reduced to the coefficients' dense information. G: the prior's rows, V:
   // the knot values' map, both on the coefficients.
   struct SpectrumPosteriorOfCoefficients;
