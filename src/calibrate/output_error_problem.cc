@@ -37,9 +37,10 @@ constexpr double kProfiledCostTolerance = 2e-2;
 constexpr int kSweepStageSamples = 64;
 
 // JointSweepIsCheaper's estimates of the two factorizations' work are in this ratio where the
-// two calibrations measured equally fast (ten crossings on 2 spans: 7.92 s and 7.91 s, the
-// estimates 2.9e8 and 5.8e8); the joint sweep is taken below it.
-constexpr double kJointSweepWorkRatio = 0.5;
+// two calibrations measured equally fast (ten crossings on 2 spans: 7.92 s and 7.91 s, the fine
+// problem's estimates 8.7e8 and 5.8e8: the joint stages' dense QRs do more flops per second than
+// the stacked triangles' staircase); the joint sweep is taken below it.
+constexpr double kJointSweepWorkRatio = 1.5;
 
 // A crossing's steps cut into the sweep's stages of kSweepStageSamples samples each, the last one
 // up to twice that (a short last stage could have fewer rows than the columns it is first to
@@ -196,11 +197,11 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
     first_coupled_.push_back(std::move(first));
     coupled_until_.push_back(std::move(until));
   }
-  factorization_ = !SweepsHaveTheRows(InnerFactorization::kSweep) ? InnerFactorization::kStaircase
-                   : num_crossings() > 1 && SweepsHaveTheRows(InnerFactorization::kJointSweep) &&
-                           JointSweepIsCheaper()
-                       ? InnerFactorization::kJointSweep
-                       : InnerFactorization::kSweep;
+  // (One crossing's sweep, and the joint one, stack every row of A: they lack rows at a stage
+  // only where A itself is rank deficient. Each crossing's own sweep sees only its own rows.)
+  factorization_ = num_crossings() == 1                            ? InnerFactorization::kSweep
+                   : !SweepsHaveTheRows() || JointSweepIsCheaper() ? InnerFactorization::kJointSweep
+                                                                   : InnerFactorization::kSweep;
   OrderRows();
 }
 
@@ -236,51 +237,53 @@ std::vector<std::vector<size_t>> OutputErrorProblem::SweepStageBegins(
 }
 
 bool OutputErrorProblem::JointSweepIsCheaper() const {
-  // A factorization's work, roughly: a joint stage is a dense QR of about its width cubed (every
-  // crossing's state there and the knots alive at it: read at it, or before and after it); the
-  // stacked triangles' QR about C K^3 (each dense over the knots).
+  // A factorization's work, roughly: a joint stage is a dense QR of its width (every crossing's
+  // state there and the knots alive at it: read at it, or before and after it) by its height
+  // (the frontier, as wide, and each crossing's block reduced to what it reads), height x width^2;
+  // the stacked triangles' QR about C K^3 (each dense over the knots).
   const std::vector<std::vector<size_t>> begins = SweepStageBegins(InnerFactorization::kJointSweep);
   const int C = num_crossings(), K = num_coefficients_, S = static_cast<int>(begins[0].size()) - 1;
   std::vector<int> first_stage(K, S), last_stage(K, -1);
-  std::vector<double> width(S, 0.0);
+  std::vector<double> width(S, 0.0), reduced(S, 0.0);
   for (int c = 0; c < C; ++c) {
     const size_t num_steps = residuals_[c].size();
-    for (size_t k = 0; k < num_steps; ++k) {
-      const int s = StageOf(begins[c], k);
-      for (const int knot : residuals_[c][k]->knots()) {
-        first_stage[knot] = std::min(first_stage[knot], s);
-        last_stage[knot] = std::max(last_stage[knot], s);
-      }
-    }
     for (int s = 0; s < S; ++s) {
-      const size_t k0 = begins[c][s];
-      for (int i = 0; i < n_ && k0 < num_steps; ++i)
-        if (first_coupled_[c][i] < k0 && coupled_until_[c][i] > k0) width[s] += 2.0;
+      const size_t k0 = begins[c][s], k1 = begins[c][s + 1];
+      std::vector<char> read(K, 0);
+      double state = 0.0, reads = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        if (k0 < num_steps && first_coupled_[c][i] < k0 && coupled_until_[c][i] > k0) state += 2.0;
+        if (first_coupled_[c][i] >= k0 && first_coupled_[c][i] < k1) reads += 2.0;
+      }
+      for (size_t k = k0; k < k1; ++k) {
+        for (const int knot : residuals_[c][k]->knots()) {
+          reads += read[knot] ? 0.0 : 1.0;
+          read[knot] = 1;
+          first_stage[knot] = std::min(first_stage[knot], s);
+          last_stage[knot] = std::max(last_stage[knot], s);
+        }
+      }
+      width[s] += state;
+      reduced[s] += std::min(state + reads, 2.0 * static_cast<double>((k1 - k0) / substeps_));
     }
   }
   for (int knot = 0; knot < K; ++knot)
     for (int s = first_stage[knot]; s <= last_stage[knot]; ++s) width[s] += 1.0;
   double joint = 0.0;
-  for (const double w : width) joint += w * w * w;
+  for (int s = 0; s < S; ++s) joint += (width[s] + reduced[s]) * width[s] * width[s];
   const double stacked = C * std::pow(static_cast<double>(K), 3);
   return joint < kJointSweepWorkRatio * stacked;
 }
 
-bool OutputErrorProblem::SweepsHaveTheRows(InnerFactorization factorization) const {
+bool OutputErrorProblem::SweepsHaveTheRows() const {
   // The first crossing's roughness rows (one per knot) are due with the knots they read, and an
   // entering mode's two start rows with its two start states; a later crossing's knots have only
-  // its measurements, two rows per sample (in the joint sweep, the later crossings' together at
-  // each stage).
-  const std::vector<std::vector<size_t>> begins = SweepStageBegins(factorization);
-  const int S = static_cast<int>(begins[0].size()) - 1;
-  std::vector<int> rows(S, 0), columns(S, 0);
+  // its measurements, two rows per sample.
+  const std::vector<std::vector<size_t>> begins = SweepStageBegins(InnerFactorization::kSweep);
   for (int c = 1; c < num_crossings(); ++c) {
     const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
     const int stages = static_cast<int>(begins[c].size()) - 1;
-    if (factorization != InnerFactorization::kJointSweep) {
-      rows.assign(stages, 0);
-      columns.assign(stages, 0);
-    }
+    std::vector<int> rows(stages, 0), columns(stages, 0);
     std::vector<char> read(num_coefficients_, 0);
     for (size_t k = 0; k < residuals.size(); ++k) {
       const int s = StageOf(begins[c], k);
@@ -290,19 +293,16 @@ bool OutputErrorProblem::SweepsHaveTheRows(InnerFactorization factorization) con
         read[knot] = 1;
       }
     }
-    columns[StageOf(begins[c], 0)] += 4;  // the car body's start states: no prior row reads them
-    if (factorization != InnerFactorization::kJointSweep)
-      for (int s = 0; s < stages; ++s)
-        if (rows[s] < columns[s]) return false;
+    columns[0] += 4;  // the car body's start states: no prior row reads them
+    for (int s = 0; s < stages; ++s)
+      if (rows[s] < columns[s]) return false;
   }
-  for (int s = 0; s < S && factorization == InnerFactorization::kJointSweep; ++s)
-    if (rows[s] < columns[s]) return false;
   return true;
 }
 
 void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
-  CHECK(factorization == InnerFactorization::kStaircase || SweepsHaveTheRows(factorization))
-      << "set_factorization: a sweep would have fewer rows than columns at a stage";
+  CHECK(factorization != InnerFactorization::kSweep || SweepsHaveTheRows())
+      << "set_factorization: a crossing's sweep would have fewer rows than columns at a stage";
   factorization_ = factorization;
   OrderRows();
   at_.reset();
@@ -714,7 +714,7 @@ std::vector<OutputErrorProblem::PriorRow> OutputErrorProblem::PriorRows() const 
   GaugeRows(&gauge, &targets);
   for (int g = 0; g < 2; ++g) {
     PriorRow row{0, {}, targets(g)};
-    // The sweeps carry the gauge in their stages (FillSweep): no entries here.
+    // The sweeps carry the gauge in their stages (GaugeStages): no entries here.
     if (factorization_ == InnerFactorization::kStaircase)
       for (int i = 0; i < K; ++i) row.entries.emplace_back(KnotColumn(i), gauge(i, g));
     rows.push_back(std::move(row));
@@ -1015,6 +1015,15 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
   L.ApplyQ(E);
   L.reduced_jacobian = std::move(E);
   return true;
+}
+
+Eigen::Index OutputErrorProblem::LargestSweepFrontier() const {
+  CHECK(at_) << "LargestSweepFrontier before a solve";
+  if (at_->sweep) return at_->sweep->LargestFrontier();
+  Eigen::Index largest = 0;
+  for (int g = 0; g < at_->qr.num_groups() && factorization_ == InnerFactorization::kSweep; ++g)
+    largest = std::max(largest, at_->qr.GroupSweep(g).LargestFrontier());
+  return largest;
 }
 
 Eigen::VectorXd OutputErrorProblem::coefficients() const {

@@ -16,7 +16,6 @@ SweepQR SweepQR::SameStages() const {
 }
 
 SweepQR::Stage SweepQR::SideBySide(std::vector<Stage> parts) {
-  if (parts.size() == 1) return std::move(parts.front());
   Stage out;
   Eigen::Index rows = 0, next_state = 0;
   for (const Stage& part : parts) {
@@ -72,6 +71,13 @@ void SweepQR::AddStage(Stage stage) {
       << "SweepQR: a stage's rows read its state and its columns";
   CHECK(stage.transition.size() == 0 || stage.transition.cols() == stage.rows.cols())
       << "SweepQR: a stage's transition reads its state and its columns";
+  for (const Stage::Block& block : stage.blocks) {
+    CHECK(block.row0 >= 0 && block.rows >= 0 && block.row0 + block.rows <= stage.rows.rows() &&
+          std::is_sorted(block.reads.begin(), block.reads.end()) &&
+          (block.reads.empty() ||
+           (block.reads.front() >= 0 && block.reads.back() < stage.rows.cols())))
+        << "SweepQR: a stage's block outside its rows or columns";
+  }
   std::vector<Stage>& stages = *stages_;
   if (stages.empty()) {
     CHECK_EQ(stage.state_size, 0) << "SweepQR: the first stage has no state of its own";
@@ -235,6 +241,12 @@ bool SweepQR::Factorize() {
   }
   CHECK_EQ(next_position, cols_) << "SweepQR: a column left uneliminated";
   return true;
+}
+
+Eigen::Index SweepQR::LargestFrontier() const {
+  Eigen::Index largest = 0;
+  for (const Step& step : steps_) largest = std::max(largest, step.frontier_out);
+  return largest;
 }
 
 Eigen::VectorXd SweepQR::AbsDiagonal() const {

@@ -224,13 +224,15 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
     ASSERT_TRUE(spectrum_expected) << which;
     const OutputErrorSummary expected_summary = staircase.Calibrate();
+    Eigen::Index own_frontier = 0;
     for (const OutputErrorProblem::InnerFactorization factorization : sweeps) {
       OutputErrorProblem sweep(model, inputs, options);
-      // The constructor takes a sweep (with one crossing the only one).
-      ASSERT_NE(sweep.factorization(), OutputErrorProblem::InnerFactorization::kStaircase) << which;
-      if (num_crossings == 1) {
-        ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep) << which;
-      }
+      // The constructor's choice: one crossing's sweep; for two crossings on a short bridge the
+      // joint sweep (its estimated work a fraction of the stacked triangles').
+      ASSERT_EQ(sweep.factorization(), num_crossings == 1
+                                           ? OutputErrorProblem::InnerFactorization::kSweep
+                                           : OutputErrorProblem::InnerFactorization::kJointSweep)
+          << which;
       sweep.set_factorization(factorization);
       const std::string what =
           which + (factorization == OutputErrorProblem::InnerFactorization::kSweep
@@ -239,6 +241,15 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
       sweep.set_measurement_weights(staircase.measurement_weights());
       const std::optional<double> cost = sweep.CostAt(theta);
       ASSERT_TRUE(cost) << what;
+      // The joint sweep's stages are cut at the same track positions: its frontier holds the
+      // knots between the axles once, and each crossing's states (per crossing's own: 84 columns
+      // on 2 spans, the joint's 95; with the second crossing's stages not aligned, about every
+      // knot it reads).
+      if (factorization == OutputErrorProblem::InnerFactorization::kSweep) {
+        own_frontier = sweep.LargestSweepFrontier();
+      } else {
+        EXPECT_LE(sweep.LargestSweepFrontier(), own_frontier + 2 * model.num_dofs()) << what;
+      }
       EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << what;
       const auto near = [&](const auto& a, const auto& b, double tolerance, const char* quantity) {
         ASSERT_EQ(a.size(), b.size()) << quantity;
@@ -271,7 +282,8 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
 // the start (its modes' free vibration up to where they enter then matters): the same cost,
 // profile and gradient as the staircase's. And a second crossing passing more than two knots per
 // sample (400 km/h at 100 Hz on 0.25 m knots): its measurements alone cannot outnumber them at a
-// stage, so the staircases are used, and the problem is solved.
+// stage of its own sweep, so the joint sweep (every crossing's rows together) is used, with the
+// staircases' cost.
 TEST(OutputErrorProblem, TheSweepsEdges) {
   Config late = WrongStartSmallJob();
   late.bridge.spans = 6;
@@ -304,10 +316,16 @@ TEST(OutputErrorProblem, TheSweepsEdges) {
   fast.measurement.rate_hz = 100.0;
   const SmallProblem first(SmallJob()), second(fast);
   const std::vector<SmoothingCrossing> crossings = {first.crossings[0], second.crossings[0]};
-  OutputErrorProblem both(MakeEstimatorModel(first.config, true),
-                          CrossingInputs(first.config, crossings), first.options);
-  EXPECT_EQ(both.factorization(), OutputErrorProblem::InnerFactorization::kStaircase);
-  EXPECT_TRUE(both.CostAt(both.theta()).has_value());
+  const VbiModel both_model = MakeEstimatorModel(first.config, true);
+  const std::vector<CrossingInput> both_inputs = CrossingInputs(first.config, crossings);
+  OutputErrorProblem both(both_model, both_inputs, first.options),
+      both_staircase(both_model, both_inputs, first.options);
+  EXPECT_EQ(both.factorization(), OutputErrorProblem::InnerFactorization::kJointSweep);
+  both_staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+  const std::optional<double> both_cost = both.CostAt(both.theta()),
+                              both_expected = both_staircase.CostAt(both.theta());
+  ASSERT_TRUE(both_cost && both_expected);
+  EXPECT_NEAR(*both_cost, *both_expected, 1e-9 * *both_expected);
 }
 
 // The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's

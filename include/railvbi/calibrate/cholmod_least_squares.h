@@ -85,7 +85,7 @@ class CholmodLeastSquares {
   std::vector<int> slot_;             // H's lower-triangle entry k -> permuted_'s
   const SparseMatrix* J_z_t_ = nullptr;
   Eigen::VectorXd scale_;
-  std::vector<int> trailing_;   // z indices ordered last
+  std::vector<int> trailing_;  // z indices ordered last
   double max_ridge_ = 0.0;
   double ridge_ = 0.0;
   bool trailing_last_ = false;  // ... and the analysis kept them there

@@ -72,7 +72,7 @@ class DynamicsResidual final : public ceres::CostFunction {
   std::vector<int> knots_;
   std::vector<AxleRead> reads_;
   std::vector<int> coupled_;
-  std::vector<int> slot_;  // per state its place in coupled_, -1 for a free one
+  std::vector<int> slot_;         // per state its place in coupled_, -1 for a free one
   std::vector<int> every_state_;  // 0 .. n-1
 
   // An axle read's load per unit R, R' and R'' (whitened, time-weighted, summed over the groups)

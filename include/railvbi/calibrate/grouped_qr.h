@@ -47,6 +47,7 @@ class GroupedQR {
   // Group g's rows x columns matrix, zero where a row may be nonzero (staircase groups).
   Eigen::MatrixXd& GroupMatrix(int g) { return factors_[g].staircase.ToFill(); }
   SweepQR& GroupSweep(int g) { return *factors_[g].sweep; }
+  const SweepQR& GroupSweep(int g) const { return *factors_[g].sweep; }
   // False when a group's sweep fails (SweepQR::Factorize).
   bool Factorize(int threads);
   // Gives every matrix back to `pool`; the factorization is then empty.

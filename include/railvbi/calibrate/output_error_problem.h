@@ -72,10 +72,11 @@ class OutputErrorProblem {
   // the knots (their work grows with the cube of the profile's length); or one SweepQR over the
   // track for every crossing (kJointSweep): the crossings cut into stages at the same track
   // positions, each stage every crossing's rows side by side on their states and the knots
-  // there, so the work grows linearly with the length and, per stage, with the square of the
-  // crossings' states. With one crossing the two sweeps are the same. The constructor takes a
-  // sweep unless a crossing's would be short of rows (SweepsHaveTheRows), the joint one when
-  // JointSweepIsCheaper.
+  // there, so the work grows linearly with the length and, per stage, with about the cube of the
+  // number of crossings. With one crossing the two sweeps are the same. The constructor takes the
+  // sweep for one crossing; for several the joint one when JointSweepIsCheaper or a crossing's
+  // own sweep would be short of rows (SweepsHaveTheRows), each crossing's own otherwise. (The
+  // staircases are the tests' reference.)
   enum class InnerFactorization { kStaircase, kSweep, kJointSweep };
   void set_factorization(InnerFactorization factorization);
   InnerFactorization factorization() const { return factorization_; }
@@ -160,6 +161,11 @@ class OutputErrorProblem {
   // What the inner fit at the solution leaves of `draws` draws of white unit noise on every
   // residual (seeded: the same every time), in the same shape: AssessModelFit's null draws.
   std::vector<std::vector<Eigen::MatrixX2d>> NullResiduals(int draws) const;
+  // At the solution, the most columns the inner factorization's sweep carried from one stage back
+  // to the one before (its frontier: the crossings' states under the axles and the knots between
+  // them, whatever the bridge's length); with each crossing's own sweep the largest of theirs; 0
+  // for the staircases.
+  Eigen::Index LargestSweepFrontier() const;
   int num_residuals() const { return static_cast<int>(rows_); }
   int num_unknowns() const { return static_cast<int>(nz_); }
 
@@ -203,15 +209,15 @@ class OutputErrorProblem {
   // Whether every crossing's sweep has at each stage at least as many rows of its own as columns
   // first read there (then SweepQR::Factorize cannot fail for want of rows). A crossing after
   // the first has only its measurements for its knots, two rows per sample: a low sample rate at
-  // a high speed (more knots passed per sample than two) leaves it short, and the staircases,
-  // which take every crossing's rows together in that case, are used instead.
-  bool SweepsHaveTheRows(InnerFactorization factorization) const;
+  // a high speed (more knots passed per sample than two) leaves it short, and the joint sweep,
+  // which takes every crossing's rows together, is used instead.
+  bool SweepsHaveTheRows() const;
   // Per crossing its sweep stages' first steps, then its number of steps: kSweepStageSamples
   // samples each; for the joint sweep the first crossing's so, and every other crossing's cut
   // where its axles reach the knot the first crossing's had reached there.
   std::vector<std::vector<size_t>> SweepStageBegins(InnerFactorization factorization) const;
   // Whether the joint sweep's estimated work per factorization (its stages' dense QRs) is below
-  // the per-crossing sweeps' (each crossing's triangle written out and the stacked triangles').
+  // the stacked triangles' (kJointSweepWorkRatio).
   bool JointSweepIsCheaper() const;
   // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
   // sweeps sweep_column_, group_row0_, stage_begin_ and stage_knots_ (the rows' structure does not

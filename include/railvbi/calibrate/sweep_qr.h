@@ -82,6 +82,9 @@ class SweepQR {
 
   Eigen::Index rows() const { return rows_; }
   Eigen::Index cols() const { return cols_; }
+  // The most rows a frontier carried from one stage back to the one before (the factorization's
+  // width there): bounded whatever the number of stages when the work is linear in them.
+  Eigen::Index LargestFrontier() const;
   // |R_jj| for every column (in elimination order): a rank test.
   Eigen::VectorXd AbsDiagonal() const;
   // x <- Q^T x and x <- Q x (x has rows() rows, in the layout above).
