@@ -236,12 +236,31 @@ std::vector<std::vector<size_t>> OutputErrorProblem::SweepStageBegins(
   return begins;
 }
 
+std::vector<std::vector<std::vector<int>>> OutputErrorProblem::StageKnots(
+    const std::vector<std::vector<size_t>>& begins) const {
+  std::vector<std::vector<std::vector<int>>> out(num_crossings());
+  for (int c = 0; c < num_crossings(); ++c) {
+    const std::vector<size_t>& begin = begins[c];
+    for (size_t s = 0; s + 1 < begin.size(); ++s) {
+      std::vector<int>& knots = out[c].emplace_back();
+      for (size_t k = begin[s]; k < begin[s + 1]; ++k) {
+        const std::vector<int>& read = residuals_[c][k]->knots();
+        knots.insert(knots.end(), read.begin(), read.end());
+      }
+      std::sort(knots.begin(), knots.end());
+      knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    }
+  }
+  return out;
+}
+
 bool OutputErrorProblem::JointSweepIsCheaper() const {
   // A factorization's work, roughly: a joint stage is a dense QR of its width (every crossing's
   // state there and the knots alive at it: read at it, or before and after it) by its height
   // (the frontier, as wide, and each crossing's block reduced to what it reads), height x width^2;
   // the stacked triangles' QR about C K^3 (each dense over the knots).
   const std::vector<std::vector<size_t>> begins = SweepStageBegins(InnerFactorization::kJointSweep);
+  const std::vector<std::vector<std::vector<int>>> knots = StageKnots(begins);
   const int C = num_crossings(), K = num_coefficients_, S = static_cast<int>(begins[0].size()) - 1;
   std::vector<int> first_stage(K, S), last_stage(K, -1);
   std::vector<double> width(S, 0.0), reduced(S, 0.0);
@@ -249,19 +268,14 @@ bool OutputErrorProblem::JointSweepIsCheaper() const {
     const size_t num_steps = residuals_[c].size();
     for (int s = 0; s < S; ++s) {
       const size_t k0 = begins[c][s], k1 = begins[c][s + 1];
-      std::vector<char> read(K, 0);
-      double state = 0.0, reads = 0.0;
+      double state = 0.0, reads = static_cast<double>(knots[c][s].size());
       for (int i = 0; i < n_; ++i) {
         if (k0 < num_steps && first_coupled_[c][i] < k0 && coupled_until_[c][i] > k0) state += 2.0;
         if (first_coupled_[c][i] >= k0 && first_coupled_[c][i] < k1) reads += 2.0;
       }
-      for (size_t k = k0; k < k1; ++k) {
-        for (const int knot : residuals_[c][k]->knots()) {
-          reads += read[knot] ? 0.0 : 1.0;
-          read[knot] = 1;
-          first_stage[knot] = std::min(first_stage[knot], s);
-          last_stage[knot] = std::max(last_stage[knot], s);
-        }
+      for (const int knot : knots[c][s]) {
+        first_stage[knot] = std::min(first_stage[knot], s);
+        last_stage[knot] = std::max(last_stage[knot], s);
       }
       width[s] += state;
       reduced[s] += std::min(state + reads, 2.0 * static_cast<double>((k1 - k0) / substeps_));
@@ -310,20 +324,19 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
 
 void OutputErrorProblem::OrderRows() {
   const int C = num_crossings(), K = num_coefficients_;
+  // The knots the sweep that carries the gauge reads at each stage (GaugeStages): the joint
+  // sweep's every crossing's, otherwise the first crossing's.
+  std::vector<std::vector<int>> gauge_knots;
   if (factorization_ != InnerFactorization::kStaircase) {
     stage_begin_ = SweepStageBegins(factorization_);
-    stage_knots_.assign(C, {});
-    for (int c = 0; c < C; ++c) {
-      const std::vector<size_t>& begin = stage_begin_[c];
-      for (size_t s = 0; s + 1 < begin.size(); ++s) {
-        std::vector<int> knots;
-        for (size_t k = begin[s]; k < begin[s + 1]; ++k) {
-          const std::vector<int>& read = residuals_[c][k]->knots();
-          knots.insert(knots.end(), read.begin(), read.end());
-        }
+    stage_knots_ = StageKnots(stage_begin_);
+    gauge_knots = stage_knots_[0];
+    for (int c = 1; c < C && factorization_ == InnerFactorization::kJointSweep; ++c) {
+      for (size_t s = 0; s < gauge_knots.size(); ++s) {
+        std::vector<int>& knots = gauge_knots[s];
+        knots.insert(knots.end(), stage_knots_[c][s].begin(), stage_knots_[c][s].end());
         std::sort(knots.begin(), knots.end());
         knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
-        stage_knots_[c].push_back(std::move(knots));
       }
     }
   }
@@ -337,6 +350,7 @@ void OutputErrorProblem::OrderRows() {
     group_row0_.assign(C, 0);
     row_position_.resize(rows_);
     std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
+    gauge_stages_ = GaugeStages(gauge_knots);
     return;
   }
   if (factorization_ == InnerFactorization::kSweep) {
@@ -371,6 +385,7 @@ void OutputErrorProblem::OrderRows() {
       }
     }
     CHECK_EQ(position, rows_);
+    gauge_stages_ = GaugeStages(gauge_knots);
     return;
   }
   // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
@@ -505,22 +520,11 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   if (!EvaluateSteps(theta, threads, &L, &terms)) return nullptr;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
   if (factorization_ != InnerFactorization::kStaircase) {
-    // Each crossing's stages; the first's sweep (or the joint one) carries the gauge, over the
-    // knots its stages read.
+    // Each crossing's stages; the first's sweep (or the joint one) carries the gauge.
     const int C = num_crossings();
     std::vector<std::vector<SweepQR::Stage>> parts(C);
     for (int c = 0; c < C; ++c) parts[c] = CrossingStages(c, terms, threads, L, &b);
     const bool joint = factorization_ == InnerFactorization::kJointSweep || C == 1;
-    std::vector<std::vector<int>> knots_read = stage_knots_[0];
-    for (int c = 1; c < C && joint; ++c) {
-      for (size_t s = 0; s < knots_read.size(); ++s) {
-        std::vector<int>& knots = knots_read[s];
-        knots.insert(knots.end(), stage_knots_[c][s].begin(), stage_knots_[c][s].end());
-        std::sort(knots.begin(), knots.end());
-        knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
-      }
-    }
-    std::vector<SweepQR::Stage> gauge = GaugeStages(knots_read, 0);
     std::vector<std::unique_ptr<SweepQR>> sweeps;
     for (int c = 0; c < (joint ? 1 : C); ++c) {
       sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
@@ -528,7 +532,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
         std::vector<SweepQR::Stage> side;
         for (int p = joint ? 0 : c; p < (joint ? C : c + 1); ++p)
           side.push_back(std::move(parts[p][s]));
-        if (c == 0) side.push_back(std::move(gauge[s]));
+        if (c == 0) side.push_back(gauge_stages_[s]);
         sweeps.back()->AddStage(SweepQR::SideBySide(std::move(side)));
       }
     }
@@ -913,7 +917,8 @@ std::vector<SweepQR::Stage> OutputErrorProblem::CrossingStages(int c, const Step
 }
 
 std::vector<SweepQR::Stage> OutputErrorProblem::GaugeStages(
-    const std::vector<std::vector<int>>& knots_read, int c) const {
+    const std::vector<std::vector<int>>& knots_read) const {
+  const int c = 0;  // the crossing whose sweep carries it
   // The gauge, a sum over every knot, is carried as two running sums in the stages' states and
   // is the last stage's two rows: no row of the sweep reads every knot.
   const int S = static_cast<int>(knots_read.size());

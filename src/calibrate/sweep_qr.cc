@@ -11,6 +11,7 @@ namespace railvbi {
 SweepQR SweepQR::SameStages() const {
   SweepQR out(cols_);
   out.stages_ = stages_;
+  out.stacked_ = stacked_;
   for (const Stage& stage : *stages_) out.rows_ += stage.rows.rows();
   return out;
 }
@@ -18,39 +19,39 @@ SweepQR SweepQR::SameStages() const {
 SweepQR::Stage SweepQR::SideBySide(std::vector<Stage> parts) {
   Stage out;
   Eigen::Index rows = 0, next_state = 0;
-  for (const Stage& part : parts) {
+  // Each part's columns' places in the union.
+  std::vector<std::vector<Eigen::Index>> at(parts.size());
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const Stage& part = parts[p];
     out.state_size += part.state_size;
     rows += part.rows.rows();
     next_state += part.transition.rows();
-    for (const Eigen::Index j : part.columns)
-      if (std::find(out.columns.begin(), out.columns.end(), j) == out.columns.end())
-        out.columns.push_back(j);
+    for (const Eigen::Index j : part.columns) {
+      const auto found = std::find(out.columns.begin(), out.columns.end(), j);
+      at[p].push_back(found - out.columns.begin());
+      if (found == out.columns.end()) out.columns.push_back(j);
+    }
   }
   const Eigen::Index width = out.state_size + static_cast<Eigen::Index>(out.columns.size());
   out.rows = Eigen::MatrixXd::Zero(rows, width);
   out.transition = Eigen::MatrixXd::Zero(next_state, width);
   Eigen::Index state = 0, row = 0, next_row = 0;
-  for (Stage& part : parts) {
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const Stage& part = parts[p];
     const int d = part.state_size;
-    // Each block's state columns, then its columns at their places in the union.
-    const auto place = [&](const Eigen::MatrixXd& block, Eigen::Index row0, Eigen::MatrixXd* to) {
-      to->block(row0, state, block.rows(), d) = block.leftCols(d);
-      for (size_t k = 0; k < part.columns.size(); ++k) {
-        const Eigen::Index j = std::find(out.columns.begin(), out.columns.end(), part.columns[k]) -
-                               out.columns.begin();
-        to->col(out.state_size + j).segment(row0, block.rows()) = block.col(d + k);
-      }
-    };
     CHECK_EQ(part.rows.rows(), static_cast<Eigen::Index>(part.row_index.size()))
         << "SweepQR::SideBySide: a part's rows and their numbers";
+    // What the part reads of the stage's local columns: its state, its columns in the union.
+    std::vector<Eigen::Index> reads(d);
+    std::iota(reads.begin(), reads.end(), state);
+    for (const Eigen::Index j : at[p]) reads.push_back(out.state_size + j);
+    const auto place = [&](const Eigen::MatrixXd& block, Eigen::Index row0, Eigen::MatrixXd* to) {
+      for (size_t k = 0; k < reads.size(); ++k)
+        to->col(reads[k]).segment(row0, block.rows()) = block.col(k);
+    };
     if (part.rows.rows() > 0) {
       place(part.rows, row, &out.rows);
-      Stage::Block block{row, part.rows.rows(), {}};
-      for (int i = 0; i < d; ++i) block.reads.push_back(state + i);
-      for (const Eigen::Index j : part.columns)
-        block.reads.push_back(
-            out.state_size +
-            (std::find(out.columns.begin(), out.columns.end(), j) - out.columns.begin()));
+      Stage::Block block{row, part.rows.rows(), reads};
       std::sort(block.reads.begin(), block.reads.end());
       out.blocks.push_back(std::move(block));
     }
@@ -60,6 +61,40 @@ SweepQR::Stage SweepQR::SideBySide(std::vector<Stage> parts) {
     row += part.rows.rows();
     next_row += part.transition.rows();
   }
+  return out;
+}
+
+SweepQR::StackedRows SweepQR::Stack(const Stage& stage) {
+  StackedRows out;
+  const Eigen::Index width = stage.rows.cols();
+  out.rows = Eigen::MatrixXd::Zero(stage.rows.rows(), width);  // at most that many
+  std::vector<char> reduced(stage.rows.rows(), 0);
+  Eigen::Index row = 0;
+  for (const Stage::Block& block : stage.blocks) {
+    const Eigen::Index reads = static_cast<Eigen::Index>(block.reads.size());
+    if (block.rows <= reads) continue;
+    ReducedBlock& r = out.reduced.emplace_back();
+    Eigen::MatrixXd local(block.rows, reads);
+    for (Eigen::Index k = 0; k < reads; ++k)
+      local.col(k) = stage.rows.col(block.reads[k]).segment(block.row0, block.rows);
+    r.qr.compute(local);
+    r.kept = reads;
+    const Eigen::MatrixXd R = r.qr.matrixQR().topRows(reads).triangularView<Eigen::Upper>();
+    for (Eigen::Index k = 0; k < reads; ++k)
+      out.rows.col(block.reads[k]).segment(row, reads) = R.col(k);
+    row += reads;
+    for (Eigen::Index i = block.row0; i < block.row0 + block.rows; ++i) {
+      r.rows.push_back(stage.row_index[i]);
+      reduced[i] = 1;
+    }
+    out.dropped += block.rows - reads;
+  }
+  for (Eigen::Index i = 0; i < stage.rows.rows(); ++i) {
+    if (reduced[i]) continue;
+    out.rows.row(row++) = stage.rows.row(i);
+    out.row_index.push_back(stage.row_index[i]);
+  }
+  out.rows.conservativeResize(row, width);
   return out;
 }
 
@@ -86,6 +121,7 @@ void SweepQR::AddStage(Stage stage) {
         << "SweepQR: a transition gives the next stage's state";
   }
   rows_ += stage.rows.rows();
+  stacked_->push_back(Stack(stage));
   stages.push_back(std::move(stage));
 }
 
@@ -164,48 +200,13 @@ bool SweepQR::Factorize() {
 
     step.state_size = d;
     step.frontier_in = frontier.rows();
-    // The stage's rows: the blocks of more rows than they read reduced to their triangles (on the
-    // stage's local columns), then the other rows as they are.
-    const Eigen::Index local_width = stage.rows.cols();
-    std::vector<char> in_reduced(stage.rows.rows(), 0);
-    std::vector<Eigen::MatrixXd> triangles;  // on the stage's local columns
-    step.reduced.clear();
-    step.reduced_kept = step.reduced_dropped = 0;
-    for (const Stage::Block& block : stage.blocks) {
-      const Eigen::Index reads = static_cast<Eigen::Index>(block.reads.size());
-      if (block.rows <= reads) continue;
-      ReducedBlock reduced;
-      Eigen::MatrixXd local(block.rows, reads);
-      for (Eigen::Index k = 0; k < reads; ++k)
-        local.col(k) = stage.rows.col(block.reads[k]).segment(block.row0, block.rows);
-      reduced.qr.compute(local);
-      reduced.kept = reads;
-      const Eigen::MatrixXd R = reduced.qr.matrixQR().topRows(reads).triangularView<Eigen::Upper>();
-      Eigen::MatrixXd& triangle = triangles.emplace_back(Eigen::MatrixXd::Zero(reads, local_width));
-      for (Eigen::Index k = 0; k < reads; ++k) triangle.col(block.reads[k]) = R.col(k);
-      for (Eigen::Index i = block.row0; i < block.row0 + block.rows; ++i) {
-        reduced.rows.push_back(stage.row_index[i]);
-        in_reduced[i] = 1;
-      }
-      step.reduced_kept += reads;
-      step.reduced_dropped += block.rows - reads;
-      step.reduced.push_back(std::move(reduced));
-    }
-    Eigen::MatrixXd stage_rows(step.reduced_kept + stage.rows.rows(), local_width);
-    Eigen::Index stage_row = 0;
-    for (const Eigen::MatrixXd& triangle : triangles) {
-      stage_rows.middleRows(stage_row, triangle.rows()) = triangle;
-      stage_row += triangle.rows();
-    }
-    step.appended.clear();
-    for (Eigen::Index i = 0; i < stage.rows.rows(); ++i) {
-      if (in_reduced[i]) continue;
-      stage_rows.row(stage_row++) = stage.rows.row(i);
-      step.appended.push_back(stage.row_index[i]);
-    }
-    stage_rows.conservativeResize(stage_row, local_width);
+    const StackedRows& stacked = (*stacked_)[s];
+    step.appended = stacked.row_index;
     for (const int g : rows_at[s]) step.appended.push_back(sparse_rows_[g].row_index);
-    const Eigen::Index height = step.height();
+    step.height = step.frontier_in + stacked.rows.rows() -
+                  static_cast<Eigen::Index>(stacked.row_index.size()) +
+                  static_cast<Eigen::Index>(step.appended.size());
+    const Eigen::Index height = step.height;
     Eigen::MatrixXd W = Eigen::MatrixXd::Zero(height, width);
     // The frontier, carried back through x_{s+1} = T_s [x_s; z(columns_s)].
     const auto scatter = [&](const Eigen::MatrixXd& block, Eigen::Index row0) {
@@ -219,8 +220,8 @@ bool SweepQR::Factorize() {
       for (size_t i = 0; i < frontier_columns.size(); ++i)
         W.col(slot[frontier_columns[i]]).head(step.frontier_in) += frontier.col(next_d + i);
     }
-    scatter(stage_rows, step.frontier_in);
-    Eigen::Index row = step.frontier_in + stage_rows.rows();
+    scatter(stacked.rows, step.frontier_in);
+    Eigen::Index row = step.frontier_in + stacked.rows.rows();
     for (const int g : rows_at[s]) {
       for (const auto& [j, value] : sparse_rows_[g].entries) W(row, slot[j]) += value;
       ++row;
@@ -265,10 +266,11 @@ void SweepQR::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
   Eigen::MatrixXd frontier(0, m);
   for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
     const Step& step = steps_[s];
-    Eigen::MatrixXd v(step.height(), m);
+    Eigen::MatrixXd v(step.height, m);
     v.topRows(step.frontier_in) = frontier;
     Eigen::Index row = step.frontier_in;
-    for (const ReducedBlock& reduced : step.reduced) {  // its triangle's rows in v, the rest below
+    for (const ReducedBlock& reduced :
+         (*stacked_)[s].reduced) {  // its triangle's rows in v, the rest below
       const Eigen::Index r = static_cast<Eigen::Index>(reduced.rows.size());
       Eigen::MatrixXd u(r, m);
       for (Eigen::Index i = 0; i < r; ++i) u.row(i) = x.row(reduced.rows[i]);
@@ -301,23 +303,24 @@ void SweepQR::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
   for (int s = static_cast<int>(steps_.size()) - 1; s >= 0; --s) {
     const Step& step = steps_[s];
     rest_at[s] = rest;
-    rest += step.reduced_dropped + step.height() - step.eliminated - step.frontier_out;
+    rest += (*stacked_)[s].dropped + step.height - step.eliminated - step.frontier_out;
   }
   Eigen::MatrixXd out(rows_, m);
   Eigen::MatrixXd frontier(0, m);
   for (size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const Eigen::Index height = step.height();
+    const StackedRows& stacked = (*stacked_)[s];
+    const Eigen::Index height = step.height;
     Eigen::MatrixXd v(height, m);
     for (Eigen::Index i = 0; i < step.eliminated; ++i)
       v.row(i) = coordinates.row(position_[step.eliminated_columns[i]]);
     v.middleRows(step.eliminated, step.frontier_out) = frontier;
     const Eigen::Index below = height - step.eliminated - step.frontier_out;
-    v.bottomRows(below) = x.middleRows(rest_at[s] + step.reduced_dropped, below);
+    v.bottomRows(below) = x.middleRows(rest_at[s] + stacked.dropped, below);
     v.applyOnTheLeft(step.qr.householderQ());
     frontier = v.topRows(step.frontier_in);
     Eigen::Index row = step.frontier_in, dropped = rest_at[s];
-    for (const ReducedBlock& reduced : step.reduced) {
+    for (const ReducedBlock& reduced : stacked.reduced) {
       const Eigen::Index r = static_cast<Eigen::Index>(reduced.rows.size());
       Eigen::MatrixXd u(r, m);
       u.topRows(reduced.kept) = v.middleRows(row, reduced.kept);

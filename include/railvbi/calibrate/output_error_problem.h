@@ -216,12 +216,15 @@ class OutputErrorProblem {
   // samples each; for the joint sweep the first crossing's so, and every other crossing's cut
   // where its axles reach the knot the first crossing's had reached there.
   std::vector<std::vector<size_t>> SweepStageBegins(InnerFactorization factorization) const;
+  // Per crossing and stage of `begins` the knots its steps read, sorted.
+  std::vector<std::vector<std::vector<int>>> StageKnots(
+      const std::vector<std::vector<size_t>>& begins) const;
   // Whether the joint sweep's estimated work per factorization (its stages' dense QRs) is below
   // the stacked triangles' (kJointSweepWorkRatio).
   bool JointSweepIsCheaper() const;
   // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
-  // sweeps sweep_column_, group_row0_, stage_begin_ and stage_knots_ (the rows' structure does not
-  // depend on theta).
+  // sweeps sweep_column_, group_row0_, stage_begin_, stage_knots_ and gauge_stages_ (the rows'
+  // structure does not depend on theta).
   void OrderRows();
   // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
   // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
@@ -232,13 +235,13 @@ class OutputErrorProblem {
   void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
                      Eigen::VectorXd* b) const;
   // A crossing's part of each sweep stage (its own states, its start states and knots; z's
-  // columns numbered as its sweep's), and the gauge's part: its two running sums over the knots
-  // (each added at the first of `knots_read`'s stages that reads it, the knots none reads at the
-  // first) and, at the last stage, its two rows.
+  // columns numbered as its sweep's), and the gauge's part, in the first crossing's sweep (or
+  // the joint one): its two running sums over the knots (each added at the first of
+  // `knots_read`'s stages that reads it, the knots none reads at the first) and, at the last
+  // stage, its two rows (it does not depend on theta: formed by OrderRows).
   std::vector<SweepQR::Stage> CrossingStages(int crossing, const StepTerms& terms, int threads,
                                              const Linearization& lin, Eigen::VectorXd* b) const;
-  std::vector<SweepQR::Stage> GaugeStages(const std::vector<std::vector<int>>& knots_read,
-                                          int crossing) const;
+  std::vector<SweepQR::Stage> GaugeStages(const std::vector<std::vector<int>>& knots_read) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
   // The priors' rows in Linearize's order (after the measurements'): the roughness rows (one per
   // interior knot), the gauge's two, the bridge's start states' (per crossing); each its
@@ -307,6 +310,7 @@ class OutputErrorProblem {
   // read, sorted.
   std::vector<std::vector<size_t>> stage_begin_;
   std::vector<std::vector<std::vector<int>>> stage_knots_;
+  std::vector<SweepQR::Stage> gauge_stages_;  // GaugeStages, per stage
   // The linearizations' factor matrices, reused: as many as a calibration step holds at once
   // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
   // group and the stacked one. Before at_, which returns its matrices to it when destroyed.

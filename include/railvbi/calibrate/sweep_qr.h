@@ -47,8 +47,8 @@ class SweepQR {
     Eigen::MatrixXd transition;           // d_{s+1} x (d_s + |columns_s|); none for the last
     // Optional (SideBySide's parts): blocks of consecutive rows each reading only some of the
     // stage's local columns (indices into [x_s; columns_s], increasing). A block of more rows than
-    // it reads is reduced to its triangle by a QR of its own before the stage is stacked: a wide
-    // stage of many parts stacks their triangles, not their rows.
+    // it reads is reduced to its triangle by a QR of its own when the stage is added: a wide stage
+    // of many parts stacks their triangles, not their rows.
     struct Block {
       Eigen::Index row0 = 0, rows = 0;
       std::vector<Eigen::Index> reads;
@@ -131,17 +131,25 @@ class SweepQR {
     Eigen::HouseholderQR<Eigen::MatrixXd> qr;
     Eigen::Index kept = 0;
   };
-  // What the sweep did at one stage: the rows it stacked (the frontier's, the reduced blocks'
-  // triangles, then the stage's other rows and the sparse rows'), their QR, how many of its rows
-  // became R's (`eliminated`) and the next frontier's, and R's rows for the eliminated columns.
+  // A stage's rows as every factorization stacks them, formed once when the stage is added (a
+  // sweep on the same stages shares them): its blocks of more rows than they read reduced to
+  // their triangles, then its other rows as they are, all on the stage's local columns.
+  struct StackedRows {
+    std::vector<ReducedBlock> reduced;
+    Eigen::Index dropped = 0;             // the reduced blocks' rows below their triangles
+    Eigen::MatrixXd rows;                 // the triangles, then the other rows
+    std::vector<Eigen::Index> row_index;  // the other rows' numbers
+  };
+  static StackedRows Stack(const Stage& stage);
+  // What the sweep did at one stage: the rows it stacked (the frontier's, the stage's stacked
+  // rows, the sparse rows'), their QR, how many of its rows became R's (`eliminated`) and the next
+  // frontier's, and R's rows for the eliminated columns.
   struct Step {
-    Eigen::Index frontier_in = 0;                        // the carried frontier's rows, on top
-    std::vector<ReducedBlock> reduced;                   // their triangles next
-    Eigen::Index reduced_kept = 0, reduced_dropped = 0;  // their rows kept and left below
-    std::vector<Eigen::Index> appended;  // the caller's rows stacked below, in order
-    Eigen::Index height() const {
-      return frontier_in + reduced_kept + static_cast<Eigen::Index>(appended.size());
-    }
+    Eigen::Index frontier_in = 0;  // the carried frontier's rows, on top
+    Eigen::Index height = 0;       // all the rows stacked
+    // The caller's rows stacked below the reduced triangles, in order: the stage's other rows,
+    // the sparse rows.
+    std::vector<Eigen::Index> appended;
     Eigen::HouseholderQR<Eigen::MatrixXd> qr;
     Eigen::Index eliminated = 0, frontier_out = 0;
     int state_size = 0;  // d_s: the stacked matrix's local columns
@@ -154,6 +162,8 @@ class SweepQR {
   Eigen::Index cols_;
   Eigen::Index rows_ = 0;
   std::shared_ptr<std::vector<Stage>> stages_ = std::make_shared<std::vector<Stage>>();
+  std::shared_ptr<std::vector<StackedRows>> stacked_ =
+      std::make_shared<std::vector<StackedRows>>();  // per stage, shared with stages_
   std::vector<GlobalRow> sparse_rows_;
   std::vector<Step> steps_;              // steps_[s] for stage s
   std::vector<Eigen::Index> position_;   // column of z -> its place in the elimination order
