@@ -12,7 +12,8 @@ SweepQR SweepQR::SameStages() const {
   SweepQR out(cols_);
   out.stages_ = stages_;
   out.stacked_ = stacked_;
-  for (const Stage& stage : *stages_) out.rows_ += stage.rows.rows();
+  for (const Stage& stage : *stages_)
+    out.rows_ += static_cast<Eigen::Index>(stage.row_index.size());
   return out;
 }
 
@@ -122,6 +123,7 @@ void SweepQR::AddStage(Stage stage) {
   }
   rows_ += stage.rows.rows();
   stacked_->push_back(Stack(stage));
+  stage.rows.resize(0, stage.rows.cols());  // kept stacked only
   stages.push_back(std::move(stage));
 }
 

@@ -71,7 +71,7 @@ class SweepQR {
   // its sparse rows, not factorized: the same data under other priors (AddRow, then Factorize).
   SweepQR SameStages() const;
 
-  // The stages in order (0 first).
+  // The stages in order (0 first); a stage's rows are kept in their stacked form only (Stack).
   void AddStage(Stage stage);
   // A sparse row on z: (column, value) pairs.
   void AddRow(Eigen::Index row_index, std::vector<std::pair<Eigen::Index, double>> entries);
