@@ -92,7 +92,7 @@ int RunPipeline(const RepeatedFlags& repeated) {
        {std::pair{"smoother", result.smoother ? &result.smoother->report : nullptr},
         std::pair{"calibrate",
                   result.calibration ? &result.calibration->smoother.report : nullptr}}) {
-    if (report != nullptr && !report->converged) {
+    if (report != nullptr && !(report->converged && report->usable)) {
       std::fprintf(stderr, "railvbi run: the %s did not converge (%s: %s)\n", name,
                    report->termination.c_str(), report->message.c_str());
       return kExitFailed;

@@ -38,11 +38,19 @@ void Progress::Done() {
 }
 
 int FinishSolve(const char* command, const SolverReport& r, const std::string& wrote) {
-  std::printf("%s after %d iterations (cost %.6g -> %.6g), %s, %.2f s + covariance %.2f s\n",
-              r.termination.c_str(), r.iterations, r.initial_cost, r.final_cost,
-              r.linear_solver.c_str(), r.solve_time_s, r.covariance_time_s);
+  if (r.linear) {
+    std::printf("one linear least-squares solve, the parameters held (cost %.6g), %s, %.2f s + "
+                "covariance %.2f s\n",
+                r.final_cost, r.linear_solver.c_str(), r.solve_time_s, r.covariance_time_s);
+  } else {
+    std::printf("%s after %d iterations (cost %.6g -> %.6g), %s, %.2f s + covariance %.2f s\n",
+                r.termination.c_str(), r.iterations, r.initial_cost, r.final_cost,
+                r.linear_solver.c_str(), r.solve_time_s, r.covariance_time_s);
+  }
   std::printf("wrote %s\n", wrote.c_str());
-  if (r.converged) return kExitOk;
+  // CONTRACT.md: exit 1 when the solver did not converge, whether or not Ceres deems the point
+  // it stopped at usable (solver.json's "usable" says that).
+  if (r.converged && r.usable) return kExitOk;
   std::fprintf(stderr, "railvbi %s: did not converge (%s: %s)\n", command, r.termination.c_str(),
                r.message.c_str());
   return kExitFailed;

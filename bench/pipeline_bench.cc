@@ -8,7 +8,7 @@
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
-#include "railvbi/calibrate/projected_cost_function.h"
+#include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/pipeline/calibrate_stage.h"
@@ -181,11 +181,10 @@ const bool kCalibrateSpansRegistered = [] {
   return true;
 }();
 
-// Issue 9's comparison of outer loops on the default job's fine problem (4 modes per span, two
-// substeps, k 0.8, mc 1.2, E 0.85 in the estimator, no coarse stage): argument 0 the
-// hand-written Levenberg-Marquardt of OutputErrorProblem::Calibrate, 1 Ceres' (the reduced cost
-// as one ProjectedCostFunction, DENSE_QR on its 3 columns). Both from the same start to the
-// same minimum (OutputErrorProblem.CeresOuterLoopReachesTheSameMinimum checks that).
+// Ceres' minimization of the default job's fine problem alone (4 modes per span, two substeps,
+// k 0.8, mc 1.2, E 0.85 in the estimator, no coarse stage, no covariance): its iterations and
+// how many times it solved the inner problem (LinearizationCallback shares one solve between a
+// point's residuals and its Jacobian).
 void BM_CalibrateOuterLoop(benchmark::State& state) {
   Config config = WrongStartJob();
   const SimulatedCrossing sim = SimulateFromConfig(config);
@@ -203,40 +202,21 @@ void BM_CalibrateOuterLoop(benchmark::State& state) {
   SmootherOptions options = SmootherOptionsOf(config.calibration);
   options.substeps = config.calibration.substeps;
   options.calibrated = {kSpringK, kBodyMassMc, kModulusE};
-  const bool ceres_loop = state.range(0) == 1;
   double final_cost = 0.0;
-  int steps = 0, evaluations = 0;
+  int iterations = 0, linearizations = 0;
   for (auto _ : state) {
     OutputErrorProblem problem(model, inputs, options);
-    if (ceres_loop) {
-      std::vector<double> theta(3, 0.0);
-      auto* cost = new ProjectedCostFunction(&problem, problem.theta());
-      ceres::Problem ceres_problem;
-      ceres_problem.AddResidualBlock(cost, nullptr, theta.data());
-      ceres::Solver::Options solver;
-      solver.linear_solver_type = ceres::DENSE_QR;
-      ceres::Solver::Summary summary;
-      ceres::Solve(solver, &ceres_problem, &summary);
-      final_cost = summary.final_cost;
-      steps = static_cast<int>(summary.iterations.size()) - 1;
-      evaluations = cost->evaluations();
-    } else {
-      const OutputErrorSummary summary = problem.Calibrate();
-      final_cost = summary.final_cost;
-      steps = summary.iterations;
-      evaluations = 0;
-    }
+    const ceres::Solver::Summary summary =
+        SolveParameters(&problem, ParameterSolverOptionsOf(config.calibration));
+    final_cost = summary.final_cost;
+    iterations = static_cast<int>(summary.iterations.size()) - 1;
+    linearizations = problem.linearizations();
   }
   state.counters["final_cost"] = final_cost;
-  state.counters["steps"] = steps;
-  state.counters["ceres_evaluations"] = evaluations;
+  state.counters["iterations"] = iterations;
+  state.counters["linearizations"] = linearizations;
 }
-BENCHMARK(BM_CalibrateOuterLoop)
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
+BENCHMARK(BM_CalibrateOuterLoop)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace railvbi

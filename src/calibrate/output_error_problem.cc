@@ -5,7 +5,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -61,23 +60,7 @@ int StageOf(const std::vector<size_t>& begin, size_t k) {
   return std::clamp(s, 0, static_cast<int>(begin.size()) - 2);
 }
 
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 }  // namespace
-
-bool OutputErrorOptions::IsValid(std::string* why) const {
-  if (max_iterations < 1 || !(step_tolerance > 0.0) || !(cost_tolerance > 0.0) ||
-      !(initial_damping > 0.0) || !(max_damping > initial_damping) ||
-      !(min_gain_ratio >= 0.0 && min_gain_ratio < line_search_gain && line_search_gain <= 1.0)) {
-    *why =
-        "output-error calibrator: expected max_iterations >= 1, positive tolerances, "
-        "0 < initial_damping < max_damping and 0 <= min_gain_ratio < line_search_gain <= 1";
-    return false;
-  }
-  return true;
-}
 
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
@@ -319,7 +302,7 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
       << "set_factorization: a crossing's sweep would have fewer rows than columns at a stage";
   factorization_ = factorization;
   OrderRows();
-  at_.reset();
+  DropSolution();
 }
 
 void OutputErrorProblem::OrderRows() {
@@ -462,6 +445,12 @@ OutputErrorProblem::~OutputErrorProblem() = default;
 void OutputErrorProblem::set_theta(const Eigen::VectorXd& theta) {
   CHECK_EQ(theta.size(), theta_.size()) << "set_theta: another layout";
   theta_ = theta;
+  DropSolution();
+}
+
+void OutputErrorProblem::DropSolution() {
+  prepared_ = nullptr;
+  trial_.reset();
   at_.reset();
 }
 
@@ -512,6 +501,7 @@ bool OutputErrorProblem::EvaluateSteps(const Eigen::VectorXd& theta, int threads
 
 std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize(
     const Eigen::VectorXd& theta, bool sensitivity, int threads) const {
+  ++linearizations_;
   auto lin = std::make_unique<Linearization>(&pool_);
   Linearization& L = *lin;
   L.theta = theta;
@@ -1039,112 +1029,11 @@ Eigen::VectorXd OutputErrorProblem::coefficients() const {
 std::optional<double> OutputErrorProblem::CostAt(const Eigen::VectorXd& theta) {
   std::unique_ptr<Linearization> lin = Linearize(theta, true, threads_);
   if (!lin) return std::nullopt;
+  DropSolution();
   theta_ = theta;
   at_ = std::move(lin);
+  prepared_ = at_.get();
   return at_->cost;
-}
-
-OutputErrorSummary OutputErrorProblem::Calibrate(const OutputErrorOptions& options, bool verbose) {
-  std::string why;
-  CHECK(options.IsValid(&why)) << why;
-  const auto start = std::chrono::steady_clock::now();
-  OutputErrorSummary summary;
-  if (!at_ || at_->theta != theta_) at_ = Linearize(theta_, true, threads_);
-  if (!at_) {
-    summary.message = "the inner least-squares problem is singular at the start";
-    summary.time_s = Seconds(start);
-    return summary;
-  }
-  summary.usable = true;
-  summary.initial_cost = at_->cost;
-  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
-  double lambda = options.initial_damping, nu = 2.0;
-  summary.termination = "NO_CONVERGENCE";
-  while (p > 0 && summary.iterations < options.max_iterations) {
-    ++summary.iterations;
-    const Eigen::MatrixXd H = InformationAt(*at_);
-    const Eigen::VectorXd g = GradientAt(*at_);
-    Eigen::MatrixXd damped = H;
-    damped.diagonal() += lambda * H.diagonal();
-    const Eigen::VectorXd step = damped.ldlt().solve(-g);
-    const Eigen::VectorXd posterior_std = H.inverse().diagonal().cwiseSqrt();
-    // The undamped (Gauss-Newton) step within step_tolerance stds: the minimum is here to within
-    // the tolerance, and what a step would still gain is down at the cost's rounding.
-    const bool at_minimum =
-        (H.ldlt().solve(-g).cwiseAbs().array() <= options.step_tolerance * posterior_std.array())
-            .all();
-    const double predicted = -(g.dot(step) + 0.5 * step.dot(H * step));
-    const auto along = [&](double alpha) {
-      Eigen::VectorXd t = theta_;
-      for (Eigen::Index j = 0; j < p; ++j) t(free_[j]) += alpha * step(j);
-      return t;
-    };
-    Eigen::VectorXd trial = along(1.0);
-    std::unique_ptr<Linearization> next = Linearize(trial, false, threads_);
-    const double gain = next ? (at_->cost - next->cost) / predicted : -1.0;
-    // Kaufman's Jacobian leaves out a curvature term that the residuals' size (the noise's)
-    // makes felt: the full step can overshoot by a steady factor. The parabola through the cost
-    // at 0 (value and slope) and at the step gives the best fraction of it.
-    if (next && gain > options.min_gain_ratio && gain < options.line_search_gain) {
-      const double slope = g.dot(step), curvature = next->cost - at_->cost - slope;
-      const double alpha = curvature > 0.0 ? -slope / (2.0 * curvature) : 1.0;
-      if (alpha > 0.1 && alpha < 0.95) {
-        const Eigen::VectorXd shorter = along(alpha);
-        std::unique_ptr<Linearization> better = Linearize(shorter, false, threads_);
-        if (better && better->cost < next->cost) {
-          next = std::move(better);
-          trial = shorter;
-        }
-      }
-    }
-    VLOG(1) << "output-error step " << summary.iterations << ": cost " << at_->cost << " -> "
-            << (next ? next->cost : NAN) << ", gain " << gain << ", lambda " << lambda;
-    if (verbose) VLOG(2) << "step " << step.transpose();
-    // The accepted point's sensitivity (its forward pass and QR are done); a point whose
-    // sensitivity cannot be evaluated is rejected like one that did not decrease the cost.
-    if (!(gain > options.min_gain_ratio) || !AddSensitivity(next.get())) {
-      // A rejected step from the minimum (to within the tolerance) is the rounding's verdict,
-      // not a reason to damp: more damping would only repeat it (up to max_damping).
-      if (at_minimum) {
-        summary.termination = "CONVERGENCE";
-        summary.message = "the Gauss-Newton step is below " +
-                          std::to_string(options.step_tolerance) +
-                          " of every parameter's std and was rejected (its gain is the cost's "
-                          "rounding)";
-        break;
-      }
-      lambda *= nu;
-      nu *= 2.0;
-      if (lambda > options.max_damping) {
-        summary.termination = "CONVERGENCE";
-        summary.message = "no decrease left along the damped steps";
-        break;
-      }
-      continue;
-    }
-    const double decrease = at_->cost - next->cost;
-    const double previous_cost = at_->cost;
-    const Eigen::VectorXd theta_before = theta_;
-    at_ = std::move(next);
-    theta_ = trial;
-    lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
-    nu = 2.0;
-    const Eigen::VectorXd taken = (trial - theta_before)(free_);
-    if ((taken.cwiseAbs().array() <= options.step_tolerance * posterior_std.array()).all() ||
-        decrease <= options.cost_tolerance * previous_cost) {
-      summary.termination = "CONVERGENCE";
-      summary.message = "the last step moved every parameter by less than " +
-                        std::to_string(options.step_tolerance) + " of its std";
-      break;
-    }
-  }
-  if (p == 0) {
-    summary.termination = "CONVERGENCE";
-    summary.message = "no free parameter: the inner problem is the solution";
-  }
-  summary.final_cost = at_ ? at_->cost : 0.0;
-  summary.time_s = Seconds(start);
-  return summary;
 }
 
 Eigen::VectorXd OutputErrorProblem::GradientAt(const Linearization& L) const {
@@ -1165,24 +1054,52 @@ Eigen::MatrixXd OutputErrorProblem::InformationAt(const Linearization& L) const 
   return H;
 }
 
-bool OutputErrorProblem::ProjectedResiduals(const Eigen::VectorXd& theta,
-                                            Eigen::VectorXd* residuals,
-                                            Eigen::MatrixXd* jacobian) const {
-  const std::unique_ptr<Linearization> L = Linearize(theta, jacobian != nullptr, threads_);
-  if (!L) return false;
-  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
-  residuals->resize(rows_ + p);
-  residuals->head(rows_) = L->residual;
-  if (jacobian != nullptr) {
-    jacobian->setZero(rows_ + p, p);
-    jacobian->topRows(rows_) = L->reduced_jacobian;
+bool OutputErrorProblem::PrepareEvaluation(const Eigen::VectorXd& theta, bool sensitivity) {
+  CHECK_EQ(theta.size(), theta_.size()) << "PrepareEvaluation: another layout";
+  Linearization* point = nullptr;
+  if (at_ && at_->theta == theta) {
+    point = at_.get();
+  } else if (trial_ && trial_->theta == theta) {
+    point = trial_.get();
+  } else {
+    trial_ = Linearize(theta, sensitivity, threads_);
+    point = trial_.get();
   }
-  for (Eigen::Index j = 0; j < p; ++j) {
-    const double sigma = options_.prior_sigma(free_[j] % kNumModelParameters);
-    (*residuals)(rows_ + j) = theta(free_[j]) / sigma;
-    if (jacobian != nullptr) (*jacobian)(rows_ + j, j) = 1.0 / sigma;
+  prepared_ = nullptr;
+  if (point == nullptr || (sensitivity && !AddSensitivity(point))) return false;
+  if (sensitivity && point == trial_.get()) {
+    at_ = std::move(trial_);
+    theta_ = theta;
   }
+  prepared_ = point;
   return true;
+}
+
+bool OutputErrorProblem::has_solution() const {
+  return at_ != nullptr && (free_.empty() || at_->reduced_jacobian.size() > 0);
+}
+
+bool OutputErrorProblem::IsPrepared(const Eigen::VectorXd& theta, bool sensitivity) const {
+  return prepared_ != nullptr && prepared_->theta == theta &&
+         (!sensitivity || free_.empty() || prepared_->reduced_jacobian.size() > 0);
+}
+
+void OutputErrorProblem::PreparedResiduals(double* residuals, double* jacobian) const {
+  CHECK(prepared_) << "PreparedResiduals before PrepareEvaluation";
+  const Linearization& L = *prepared_;
+  const Eigen::Index p = static_cast<Eigen::Index>(free_.size());
+  Eigen::Map<Eigen::VectorXd> r(residuals, rows_ + p);
+  r.head(rows_) = L.residual;
+  for (Eigen::Index j = 0; j < p; ++j)
+    r(rows_ + j) = L.theta(free_[j]) / options_.prior_sigma(free_[j] % kNumModelParameters);
+  if (jacobian == nullptr) return;
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
+      jacobian, rows_ + p, layout_.size());
+  J.setZero();
+  for (Eigen::Index j = 0; j < p; ++j) {
+    J.col(free_[j]).head(rows_) = L.reduced_jacobian.col(j);
+    J(rows_ + j, free_[j]) = 1.0 / options_.prior_sigma(free_[j] % kNumModelParameters);
+  }
 }
 
 double OutputErrorProblem::cost() const {
@@ -1481,7 +1398,7 @@ void OutputErrorProblem::set_measurement_weights(const std::vector<Eigen::Vector
         << "set_measurement_weights: weights in [0, 1]";
     sqrt_weights_[c] = weights[c].cwiseSqrt();
   }
-  at_.reset();
+  DropSolution();
 }
 
 std::vector<Eigen::VectorXd> OutputErrorProblem::measurement_weights() const {

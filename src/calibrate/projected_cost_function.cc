@@ -1,31 +1,24 @@
 #include "railvbi/calibrate/projected_cost_function.h"
 
+#include <Eigen/Core>
+
 namespace railvbi {
 
-ProjectedCostFunction::ProjectedCostFunction(const OutputErrorProblem* problem,
-                                             Eigen::VectorXd theta)
-    : problem_(problem), theta_(std::move(theta)) {
-  for (const CalibratedParameter& p : problem->FreeParameters())
-    free_.push_back(problem->layout().Index(p));
+ProjectedCostFunction::ProjectedCostFunction(OutputErrorProblem* problem) : problem_(problem) {
   set_num_residuals(problem->num_projected_residuals());
-  mutable_parameter_block_sizes()->push_back(static_cast<int>(free_.size()));
+  mutable_parameter_block_sizes()->push_back(problem->layout().size());
 }
 
 bool ProjectedCostFunction::Evaluate(double const* const* parameters, double* residuals,
                                      double** jacobians) const {
-  ++evaluations_;
-  Eigen::VectorXd theta = theta_;
-  for (size_t j = 0; j < free_.size(); ++j) theta(free_[j]) = parameters[0][j];
-  Eigen::VectorXd r;
-  Eigen::MatrixXd J;
-  const bool with_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
-  if (!problem_->ProjectedResiduals(theta, &r, with_jacobian ? &J : nullptr)) return false;
-  Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
-  if (with_jacobian) {
-    // Ceres' Jacobian blocks are row-major.
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-        jacobians[0], J.rows(), J.cols()) = J;
-  }
+  const Eigen::VectorXd theta =
+      Eigen::Map<const Eigen::VectorXd>(parameters[0], problem_->layout().size());
+  const bool jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+  // The evaluation callback prepared the point; Ceres' own evaluations outside the minimizer
+  // (the cost of a problem with every parameter held) may come without it.
+  if (!problem_->IsPrepared(theta, jacobian) && !problem_->PrepareEvaluation(theta, jacobian))
+    return false;
+  problem_->PreparedResiduals(residuals, jacobian ? jacobians[0] : nullptr);
   return true;
 }
 

@@ -181,6 +181,8 @@ bool CalibrationConfig::IsValid(std::string* why) const {
   if (more.str().empty()) {
     std::string solver_why;
     if (!SmootherOptionsOf(*this).IsValid(&solver_why)) more << solver_why;
+    if (!ParameterSolverOptionsOf(*this).IsValid(&solver_why))
+      more << ParameterSolverKey(solver_why) << ": " << solver_why << "\n";
   }
   return Done(more, why);
 }

@@ -24,11 +24,47 @@ std::string ModelFitJson(const ModelFit& fit) {
   return out.str();
 }
 
+namespace {
+
+// One ceres::Solve's record (CeresSolveRecord) as a JSON object.
+std::string CeresSolveJson(const CeresSolveRecord& s) {
+  std::ostringstream out;
+  out << "{\"stage\": " << JsonString(s.stage)
+      << ", \"termination_type\": " << JsonString(s.termination_type)
+      << ", \"usable\": " << (s.usable ? "true" : "false")
+      << ", \"message\": " << JsonString(s.message)
+      << ", \"initial_cost\": " << JsonNumber(s.initial_cost)
+      << ", \"final_cost\": " << JsonNumber(s.final_cost)
+      << ", \"successful_steps\": " << s.successful_steps
+      << ", \"unsuccessful_steps\": " << s.unsuccessful_steps
+      << ", \"total_time_s\": " << JsonNumber(s.total_time_s)
+      << ", \"minimizer_time_s\": " << JsonNumber(s.minimizer_time_s)
+      << ", \"residual_evaluation_time_s\": " << JsonNumber(s.residual_evaluation_time_s)
+      << ", \"jacobian_evaluation_time_s\": " << JsonNumber(s.jacobian_evaluation_time_s)
+      << ", \"iterations\": [";
+  for (size_t i = 0; i < s.iterations.size(); ++i) {
+    const CeresSolveRecord::Iteration& it = s.iterations[i];
+    out << (i ? ", " : "") << "{\"iteration\": " << it.iteration
+        << ", \"cost\": " << JsonNumber(it.cost)
+        << ", \"relative_decrease\": " << JsonNumber(it.relative_decrease)
+        << ", \"trust_region_radius\": " << JsonNumber(it.trust_region_radius)
+        << ", \"step_is_successful\": " << (it.step_is_successful ? "true" : "false")
+        << ", \"time_s\": " << JsonNumber(it.time_s) << "}";
+  }
+  out << "]}";
+  return out.str();
+}
+
+}  // namespace
+
 std::string SolverJson(const SolverReport& r) {
   std::ostringstream out;
   out << "{\n"
       << "  \"termination\": " << JsonString(r.termination) << ",\n"
+      << "  \"termination_type\": " << JsonString(r.termination) << ",\n"
+      << "  \"usable\": " << (r.usable ? "true" : "false") << ",\n"
       << "  \"converged\": " << (r.converged ? "true" : "false") << ",\n"
+      << "  \"parameters_held\": " << (r.linear ? "true" : "false") << ",\n"
       << "  \"iterations\": " << r.iterations << ",\n"
       << "  \"initial_cost\": " << JsonNumber(r.initial_cost) << ",\n"
       << "  \"final_cost\": " << JsonNumber(r.final_cost) << ",\n"
@@ -70,6 +106,12 @@ std::string SolverJson(const SolverReport& r) {
         << ", \"Oc_radpm\": " << JsonNumber(p->Oc_radpm)
         << ", \"Av_m2radpm\": " << JsonNumber(p->Av_m2radpm)
         << ", \"at_bound\": " << (p->at_bound ? "true" : "false") << "},\n";
+  }
+  if (!r.solves.empty()) {
+    out << "  \"ceres_solves\": [";
+    for (size_t i = 0; i < r.solves.size(); ++i)
+      out << (i ? ",\n    " : "\n    ") << CeresSolveJson(r.solves[i]);
+    out << "\n  ],\n";
   }
   out << "  \"message\": " << JsonString(r.message) << "\n}\n";
   return out.str();

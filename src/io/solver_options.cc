@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace railvbi {
 
@@ -32,6 +33,28 @@ SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration) {
   for (const auto& [name, sigma] : calibration.prior_sigma)
     if (const std::optional<ModelParameter> p = ParameterNamed(name)) options.prior_sigma(*p) = sigma;
   return options;
+}
+
+ParameterSolverOptions ParameterSolverOptionsOf(const CalibrationConfig& calibration) {
+  ParameterSolverOptions options;
+  options.max_iterations = calibration.max_iterations;
+  options.function_tolerance = calibration.function_tolerance;
+  options.gradient_tolerance = calibration.gradient_tolerance;
+  options.parameter_tolerance = calibration.parameter_tolerance;
+  options.std_tolerance = calibration.std_tolerance;
+  return options;
+}
+
+std::string ParameterSolverKey(const std::string& why) {
+  for (const auto& [ceres_name, key] :
+       {std::pair{"max_num_iterations", "max_iterations"},
+        std::pair{"function_tolerance", "function_tolerance"},
+        std::pair{"gradient_tolerance", "gradient_tolerance"},
+        std::pair{"parameter_tolerance", "parameter_tolerance"},
+        std::pair{"std_tolerance", "std_tolerance"}}) {
+    if (why.find(ceres_name) != std::string::npos) return std::string("calibration.") + key;
+  }
+  return "calibration";
 }
 
 }  // namespace railvbi

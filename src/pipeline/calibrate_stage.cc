@@ -11,6 +11,7 @@
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
+#include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/parallel_for.h"
 #include "railvbi/core/thread_count.h"
@@ -131,35 +132,56 @@ std::string Format(const char* format, double value) {
   return buffer;
 }
 
-// Calibrates `problem` from its theta; with a Huber scale > 0 by iteratively reweighted least
-// squares: every sample reweighted by its residual at the start (the inner problem solved
-// there) and after each solve, and solved again from the last solution, until no weight moves
-// by more than 1e-3 (or kMaxReweightings). The summary covers every solve;
-// *downweighted, when given, gets the samples below full weight at the end (-1 without Huber).
-OutputErrorSummary CalibrateRobustly(OutputErrorProblem* problem, double huber_scale,
-                                     const OutputErrorOptions& solve_options, int* downweighted) {
+// Solves `problem` from its theta with Ceres (SolveParameters); with a Huber scale > 0 by
+// iteratively reweighted least squares: every sample reweighted by its residual at the start (the
+// inner problem solved there) and after each solve, and solved again from the last solution,
+// until no weight moves by more than 1e-3 (or kMaxReweightings). Each solve's record is appended
+// to *solves under `stage`; *downweighted, when given, gets the samples below full weight at the
+// end (-1 without Huber). Returns what the reweighting did, for the report's message.
+std::string SolveRobustly(OutputErrorProblem* problem, double huber_scale,
+                          const ParameterSolverOptions& solve_options, const std::string& stage,
+                          std::vector<CeresSolveRecord>* solves, int* downweighted) {
   int below = -1;
-  OutputErrorSummary s;
   if (huber_scale > 0.0 && problem->CostAt(problem->theta())) {
     problem->ReweightForHuber(huber_scale, &below);
   }
-  s = problem->Calibrate(solve_options, /*verbose=*/true);
-  if (huber_scale > 0.0 && s.usable) {
+  solves->push_back(RecordOf(SolveParameters(problem, solve_options), stage));
+  std::string note;
+  if (huber_scale > 0.0 && solves->back().usable) {
     int rounds = 0;
-    for (double change = 1.0; change > 1e-3 && rounds < kMaxReweightings && s.usable; ++rounds) {
+    for (double change = 1.0; change > 1e-3 && rounds < kMaxReweightings && solves->back().usable;
+         ++rounds) {
       change = problem->ReweightForHuber(huber_scale, &below);
-      const OutputErrorSummary again = problem->Calibrate(solve_options, /*verbose=*/true);
-      s.iterations += again.iterations;
-      s.time_s += again.time_s;
-      s.final_cost = again.final_cost;
-      s.termination = again.termination;
-      s.usable = again.usable;
+      solves->push_back(RecordOf(SolveParameters(problem, solve_options),
+                                 stage + ", reweighting " + std::to_string(rounds + 1)));
     }
-    s.message += "; Huber at " + Format("%g", huber_scale) + " sigma: " + std::to_string(rounds) +
-                 " reweightings, " + std::to_string(below) + " samples down-weighted";
+    note = "; Huber at " + Format("%g", huber_scale) + " sigma: " + std::to_string(rounds) +
+           " reweightings, " + std::to_string(below) + " samples down-weighted";
   }
   if (downweighted != nullptr) *downweighted = below;
-  return s;
+  return note;
+}
+
+// The report's summary of the solves (every one's time and iterations; the fine stage's first
+// cost, from `first_fine`; the last one's termination and cost).
+void SummarizeSolves(const std::vector<CeresSolveRecord>& solves, size_t first_fine,
+                     bool parameters_held, SolverReport* r) {
+  const CeresSolveRecord& last = solves.back();
+  r->termination = last.termination_type;
+  r->usable = last.usable;
+  r->converged = last.termination_type == "CONVERGENCE" || last.termination_type == "USER_SUCCESS";
+  r->linear = parameters_held;
+  r->initial_cost = solves[first_fine].initial_cost;
+  r->final_cost = last.final_cost;
+  r->iterations = 0;
+  r->solve_time_s = 0.0;
+  for (const CeresSolveRecord& s : solves) {
+    r->iterations += s.successful_steps + s.unsuccessful_steps;
+    r->solve_time_s += s.total_time_s;
+  }
+  r->message = parameters_held ? "one linear least-squares solve: every parameter held"
+                               : "Ceres: " + last.message;
+  r->solves = solves;
 }
 
 // Residual rows (per crossing, one per interior sample) of the samples at full weight: the
@@ -226,19 +248,19 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                         const SmootherOptions& smoother_options) {
   SmootherOptions options = smoother_options;
   options.substeps = config.calibration.substeps;
-  OutputErrorOptions solve_options;
-  solve_options.max_iterations = options.max_iterations;
+  const ParameterSolverOptions solve_options = ParameterSolverOptionsOf(config.calibration);
+  const bool held = options.calibrated.empty();  // the smoother
   // The fine problem does not depend on the coarse stage's theta: built beside it (the coarse
   // stage's sensitivity pass, one crossing's, leaves a core idle).
   auto building = BuildBeside(options.num_threads, [&model, &inputs, &options] {
     return std::make_unique<OutputErrorProblem>(model, inputs, options);
   });
+  std::vector<CeresSolveRecord> solves;
   std::optional<Eigen::VectorXd> coarse_theta;
   std::vector<Eigen::VectorXd> coarse_weights;
   std::string coarse_note;
-  double coarse_time_s = 0.0;
   const int coarse_modes = config.calibration.coarse_modes_per_span;
-  if (coarse_modes > 0 && coarse_modes < config.estimator.modes_per_span) {
+  if (!held && coarse_modes > 0 && coarse_modes < config.estimator.modes_per_span) {
     Config coarse_config = config;
     coarse_config.estimator.modes_per_span = coarse_modes;
     const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
@@ -246,34 +268,28 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     SmootherOptions coarse_options = options;
     coarse_options.substeps = 1;
     OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), coarse_options);
-    const OutputErrorSummary s =
-        CalibrateRobustly(&coarse_problem, options.huber_scale, solve_options, nullptr);
-    if (s.usable) {
+    SolveRobustly(&coarse_problem, options.huber_scale, solve_options,
+                  "coarse (" + std::to_string(coarse_modes) + " modes per span)", &solves, nullptr);
+    if (solves.back().usable && coarse_problem.has_solution()) {
       coarse_theta = coarse_problem.theta();
       if (options.huber_scale > 0.0) coarse_weights = coarse_problem.measurement_weights();
     }
-    coarse_time_s = s.time_s;
     coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
-                  " modes per span): " + std::to_string(s.iterations) + " steps, " + s.termination;
+                  " modes per span): " + solves.back().termination_type;
   }
   const std::unique_ptr<OutputErrorProblem> fine = building.get();
   OutputErrorProblem& problem = *fine;
   if (coarse_theta) problem.set_theta(*coarse_theta);
   if (!coarse_weights.empty()) problem.set_measurement_weights(coarse_weights);
   int downweighted = -1;
-  OutputErrorSummary s =
-      CalibrateRobustly(&problem, options.huber_scale, solve_options, &downweighted);
-  s.message += coarse_note;
-  s.time_s += coarse_time_s;
+  const size_t first_fine = solves.size();
+  const std::string robust_note = SolveRobustly(&problem, options.huber_scale, solve_options,
+                                                "fine", &solves, &downweighted);
   CalibrationOutcome out;
   SolverReport& r = out.smoother.report;
+  SummarizeSolves(solves, first_fine, held, &r);
+  r.message += robust_note + coarse_note;
   r.downweighted_samples = downweighted;
-  r.termination = s.termination;
-  r.converged = s.termination == "CONVERGENCE";
-  r.iterations = s.iterations;
-  r.initial_cost = s.initial_cost;
-  r.final_cost = s.final_cost;
-  r.solve_time_s = s.time_s;
   using Factorization = OutputErrorProblem::InnerFactorization;
   const Factorization factorization = problem.factorization();
   r.linear_solver =
@@ -286,13 +302,13 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
             "the crossings side by side"
           : "output error: Householder QR of the inner problem, swept over each crossing's "
             "stages, the crossings' triangles stacked";
+  if (!held) r.linear_solver += "; the parameters by Ceres' Levenberg-Marquardt";
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
   r.num_residuals = problem.num_residuals();
-  r.message = s.message;
   const int knots = problem.grid().num_knots();
   out.smoother.x_m.resize(knots);
   for (int i = 0; i < knots; ++i) out.smoother.x_m(i) = problem.grid().knot_x(i);
-  if (!s.usable) return out;
+  if (!r.usable || !problem.has_solution()) return out;
   r.model_fit = AssessModelFit(FullWeightRows(problem, problem.WhitenedMeasurementResiduals()),
                                FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();
@@ -303,7 +319,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
       ReportUnderSpectrumPrior(problem, config, &out.smoother);
   if (!under_spectrum) out.smoother.R_std_m = problem.ProfileStdAtKnots();
   ReadEstimates(problem, config, &out);
-  ReportParameters(problem, options, &out);
+  if (!held) ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)
     AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std, options.num_threads),
                            &*out.report);

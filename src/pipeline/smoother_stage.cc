@@ -5,6 +5,7 @@
 
 #include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/io/solver_options.h"
+#include "railvbi/pipeline/calibrate_stage.h"
 #include "railvbi/pipeline/estimator_model.h"
 #include "railvbi/pipeline/smoother_start.h"
 
@@ -19,6 +20,7 @@ SolverReport SolveProblem(CrossingProblem* problem) {
       calibrating ? problem->Calibrate(/*verbose=*/true) : problem->Smooth(/*verbose=*/true);
   r.termination = summary.termination;
   r.converged = summary.converged();
+  r.usable = r.converged;
   r.iterations = summary.iterations;
   r.initial_cost = summary.initial_cost;
   r.final_cost = summary.final_cost;
@@ -69,6 +71,13 @@ std::vector<CrossingInput> CrossingInputs(const Config& config,
 }
 
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {
+  if (config.calibration.formulation == "strong") {
+    // The calibrator with every parameter held: one linear solve on the same problem.
+    Config held = config;
+    held.calibration.parameters.clear();
+    held.calibration.per_crossing.clear();
+    return RunCalibration(held, crossings).smoother;
+  }
   SmootherOptions options = SmootherOptionsOf(config.calibration);
   options.calibrated.clear();  // the smoother: every parameter at its nominal value
   options.per_crossing.clear();

@@ -12,6 +12,10 @@
 #include <string>
 #include <utility>
 
+#include <ceres/ceres.h>
+
+#include "railvbi/calibrate/linearization_callback.h"
+#include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/calibrate/projected_cost_function.h"
 #include "railvbi/core/interpolation.h"
 #include "railvbi/io/config_yaml.h"
@@ -223,7 +227,7 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
                                         null_residuals = staircase.NullResiduals(2)[1];
     const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
     ASSERT_TRUE(spectrum_expected) << which;
-    const OutputErrorSummary expected_summary = staircase.Calibrate();
+    const ceres::Solver::Summary expected_summary = SolveParameters(&staircase);
     Eigen::Index own_frontier = 0;
     for (const OutputErrorProblem::InnerFactorization factorization : sweeps) {
       OutputErrorProblem sweep(model, inputs, options);
@@ -269,9 +273,9 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
       EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << what;
       near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
       near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
-      const OutputErrorSummary a = sweep.Calibrate();
+      const ceres::Solver::Summary a = SolveParameters(&sweep);
       // The steps' gain ratios can round apart near the minimum; the minimum is the same.
-      EXPECT_NEAR(a.iterations, expected_summary.iterations, 1) << what;
+      EXPECT_NEAR(a.iterations.size(), expected_summary.iterations.size(), 1) << what;
       near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
     }
   }
@@ -373,7 +377,7 @@ TEST(OutputErrorProblem, SpectrumPriorStdsHoldTheDetrendedError) {
     config.calibration.roughness_sigma_m = 5e-4;
     SmallProblem s(config);
     OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
-    ASSERT_TRUE(problem.Calibrate().usable);
+    ASSERT_TRUE(SolveParameters(&problem).IsSolutionUsable());
     const auto [x0, x1] = EvaluatedRange(config);
     const auto spectrum = problem.ProfileUnderSpectrumPrior(SpectrumShape{}, x0, x1);
     ASSERT_TRUE(spectrum.has_value());
@@ -416,8 +420,9 @@ TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
   const Config config = WrongStartSmallJob();
   SmallProblem s(config);
   OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
-  const OutputErrorSummary summary = problem.Calibrate();
-  ASSERT_EQ(summary.termination, "CONVERGENCE") << summary.message;
+  const ceres::Solver::Summary summary = SolveParameters(&problem);
+  // Ended by the std-relative stop (USER_SUCCESS), not by Ceres' own tolerances.
+  ASSERT_EQ(summary.termination_type, ceres::USER_SUCCESS) << summary.FullReport();
   EXPECT_LT(summary.final_cost, summary.initial_cost);
   const ParameterVector estimate = problem.CrossingTheta(0).array().exp();
   // The estimator's values were the truth times the factors: estimate x factor is the ratio
@@ -429,58 +434,100 @@ TEST(OutputErrorProblem, CalibratesATruthSimulatorCrossingFromWrongParameters) {
   std::printf("estimate / truth: k %.4f, mc %.4f, E %.4f; std %.4f %.4f %.4f; %d steps\n",
               estimate(kSpringK) * 0.85, estimate(kBodyMassMc) * 1.15, estimate(kModulusE) * 0.9,
               std::sqrt((*covariance)(0, 0)), std::sqrt((*covariance)(1, 1)),
-              std::sqrt((*covariance)(2, 2)), summary.iterations);
+              std::sqrt((*covariance)(2, 2)), static_cast<int>(summary.iterations.size()) - 1);
   EXPECT_NEAR(estimate(kModulusE) * 0.9, 1.0, 0.05);
   EXPECT_TRUE((covariance->diagonal().array() > 0.0).all());
   const Eigen::VectorXd std_m = problem.ProfileStdAtKnots();
   EXPECT_TRUE((std_m.array() > 0.0).all());
-  // Restarted at its minimum it stops after one step, whether the rounding accepts or rejects
-  // that step (a rejection used to raise the damping step after step up to max_damping: nine
-  // wasted linearizations on 8 spans).
+  // Restarted at its minimum it stops at Ceres' iteration 0 (the Gauss-Newton step from there is
+  // within the tolerance), having solved the inner problem once.
   problem.set_theta(problem.theta());
-  const OutputErrorSummary again = problem.Calibrate();
-  EXPECT_EQ(again.termination, "CONVERGENCE") << again.message;
-  EXPECT_EQ(again.iterations, 1) << again.message;
+  const int before = problem.linearizations();
+  const ceres::Solver::Summary again = SolveParameters(&problem);
+  EXPECT_EQ(again.termination_type, ceres::USER_SUCCESS) << again.FullReport();
+  EXPECT_EQ(again.iterations.size(), 1u) << again.FullReport();
+  EXPECT_EQ(problem.linearizations() - before, 1);
 }
 
-// Issue 9's deliverable 5: Ceres' own Levenberg-Marquardt as the outer loop (the reduced cost
-// as one CostFunction of the free parameters) reaches the hand-written loop's minimum from the
-// same wrong start: the same parameters within a hundredth of their std and the same cost.
-TEST(OutputErrorProblem, CeresOuterLoopReachesTheSameMinimum) {
+// Ceres' evaluations share a point's linearization: the residuals' evaluation at a trial and
+// the Jacobian's once it is accepted solve the inner problem once between them (the evaluation
+// callback), and the std-relative stop leaves the minimum known to a thousandth of each std: a
+// second solve from there moves no parameter by more than that.
+TEST(OutputErrorProblem, CeresSharesEachPointsLinearization) {
   const Config config = WrongStartSmallJob();
   SmallProblem s(config);
-  const VbiModel model = MakeEstimatorModel(config, true);
-  OutputErrorProblem own(model, s.inputs, s.options);
-  const OutputErrorSummary summary = own.Calibrate();
-  ASSERT_EQ(summary.termination, "CONVERGENCE") << summary.message;
-  const auto covariance = own.ParameterCovariance();
-  ASSERT_TRUE(covariance.has_value());
-
-  OutputErrorProblem reference(model, s.inputs, s.options);
-  const int free = static_cast<int>(reference.FreeParameters().size());
-  std::vector<double> theta(free, 0.0);
-  auto* cost = new ProjectedCostFunction(&reference, reference.theta());
-  ceres::Problem problem;
-  problem.AddResidualBlock(cost, nullptr, theta.data());
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-10;
-  ceres::Solver::Summary ceres_summary;
-  ceres::Solve(options, &problem, &ceres_summary);
-  ASSERT_TRUE(ceres_summary.IsSolutionUsable()) << ceres_summary.BriefReport();
-  std::printf(
-      "own loop: %d steps, cost %.6f, %.2f s; Ceres: %d iterations, %d evaluations, "
-      "cost %.6f, %.2f s\n",
-      summary.iterations, summary.final_cost, summary.time_s,
-      static_cast<int>(ceres_summary.iterations.size()), cost->evaluations(),
-      ceres_summary.final_cost, ceres_summary.total_time_in_seconds);
-  EXPECT_NEAR(ceres_summary.final_cost, summary.final_cost, 1e-6 * summary.final_cost);
-  const Eigen::VectorXd& theta_own = own.theta();
-  for (int j = 0; j < free; ++j) {
-    const int index = own.layout().Index(own.FreeParameters()[j]);
-    EXPECT_NEAR(theta[j], theta_own(index), 0.01 * std::sqrt((*covariance)(j, j))) << j;
+  OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
+  const ceres::Solver::Summary summary = SolveParameters(&problem);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+  std::printf("%zu iterations, %d residual and %d Jacobian evaluations, %d linearizations\n",
+              summary.iterations.size() - 1, summary.num_residual_evaluations,
+              summary.num_jacobian_evaluations, problem.linearizations());
+  // Ceres evaluates the start with its Jacobian, then each trial's residuals and, once
+  // accepted, its Jacobian: without the sharing that is one solve per evaluation.
+  EXPECT_GT(summary.num_jacobian_evaluations, 1);
+  EXPECT_LE(problem.linearizations(), summary.num_residual_evaluations + 1);
+  const Eigen::VectorXd theta = problem.theta();
+  const Eigen::VectorXd std = problem.ParameterCovariance()->diagonal().cwiseSqrt();
+  ParameterSolverOptions tighter;
+  tighter.std_tolerance = 1e-6;
+  ASSERT_TRUE(SolveParameters(&problem, tighter).IsSolutionUsable());
+  for (int j = 0; j < 3; ++j) {
+    const int i = problem.layout().Index(problem.FreeParameters()[j]);
+    EXPECT_LE(std::abs(problem.theta()(i) - theta(i)), 1e-3 * std(j)) << j;
   }
+}
+
+// The parameters' covariance the calibrator reports, the inverse of the reduced information
+// with the prior, is what ceres::Covariance computes on the same Ceres problem (the projected
+// cost function, the fixed entries held by the block's manifold) at the solution.
+TEST(OutputErrorProblem, ParameterCovarianceIsCeresCovariance) {
+  const Config config = WrongStartSmallJob();
+  SmallProblem s(config);
+  OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, s.options);
+  ASSERT_TRUE(SolveParameters(&problem).IsSolutionUsable());
+  const Eigen::MatrixXd expected = *problem.ParameterCovariance();
+
+  Eigen::VectorXd theta = problem.theta();
+  LinearizationCallback prepare(&problem, theta.data());
+  ceres::Problem::Options problem_options;
+  problem_options.evaluation_callback = &prepare;
+  ceres::Problem ceres_problem(problem_options);
+  ceres_problem.AddResidualBlock(new ProjectedCostFunction(&problem), nullptr, theta.data());
+  std::vector<int> held;
+  for (int i = 3; i < problem.layout().size(); ++i) held.push_back(i);
+  ceres_problem.SetManifold(theta.data(),
+                            new ceres::SubsetManifold(problem.layout().size(), held));
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(options);
+  const std::vector<const double*> blocks = {theta.data()};
+  ASSERT_TRUE(covariance.Compute(blocks, &ceres_problem));
+  Eigen::MatrixXd tangent(3, 3);
+  ASSERT_TRUE(covariance.GetCovarianceMatrixInTangentSpace(blocks, tangent.data()));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(tangent(i, j), expected(i, j), 1e-6 * std::sqrt(expected(i, i) * expected(j, j)))
+          << i << ", " << j;
+}
+
+// The smoother is the same problem with every parameter held: Ceres takes no step, the inner
+// problem is solved once, and the profile is the one CostAt solves at that theta.
+TEST(OutputErrorProblem, HeldParametersAreOneLinearSolve) {
+  const Config config = WrongStartSmallJob();
+  SmallProblem s(config);
+  SmootherOptions held = s.options;
+  held.calibrated.clear();
+  OutputErrorProblem problem(MakeEstimatorModel(config, true), s.inputs, held);
+  const ceres::Solver::Summary summary = SolveParameters(&problem);
+  EXPECT_EQ(summary.termination_type, ceres::CONVERGENCE) << summary.FullReport();
+  EXPECT_TRUE(summary.iterations.empty());
+  EXPECT_EQ(problem.linearizations(), 1);
+  ASSERT_TRUE(problem.has_solution());
+  const Eigen::VectorXd profile = problem.ProfileAtKnots();
+  OutputErrorProblem reference(MakeEstimatorModel(config, true), s.inputs, held);
+  ASSERT_TRUE(reference.CostAt(reference.theta()));
+  EXPECT_NEAR(summary.final_cost, reference.cost(), 1e-9 * reference.cost());
+  EXPECT_LE((profile - reference.ProfileAtKnots()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 }  // namespace

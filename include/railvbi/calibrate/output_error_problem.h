@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,36 +21,6 @@
 
 namespace railvbi {
 
-// What the output-error calibrator did.
-struct OutputErrorSummary {
-  // CONVERGENCE (a step below step_tolerance stds, or no decrease left), NO_CONVERGENCE
-  // (max_iterations), FAILURE (the inner problem could not be solved at the start).
-  std::string termination = "FAILURE";
-  bool usable = false;  // the parameters and profile hold a solved state (CONVERGENCE or not)
-  int iterations = 0;
-  double initial_cost = 0.0, final_cost = 0.0;
-  double time_s = 0.0;
-  std::string message;
-};
-
-struct OutputErrorOptions {
-  int max_iterations = 50;
-  // Converged when an accepted step moves no free parameter by more than this many of its
-  // standard deviations, or the cost by less than cost_tolerance (relative).
-  double step_tolerance = 1e-2;
-  double cost_tolerance = 1e-12;
-  // Levenberg-Marquardt: the damping's start (relative to diag(H)) and the limit past which
-  // no decrease is left; a step is taken when its gain ratio exceeds min_gain_ratio, and
-  // shortened along the parabola through the cost when the ratio is below line_search_gain
-  // (Kaufman's Jacobian can overshoot by a steady factor).
-  double initial_damping = 1e-4;
-  double max_damping = 1e12;
-  double min_gain_ratio = 1e-3;
-  double line_search_gain = 0.75;
-
-  bool IsValid(std::string* why) const;
-};
-
 // The calibrator in output-error (strong-constraint) form (docs/calibration.md). The states are
 // not unknowns: every crossing's states are the model's exact response (the Newmark recurrence
 // of CrossingDynamics solved forward, r_k = 0, at SmootherOptions::substeps steps per sample
@@ -62,7 +33,8 @@ struct OutputErrorOptions {
 // only on the knots the axles have reached, so with the rows backwards in time and the knots
 // backwards in x each row starts where its crossing's axles had got to. theta takes
 // Levenberg-Marquardt steps on the reduced cost (variable projection, Kaufman's Jacobian from the
-// sensitivity recursion of the states to theta), under the Gaussian prior of SmootherOptions.
+// sensitivity recursion of the states to theta), under the Gaussian prior of SmootherOptions:
+// Ceres' trust region takes them (SolveParameters, parameter_solver.h).
 class OutputErrorProblem {
  public:
   // The inner problem's factorization, all exact: staircases over the whole single-shooting
@@ -87,12 +59,25 @@ class OutputErrorProblem {
   OutputErrorProblem(const OutputErrorProblem&) = delete;
   OutputErrorProblem& operator=(const OutputErrorProblem&) = delete;
 
-  // Minimizes over the free parameters from the current theta; the solution stays in the
-  // problem.
-  OutputErrorSummary Calibrate(const OutputErrorOptions& options = {}, bool verbose = false);
   // The cost (half the squared whitened residuals and priors) at `theta` with z solved for; the
   // problem's solution becomes theta's. Nothing when the inner problem cannot be solved.
   std::optional<double> CostAt(const Eigen::VectorXd& theta);
+  // The point a solver of theta evaluates (SolveParameters: Ceres, through LinearizationCallback
+  // and ProjectedCostFunction): the inner problem solved at `theta` and, with `sensitivity`, its
+  // reduced Jacobian, the point already solved there reused. A point with its sensitivity becomes
+  // the solution (theta(); Ceres asks for Jacobians only at the points it accepts), one without
+  // stays a trial beside it. False when the inner problem cannot be solved at `theta`.
+  bool PrepareEvaluation(const Eigen::VectorXd& theta, bool sensitivity);
+  // Whether the problem holds a solution (a solved point with its sensitivity).
+  bool has_solution() const;
+  // Whether the prepared point is `theta`'s (with its sensitivity, when asked).
+  bool IsPrepared(const Eigen::VectorXd& theta, bool sensitivity) const;
+  // The reduced problem at the prepared point as a general least-squares solver sees it: the
+  // inner problem's residuals followed by the free parameters' prior rows (theta_i /
+  // prior_sigma_i), whose half squared norm is the cost (num_projected_residuals()), and, when
+  // `jacobian` is given, Kaufman's Jacobian in the whole of theta (row-major,
+  // num_projected_residuals() x layout().size(), zero in the columns of the fixed entries).
+  void PreparedResiduals(double* residuals, double* jacobian) const;
 
   const ThetaLayout& layout() const { return layout_; }
   const Eigen::VectorXd& theta() const { return theta_; }
@@ -135,13 +120,6 @@ class OutputErrorProblem {
   std::optional<double> ProfiledCost(int j, double offset) const;
   // The cost at the solution (the profile's reference).
   double cost() const;
-  // The reduced problem as a general least-squares solver sees it: at `theta` (the free
-  // parameters' entries of a full theta) the inner problem solved, its residuals followed by the
-  // free parameters' prior rows (theta_i / prior_sigma_i), whose half squared norm is the cost,
-  // and with `jacobian` Kaufman's Jacobian in the free parameters (num_projected_residuals() x
-  // free). Reads the solution without changing it. False when the inner problem is singular.
-  bool ProjectedResiduals(const Eigen::VectorXd& theta, Eigen::VectorXd* residuals,
-                          Eigen::MatrixXd* jacobian) const;
   int num_projected_residuals() const { return static_cast<int>(rows_ + free_.size()); }
   // Per crossing the whitened car-body residuals ((samples - 2) x 2) at the solution, with
   // the samples' weights (set_measurement_weights) in them.
@@ -167,10 +145,15 @@ class OutputErrorProblem {
   // for the staircases.
   Eigen::Index LargestSweepFrontier() const;
   int num_residuals() const { return static_cast<int>(rows_); }
+  // How many times the inner problem has been solved (each theta's linearization), for tests
+  // and benchmarks of the solvers' reuse of a point.
+  int linearizations() const { return linearizations_.load(); }
   int num_unknowns() const { return static_cast<int>(nz_); }
 
  private:
   struct Linearization;
+  // Forgets every solved point (at_, trial_, prepared_).
+  void DropSolution();
   // The gradient (D^T r plus the prior's) and the information (D^T D plus the prior's) of the
   // free parameters at a linearization with its sensitivity.
   Eigen::VectorXd GradientAt(const Linearization& L) const;
@@ -315,7 +298,10 @@ class OutputErrorProblem {
   // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
   // group and the stacked one. Before at_, which returns its matrices to it when destroyed.
   mutable MatrixPool pool_;
+  mutable std::atomic<int> linearizations_{0};
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
+  std::unique_ptr<Linearization> trial_;  // a solver's trial point, not (yet) accepted
+  const Linearization* prepared_ = nullptr;  // PrepareEvaluation's point: at_, trial_ or none
 };
 
 }  // namespace railvbi

@@ -6,20 +6,26 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/ceres_solve_record.h"
 #include "railvbi/calibrate/model_fit.h"
 
 namespace railvbi {
 
 // What the solver did (solver.json).
 struct SolverReport {
-  std::string termination;  // Ceres' termination type
-  bool converged = false;   // termination == CONVERGENCE
+  std::string termination;  // Ceres' termination type (the last solve's)
+  bool usable = false;      // Ceres' IsSolutionUsable (the last solve's): exit code 0 or 1
+  bool converged = false;   // termination CONVERGENCE or USER_SUCCESS
+  // No parameter was free: the problem was one linear least-squares solve (the smoother).
+  bool linear = false;
   int iterations = 0;
   double initial_cost = 0.0, final_cost = 0.0;
   double solve_time_s = 0.0, covariance_time_s = 0.0;
   std::string linear_solver;  // the one Ceres used
   int num_parameters = 0, num_residuals = 0;
   std::string message;  // Ceres' own words
+  // Every ceres::Solve, in order (the coarse stage's, the robust loss's reweightings').
+  std::vector<CeresSolveRecord> solves;
   // The residuals' test at the solution: the strong formulation's only. The weak one's states
   // absorb part of the noise and of any misfit, so its residuals cannot be tested.
   std::optional<ModelFit> model_fit;

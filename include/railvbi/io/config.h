@@ -141,7 +141,14 @@ struct CalibrationConfig {
   // the first two samples, as the train enters. Loose (1e-4 m, the old value), every mode keeps
   // a free vibration that fits the noise and ripples the cost in E (docs/calibration.md).
   double initial_bridge_sigma_m = 1e-7;
+  // Ceres' minimization of the calibrator's reduced cost (ParameterSolverOptions): its
+  // iterations, its own stops, and the stop when the Gauss-Newton step is within std_tolerance of
+  // every free parameter's std (the one that decides; docs/calibration.md, Solver).
   int max_iterations = 50;
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-10;
+  double std_tolerance = 1e-3;
   // Threads of the smoother's and calibrator's residual evaluations, of the weak calibrator's
   // overlapped set-up and of the profile-likelihood scans (0: the hardware's).
   int threads = 0;

@@ -1,7 +1,10 @@
 #ifndef RAILVBI_IO_SOLVER_OPTIONS_H_
 #define RAILVBI_IO_SOLVER_OPTIONS_H_
 
+#include <string>
+
 #include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config.h"
 
@@ -16,6 +19,12 @@ UnknownInputFilterOptions FilterOptionsOf(const FilterConfig& filter);
 // IsValid reports them) and their priors. huber_scale is calibration.huber_scale; the pipeline
 // raises it for measured crossings (EffectiveHuberScale).
 SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration);
+
+// Ceres' options for the calibrator's parameters from calibration.*.
+ParameterSolverOptions ParameterSolverOptionsOf(const CalibrationConfig& calibration);
+// The calibration.* key that ParameterSolverOptions::IsValid's message `why` is about (Ceres
+// names its own options: max_num_iterations is calibration.max_iterations).
+std::string ParameterSolverKey(const std::string& why);
 
 }  // namespace railvbi
 
