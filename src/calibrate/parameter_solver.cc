@@ -31,7 +31,7 @@ ceres::Solver::Options ParameterSolverOptions::CeresOptions() const {
 bool ParameterSolverOptions::IsValid(std::string* why) const {
   if (!CeresOptions().IsValid(why)) return false;
   if (!(std_tolerance >= 0.0)) {
-    *why = "std_tolerance must be >= 0";
+    *why = "std_tolerance = " + std::to_string(std_tolerance) + ", expected >= 0";
     return false;
   }
   return true;

@@ -165,6 +165,9 @@ bool CalibrationConfig::IsValid(std::string* why) const {
   if (formulation != "weak" && formulation != "strong") {
     more << "calibration.formulation expected weak or strong, found '" << formulation << "'\n";
   }
+  if (max_reweightings < 1) {
+    more << "calibration.max_reweightings must be >= 1, found " << max_reweightings << "\n";
+  }
   if (substeps < 1 || substeps > 16) {
     more << "calibration.substeps expected 1 to 16, found " << substeps << "\n";
   }
@@ -181,8 +184,8 @@ bool CalibrationConfig::IsValid(std::string* why) const {
   if (more.str().empty()) {
     std::string solver_why;
     if (!SmootherOptionsOf(*this).IsValid(&solver_why)) more << solver_why;
-    if (!ParameterSolverOptionsOf(*this).IsValid(&solver_why))
-      more << ParameterSolverKey(solver_why) << ": " << solver_why << "\n";
+    if (more.str().empty() && !ParameterSolverOptionsOf(*this).IsValid(&solver_why))
+      more << ParameterSolverKey(solver_why) << " invalid (Ceres: " << solver_why << ")\n";
   }
   return Done(more, why);
 }

@@ -148,6 +148,7 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("parameter_tolerance", &p.parameter_tolerance);
   v.Value("std_tolerance", &p.std_tolerance);
   v.Value("huber_scale", &p.huber_scale);
+  v.Value("max_reweightings", &p.max_reweightings);
   v.Value("measured_huber_scale", &p.measured_huber_scale);
   v.Value("formulation", &p.formulation);
   v.Value("modes_per_span", &p.modes_per_span);

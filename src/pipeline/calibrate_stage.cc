@@ -123,22 +123,26 @@ auto BuildBeside(int num_threads, Build build) {
                     std::move(build));
 }
 
-// The robust loss's reweighting rounds at most (each one calibration from the last solution).
-constexpr int kMaxReweightings = 10;
-
 std::string Format(const char* format, double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), format, value);
   return buffer;
 }
 
+// What SolveRobustly did beyond its solves: a note for the report's message, and whether the
+// robust loss's weights settled (true without one).
+struct RobustSolve {
+  std::string note;
+  bool settled = true;
+};
+
 // Solves `problem` from its theta with Ceres (SolveParameters); with a Huber scale > 0 by
 // iteratively reweighted least squares: every sample reweighted by its residual at the start (the
 // inner problem solved there) and after each solve, and solved again from the last solution,
-// until no weight moves by more than 1e-3 (or kMaxReweightings). Each solve's record is appended
-// to *solves under `stage`; *downweighted, when given, gets the samples below full weight at the
-// end (-1 without Huber). Returns what the reweighting did, for the report's message.
-std::string SolveRobustly(OutputErrorProblem* problem, double huber_scale,
+// until no weight moves by more than 1e-3 (settled) or after `max_reweightings`. Each solve's
+// record is appended to *solves under `stage`; *downweighted, when given, gets the samples below
+// full weight at the end (-1 without Huber).
+RobustSolve SolveRobustly(OutputErrorProblem* problem, double huber_scale, int max_reweightings,
                           const ParameterSolverOptions& solve_options, const std::string& stage,
                           std::vector<CeresSolveRecord>* solves, int* downweighted) {
   int below = -1;
@@ -146,20 +150,22 @@ std::string SolveRobustly(OutputErrorProblem* problem, double huber_scale,
     problem->ReweightForHuber(huber_scale, &below);
   }
   solves->push_back(RecordOf(SolveParameters(problem, solve_options), stage));
-  std::string note;
+  RobustSolve out;
   if (huber_scale > 0.0 && solves->back().usable) {
     int rounds = 0;
-    for (double change = 1.0; change > 1e-3 && rounds < kMaxReweightings && solves->back().usable;
-         ++rounds) {
+    double change = 1.0;
+    for (; change > 1e-3 && rounds < max_reweightings && solves->back().usable; ++rounds) {
       change = problem->ReweightForHuber(huber_scale, &below);
       solves->push_back(RecordOf(SolveParameters(problem, solve_options),
                                  stage + ", reweighting " + std::to_string(rounds + 1)));
     }
-    note = "; Huber at " + Format("%g", huber_scale) + " sigma: " + std::to_string(rounds) +
-           " reweightings, " + std::to_string(below) + " samples down-weighted";
+    out.settled = change <= 1e-3;
+    out.note = "; Huber at " + Format("%g", huber_scale) + " sigma: " + std::to_string(rounds) +
+               " reweightings, " + std::to_string(below) + " samples down-weighted" +
+               (out.settled ? "" : ", the weights still moving by " + Format("%.2g", change));
   }
   if (downweighted != nullptr) *downweighted = below;
-  return note;
+  return out;
 }
 
 // The report's summary of the solves (every one's time and iterations; the fine stage's first
@@ -268,8 +274,9 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
     SmootherOptions coarse_options = options;
     coarse_options.substeps = 1;
     OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), coarse_options);
-    SolveRobustly(&coarse_problem, options.huber_scale, solve_options,
-                  "coarse (" + std::to_string(coarse_modes) + " modes per span)", &solves, nullptr);
+    SolveRobustly(&coarse_problem, options.huber_scale, config.calibration.max_reweightings,
+                  solve_options, "coarse (" + std::to_string(coarse_modes) + " modes per span)",
+                  &solves, nullptr);
     if (solves.back().usable && coarse_problem.has_solution()) {
       coarse_theta = coarse_problem.theta();
       if (options.huber_scale > 0.0) coarse_weights = coarse_problem.measurement_weights();
@@ -283,12 +290,14 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   if (!coarse_weights.empty()) problem.set_measurement_weights(coarse_weights);
   int downweighted = -1;
   const size_t first_fine = solves.size();
-  const std::string robust_note = SolveRobustly(&problem, options.huber_scale, solve_options,
-                                                "fine", &solves, &downweighted);
+  const RobustSolve robust =
+      SolveRobustly(&problem, options.huber_scale, config.calibration.max_reweightings,
+                    solve_options, "fine", &solves, &downweighted);
   CalibrationOutcome out;
   SolverReport& r = out.smoother.report;
   SummarizeSolves(solves, first_fine, held, &r);
-  r.message += robust_note + coarse_note;
+  r.converged = r.converged && robust.settled;
+  r.message += robust.note + coarse_note;
   r.downweighted_samples = downweighted;
   using Factorization = OutputErrorProblem::InnerFactorization;
   const Factorization factorization = problem.factorization();
@@ -388,7 +397,7 @@ CalibrationOutcome RunCalibration(const Config& config,
   options.huber_scale = EffectiveHuberScale(config, crossings);
   const int modes = config.calibration.modes_per_span;
   CalibrationOutcome out;
-  if (modes > 0 && modes != config.estimator.modes_per_span) {
+  if (modes > 0 && modes < config.estimator.modes_per_span) {
     // The calibrator's own model order: the filters' starts projected onto its basis.
     Config own = config;
     own.estimator.modes_per_span = modes;

@@ -336,8 +336,12 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   ASSERT_EQ(smooth.exit_code, 0) << smooth.output;
   EXPECT_THAT(ReadFile(dir_ / "s" / "smoother" / "profile.csv"), HasSubstr("x_m,R_m,R_std_m\n"));
   const std::string solver = ReadFile(dir_ / "s" / "smoother" / "solver.json");
+  // The calibrator with every parameter held: Ceres takes no step, one linear solve.
   EXPECT_THAT(solver, AllOf(HasSubstr("\"termination\": \"CONVERGENCE\""),
-                            HasSubstr("\"linear_solver\": \"CHOLMOD normal Cholesky\"")));
+                            HasSubstr("\"parameters_held\": true"),
+                            HasSubstr("No non-constant parameter blocks found"),
+                            HasSubstr("\"linear_solver\": \"output error: Householder QR")));
+  EXPECT_THAT(smooth.output, HasSubstr("one linear least-squares solve, the parameters held"));
 
   // Two crossings at their own speeds in one problem, the filter run inside smooth.
   const std::string dir2 = (dir_ / "s2").string();
@@ -351,12 +355,12 @@ TEST_F(RailvbiCli, SmoothRunsFromAFilterAndSaysWhenItDidNotConverge) {
   EXPECT_THAT(both.output, HasSubstr("2 crossings"));
   EXPECT_THAT(ReadFile(dir_ / "s2" / "smoother" / "solver.json"), HasSubstr("\"converged\": true"));
 
-  // Without a robust loss the smoother is one linear solve; under one its iterations are the
-  // reweighting passes, and one pass leaves the Huber weights unsettled.
+  // Without a robust loss the smoother is one linear solve; under one it is solved again after
+  // each reweighting, and one reweighting leaves the Huber weights unsettled.
   const Result stopped =
       RunRailvbi("smooth --config " + config + " --measurements " + dir + " --init " + dir +
                  " --out " + dir +
-                 " --force --set calibration.max_iterations=1 --set calibration.huber_scale=1");
+                 " --force --set calibration.max_reweightings=1 --set calibration.huber_scale=1");
   EXPECT_EQ(stopped.exit_code, 1) << stopped.output;
   EXPECT_THAT(stopped.output, HasSubstr("did not converge"));
   EXPECT_THAT(ReadFile(dir_ / "s" / "smoother" / "solver.json"), HasSubstr("\"converged\": false"));

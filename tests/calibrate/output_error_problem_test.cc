@@ -182,6 +182,9 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
   for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
     Config config = WrongStartSmallJob();
     config.bridge.spans = spans;
+    // The tolerances below were measured with the tighter profile prior (the looser default,
+    // 5e-4, leaves the long waves less determined and both factorizations' rounding there larger).
+    config.calibration.roughness_sigma_m = 5e-5;
     Config faster = config;
     faster.run.speed_kmh = 330.0;
     faster.run.tail_s = 0.4;  // further along the track: knots of its own at the end

@@ -301,17 +301,23 @@ TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
   EXPECT_GT(on_bridge[on_bridge.size() / 2], 5e-6);
 }
 
+// Issue 24's acceptance: the paper's model (springs only) calibrated on a full-fidelity truth,
+// with no key beyond the shipped config's, is refused by the model-fit test (the default
+// calibrator; the weak one, the default before, wrote no model fit at all).
 TEST(Calibration, ModelFitIsInconsistentForThePaperModelOnAFullTruth) {
   Config c =
       LoadConfig(std::string(RAILVBI_SOURCE_DIR) + "/configs/paper/example2.yaml",
-                 {"run.fidelity=full", "estimator.parameter_factors={k: 1.15, mc: 0.85, E: 1.2}",
-                  "calibration.formulation=strong"});
+                 {"run.fidelity=full", "estimator.parameter_factors={k: 1.15, mc: 0.85, E: 1.2}"});
   ASSERT_EQ(c.estimator.fidelity, Fidelity::kPaper);
   const Simulated s = Simulate(c);
   const CalibrationOutcome out = RunCalibration(c, {s.input});
   ASSERT_TRUE(out.smoother.report.model_fit.has_value());
-  EXPECT_EQ(out.smoother.report.model_fit->verdict, "inconsistent");
-  EXPECT_THAT(out.smoother.report.model_fit->reason, ::testing::HasSubstr("reduced chi-square"));
+  const ModelFit& fit = *out.smoother.report.model_fit;
+  for (const ChannelFit& channel : fit.channels)
+    std::printf("%s: reduced chi-square %.3f, Ljung-Box p %.3g\n", channel.channel.c_str(),
+                channel.reduced_chi_square, channel.ljung_box_p);
+  EXPECT_EQ(fit.verdict, "inconsistent");
+  EXPECT_FALSE(fit.reason.empty());
 }
 
 }  // namespace

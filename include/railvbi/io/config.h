@@ -136,7 +136,10 @@ struct CalibrationConfig {
   bool run_smoother = true;
   double grid_spacing_m = 0.25;     // the profile's knot spacing
   double dynamics_sigma = 1e-3;     // trust in the force balance (m/s^2 per degree of freedom)
-  double roughness_sigma_m = 5e-5;  // expected second difference of the profile's coefficients
+  // The expected second difference of the profile's coefficients: the calibrator's prior, ten
+  // times looser than German low-disturbance track (5e-5 biased mc low by 0.9 std at 5% noise;
+  // docs/validation.md). The reported profile is under the spectrum's prior instead.
+  double roughness_sigma_m = 5e-4;
   // How far the bridge's modal coordinates may be from the start (the filter's: at rest) at
   // the first two samples, as the train enters. Loose (1e-4 m, the old value), every mode keeps
   // a free vibration that fits the noise and ripples the cost in E (docs/calibration.md).
@@ -154,6 +157,9 @@ struct CalibrationConfig {
   int threads = 0;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
+  // Under a Huber loss, the solves again after reweighting the samples by their residuals, at
+  // most; the weights have settled when none moves by more than 1e-3 (else: not converged).
+  int max_reweightings = 10;
   // The Huber scale for measured crossings (none with a recorded covariance) when huber_scale
   // is 0: measured data have spikes and dropouts that simulations lack. 0: plain least squares.
   double measured_huber_scale = 3.0;
@@ -161,15 +167,17 @@ struct CalibrationConfig {
   // under the soft force balance of dynamics_sigma; variable projection over sparse Cholesky)
   // or "strong" (output error: the states are the model's exact response from each crossing's
   // first two samples; docs/calibration.md).
-  std::string formulation = "weak";
-  // > 0: the calibrator's model has this many modes per span instead of estimator.modes_per_span
-  // (the filter and the smoother keep theirs): the high modes' phases ripple the cost in E.
-  int modes_per_span = 0;
+  std::string formulation = "strong";
+  // > 0: the calibrator's (and the smoother's) model has at most this many modes per span, fewer
+  // than estimator.modes_per_span where that has more (the filters keep theirs): the car body
+  // hardly feels the higher ones, whose phases ripple the cost in E (docs/calibration.md). 0: the
+  // estimator's.
+  int modes_per_span = 4;
   // The strong formulation's recurrence steps per measurement interval (the weak one and the
   // smoother ignore it): the
   // Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
   // 0.4 std at 1%); 2 leaves a quarter of it at twice the recurrence's time.
-  int substeps = 1;
+  int substeps = 2;
   // The strong formulation's profile-likelihood intervals of each parameter (lower68 ..
   // upper95 in parameters.json; two one-sided scans per parameter, each point re-minimizing the
   // others: about 1 s on the default job).

@@ -1,0 +1,2 @@
+calibration:
+  function_tolerance: -1
