@@ -17,19 +17,14 @@ find_package(Ceres REQUIRED)
 # PLplot's own CMake package wants Tcl parts Debian does not ship with libplplot-dev.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-# CHOLMOD (SuiteSparse, which libceres-dev depends on) for the calibrator's inner solves.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
 file(GLOB_RECURSE RAILVBI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cc)
 add_library(railvbi STATIC ${RAILVBI_SOURCES})
 target_include_directories(railvbi PUBLIC ${CMAKE_SOURCE_DIR}/include)
-# PUBLIC: calibrate/cholmod_least_squares.h names CHOLMOD's types.
-target_include_directories(railvbi PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(railvbi PUBLIC Eigen3::Eigen glog::glog yaml-cpp Ceres::ceres
-                      PRIVATE PkgConfig::PLPLOT ${CHOLMOD_LIBRARY})
+                      PRIVATE PkgConfig::PLPLOT)
 
 file(GLOB RAILVBI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cc)
 add_executable(railvbi_app ${RAILVBI_APP_SOURCES})

@@ -6,7 +6,6 @@
 
 #include <utility>
 
-#include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/estimate/unknown_input_filter.h"
@@ -51,10 +50,9 @@ void BM_FilterDefault(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterDefault)->Unit(benchmark::kMillisecond);
 
-// The batch smoother with parameters fixed (build, solve, the profile's standard deviations)
-// as `smooth` runs it (RunSmoother: CrossingProblem::Smooth): argument 0 on example 2 (the parameters true),
-// 1 on the default job (8 modes per span, k, mc, E off: J_z^T J_z numerically singular, a
-// ridge). Ceres' path (CrossingProblem::Solve) is the tests' reference.
+// The batch smoother with parameters fixed (build, one linear solve, the reported profile's
+// standard deviations) as `smooth` runs it (RunSmoother: the calibrator with every parameter
+// held): argument 0 on example 2 (the parameters true), 1 on the default job (k, mc, E off).
 void BM_Smoother(benchmark::State& state) {
   Config config = Load(state.range(0) == 0 ? "paper/example2.yaml" : "default.yaml");
   config.filter.methods = {"vbi"};

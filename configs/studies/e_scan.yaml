@@ -3,14 +3,14 @@
 # and to 1e-7 m (the default since). results.csv's final_cost against
 # estimator.parameter_factors.E is the scan: with 1e-4 it has shelves and two minima, with 1e-7
 # it is one parabola whose curvature gives E's std near the Cramer-Rao bound (docs/calibration.md,
-# Formulation). The study ran on the weak calibrator on 8 modes with the 5e-5 profile prior,
-# set here.
+# Formulation). The study ran on the weak calibrator (retired since) on 8 modes with the 5e-5
+# profile prior; the same scan on the output-error calibrator is one parabola too (the docs' "in
+# both formulations"), on 8 modes and that prior, set here.
 #   railvbi experiment --config configs/studies/e_scan.yaml --out out/studies/e_scan
 base: ../default.yaml
 methods: [calibrate]
 set:
   calibration.parameters: [k, mc]
-  calibration.formulation: weak
   calibration.modes_per_span: 0
   calibration.roughness_sigma_m: 5.0e-5
   estimator.parameter_factors.k: 1

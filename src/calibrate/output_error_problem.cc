@@ -14,6 +14,7 @@
 #include <random>
 
 #include "railvbi/calibrate/refined_kinematics.h"
+#include "railvbi/calibrate/smoother_grid.h"
 #include "railvbi/calibrate/split_recurrence_step.h"
 #include "railvbi/calibrate/sweep_qr.h"
 #include "railvbi/core/input_error.h"

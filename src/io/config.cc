@@ -162,8 +162,10 @@ bool CalibrationConfig::IsValid(std::string* why) const {
     more << "calibration.measured_huber_scale must be >= 0 (0: no robust loss), found "
          << measured_huber_scale << "\n";
   }
-  if (formulation != "weak" && formulation != "strong") {
-    more << "calibration.formulation expected weak or strong, found '" << formulation << "'\n";
+  if (formulation != "strong") {
+    more << "calibration.formulation expected strong (the weak formulation was retired: "
+            "docs/calibration.md, Formulation), found '"
+         << formulation << "'\n";
   }
   if (max_reweightings < 1) {
     more << "calibration.max_reweightings must be >= 1, found " << max_reweightings << "\n";

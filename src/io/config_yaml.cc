@@ -139,7 +139,6 @@ template <class V>
 void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("run_smoother", &p.run_smoother);
   v.Value("grid_spacing_m", &p.grid_spacing_m);
-  v.Value("dynamics_sigma", &p.dynamics_sigma);
   v.Value("roughness_sigma_m", &p.roughness_sigma_m);
   v.Value("initial_bridge_sigma_m", &p.initial_bridge_sigma_m);
   v.Value("max_iterations", &p.max_iterations);

@@ -18,12 +18,11 @@ UnknownInputFilterOptions FilterOptionsOf(const FilterConfig& filter) {
 SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration) {
   SmootherOptions options;
   options.grid_spacing_m = calibration.grid_spacing_m;
-  options.dynamics_sigma = calibration.dynamics_sigma;
   options.roughness_sigma_m = calibration.roughness_sigma_m;
   options.initial_bridge_sigma_m = calibration.initial_bridge_sigma_m;
   options.max_iterations = calibration.max_iterations;
   options.huber_scale = calibration.huber_scale;
-  options.profile_std = calibration.profile_std;
+  options.substeps = calibration.substeps;
   options.num_threads = calibration.threads;
   for (const std::string& name : calibration.parameters)
     if (const std::optional<ModelParameter> p = ParameterNamed(name)) options.calibrated.push_back(*p);

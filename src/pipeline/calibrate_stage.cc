@@ -9,7 +9,6 @@
 #include <optional>
 #include <utility>
 
-#include "railvbi/calibrate/crossing_problem.h"
 #include "railvbi/calibrate/output_error_problem.h"
 #include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/core/input_error.h"
@@ -61,8 +60,7 @@ CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterRepo
 }
 
 // The parameters' report from a solved problem's free parameters and covariance.
-template <class Problem>
-void ReportParameters(const Problem& problem, const SmootherOptions& options,
+void ReportParameters(const OutputErrorProblem& problem, const SmootherOptions& options,
                       CalibrationOutcome* out) {
   const auto covariance = problem.ParameterCovariance();
   if (!covariance) {
@@ -79,8 +77,7 @@ void ReportParameters(const Problem& problem, const SmootherOptions& options,
 }
 
 // The estimates every crossing uses.
-template <class Problem>
-void ReadEstimates(const Problem& problem, const Config& config, CalibrationOutcome* out) {
+void ReadEstimates(const OutputErrorProblem& problem, const Config& config, CalibrationOutcome* out) {
   out->nominal = EstimatorParameterValues(config);
   out->estimate = out->nominal.array() * problem.CrossingTheta(0).array().exp();
   if (problem.layout().size() > kNumModelParameters) {
@@ -252,8 +249,7 @@ std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs
 CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
                                         const std::vector<CrossingInput>& inputs,
                                         const SmootherOptions& smoother_options) {
-  SmootherOptions options = smoother_options;
-  options.substeps = config.calibration.substeps;
+  const SmootherOptions& options = smoother_options;
   const ParameterSolverOptions solve_options = ParameterSolverOptionsOf(config.calibration);
   const bool held = options.calibrated.empty();  // the smoother
   // The fine problem does not depend on the coarse stage's theta: built beside it (the coarse
@@ -322,11 +318,14 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();
   const auto start = std::chrono::steady_clock::now();
-  // The roughness prior's stds only when they are the ones reported.
-  const bool under_spectrum =
-      config.calibration.reported_profile_prior == ReportedProfilePrior::kSpectrum &&
-      ReportUnderSpectrumPrior(problem, config, &out.smoother);
-  if (!under_spectrum) out.smoother.R_std_m = problem.ProfileStdAtKnots();
+  if (!config.calibration.profile_std) {
+    out.smoother.R_std_m = Eigen::VectorXd::Constant(knots, std::nan(""));
+    r.message += "; the roughness prior's profile, R_std_m not computed (calibration.profile_std: "
+                 "false)";
+  } else if (config.calibration.reported_profile_prior != ReportedProfilePrior::kSpectrum ||
+             !ReportUnderSpectrumPrior(problem, config, &out.smoother)) {
+    out.smoother.R_std_m = problem.ProfileStdAtKnots();  // the roughness prior's
+  }
   ReadEstimates(problem, config, &out);
   if (!held) ReportParameters(problem, options, &out);
   if (config.calibration.profile_intervals && out.report)
@@ -334,50 +333,6 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                            &*out.report);
   r.covariance_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
-}
-
-// Calibrates on `model` (its modes per span are config.estimator's) from `inputs`.
-CalibrationOutcome CalibrateOnModel(const Config& config, const VbiModel& model,
-                                    const std::vector<CrossingInput>& inputs,
-                                    const SmootherOptions& options) {
-  if (config.calibration.formulation == "strong")
-    return CalibrateOutputError(config, model, inputs, options);
-  CalibrationOutcome out;
-  // The full problem and its calibrator's set-up do not depend on theta: built beside the
-  // coarse stage (single-threaded but for its residual evaluations).
-  auto building = BuildBeside(options.num_threads, [&model, &inputs, &options] {
-    auto built = std::make_unique<CrossingProblem>(model, inputs, options);
-    if (built->calibrating()) built->PrepareCalibration();
-    return built;
-  });
-  std::optional<Eigen::VectorXd> theta;  // the coarse stage's
-  std::string coarse_note;
-  double coarse_time_s = 0.0;
-  const int coarse_modes = config.calibration.coarse_modes_per_span;
-  if (!options.calibrated.empty() && coarse_modes > 0 &&
-      coarse_modes < config.estimator.modes_per_span) {
-    Config coarse_config = config;
-    coarse_config.estimator.modes_per_span = coarse_modes;
-    const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
-    const std::vector<CrossingInput> coarse_inputs = CoarseInputs(inputs, model, coarse);
-    SmootherOptions coarse_options = options;
-    coarse_options.profile_std = false;  // only its theta is used
-    CrossingProblem coarse_problem(coarse, coarse_inputs, coarse_options);
-    const VariableProjectionSummary s = coarse_problem.Calibrate(/*verbose=*/true);
-    theta = coarse_problem.theta();
-    coarse_time_s = s.time_s;
-    coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
-                  " modes per span): " + std::to_string(s.iterations) + " steps, " + s.message;
-  }
-  const std::unique_ptr<CrossingProblem> fine = building.get();
-  CrossingProblem& problem = *fine;
-  if (theta) problem.set_theta(*theta);
-  out.smoother = SolveAndReport(&problem);
-  out.smoother.report.message += coarse_note;
-  out.smoother.report.solve_time_s += coarse_time_s;
-  ReadEstimates(problem, config, &out);
-  if (!options.calibrated.empty()) ReportParameters(problem, options, &out);
   return out;
 }
 
@@ -404,10 +359,10 @@ CalibrationOutcome RunCalibration(const Config& config,
     own.calibration.modes_per_span = 0;
     const VbiModel filters_model = MakeEstimatorModel(config, true);
     const VbiModel model = MakeEstimatorModel(own, true);
-    out = CalibrateOnModel(
+    out = CalibrateOutputError(
         own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
   } else {
-    out = CalibrateOnModel(config, MakeEstimatorModel(config, true),
+    out = CalibrateOutputError(config, MakeEstimatorModel(config, true),
                            CrossingInputs(config, crossings), options);
   }
   out.smoother.report.measurement_sigma = MeasurementSigmas(crossings);

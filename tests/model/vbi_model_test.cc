@@ -308,7 +308,9 @@ TEST_F(VbiModelTest, TermsHoldOnlyTheModesUnderTheAxles) {
                                {&first.group[g].K, &again.group[g].K}}) {
       ASSERT_EQ(a->rows(), b->rows()) << "group " << g;
       ASSERT_EQ(a->nonZeros(), b->nonZeros()) << "group " << g;
-      if (a->size() > 0) EXPECT_EQ((*a - *b).squaredNorm(), 0.0) << "group " << g;
+      if (a->size() > 0) {
+        EXPECT_EQ((*a - *b).squaredNorm(), 0.0) << "group " << g;
+      }
     }
     EXPECT_EQ(first.group[g].f, again.group[g].f) << "group " << g;
     EXPECT_EQ(first.group[g].F, again.group[g].F) << "group " << g;

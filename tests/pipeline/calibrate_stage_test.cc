@@ -194,14 +194,13 @@ TEST(Calibration, PerCrossingBodyMassFollowsEachCrossingsLoad) {
 // Acceptance 7: with k, mc, E, c, zeta and mb free the report says that E and mb are not
 // separately determined (the bridge's frequencies go with E / mb, and the car body hardly
 // feels anything else of the bridge's mass).
-// Issue 4's acceptance 7, on the set-up it was measured on (the weak calibrator on 8 modes, the
-// bridge's start held only to 1e-4 m): E and mb flagged. Holding the bridge at rest as the train
+// Issue 4's acceptance 7, on the set-up it was measured on (8 modes, the bridge's start held only
+// to 1e-4 m; the weak calibrator then, retired since): E and mb flagged. Holding the bridge at rest as the train
 // enters (issue 9, the default since) gives the data more of E and of mb: the default job's
 // calibrator reports them at correlation 0.93, under the 0.95 that flags a pair (MODEL.md's
 // Fisher figure is 0.98; issue 9's note).
 TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
   Config c = DefaultJob();
-  c.calibration.formulation = "weak";
   c.calibration.modes_per_span = 0;
   c.calibration.roughness_sigma_m = 5e-5;
   c.calibration.initial_bridge_sigma_m = 1e-4;
@@ -255,7 +254,6 @@ INSTANTIATE_TEST_SUITE_P(NoiseLevels, CleanData, ::testing::Values(0.0, 0.005));
 // (the paper's springs-only model on a full-fidelity truth, example 2, the parameters off).
 TEST(Calibration, ModelFitIsConsistentOnTheDefaultJob) {
   Config c = DefaultJob();
-  c.calibration.formulation = "strong";
   const Simulated s = Simulate(c);
   const CalibrationOutcome out = RunCalibration(c, {s.input});
   ASSERT_TRUE(out.smoother.report.model_fit.has_value());

@@ -133,17 +133,14 @@ TEST(RobustLoss, HuberKeepsTheProfileErrorWithSpikesWithin1Point5xTheCleanCase) 
   EXPECT_GE(no_huber, 3.0 * clean);  // the spikes do damage: the test can fail
 }
 
-// The calibrator's robust paths on the same spiked crossing, from k 0.8, mc 1.2, E 0.85: the
-// weak formulation's (iteratively reweighted inner solves inside the variable projection) and
-// the strong one's (Huber by reweighting every sample at the last solution and calibrating
-// again, OutputErrorProblem::ReweightForHuber). With Huber at 3 sigma the parameters land
+// The calibrator's robust path on the same spiked crossing, from k 0.8, mc 1.2, E 0.85: Huber by
+// reweighting every sample at the last solution and calibrating again
+// (OutputErrorProblem::ReweightForHuber). With Huber at 3 sigma the parameters land
 // within acceptance 4's bounds (k 3%, mc and E 1.5%) and it converges; without it the spikes
 // pull them off (the negative control). The strong one also counts the samples it set aside
 // (each spike, about 1% of the samples, and a few clean ones beyond 3 sigma) and tests the fit
 // on the rest: consistent.
-class RobustCalibration : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
+TEST(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
   const SpikedDefaultJob job;
   Config c = job.config;
   c.estimator.parameter_factors.k = 0.8;
@@ -151,9 +148,6 @@ TEST_P(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements)
   c.estimator.parameter_factors.E = 0.85;
   c.calibration.profile_std = false;
   c.calibration.profile_intervals = false;
-  c.calibration.formulation = GetParam();
-  const bool strong = c.calibration.formulation == "strong";
-  if (!strong) c.calibration.modes_per_span = 0;
   const SmoothingCrossing input = WithFilter(c, job.spiked, job.P);
   const ParameterVector truth = TrueParameterValues(c);
   const auto worst_error = [&](double huber_scale, const char* name) {
@@ -167,22 +161,20 @@ TEST_P(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements)
                                out.estimate(kBodyMassMc) / truth(kBodyMassMc),
                                out.estimate(kModulusE) / truth(kModulusE));
     std::printf(
-        "%s, %-12s k %.4f, mc %.4f, E %.4f of the truth; %s after %d steps; %d samples "
+        "%-12s k %.4f, mc %.4f, E %.4f of the truth; %s after %d steps; %d samples "
         "down-weighted; %s\n",
-        GetParam(), name, ratio(0), ratio(1), ratio(2), report.termination.c_str(),
+        name, ratio(0), ratio(1), ratio(2), report.termination.c_str(),
         report.iterations, report.downweighted_samples, report.message.c_str());
     if (huber_scale > 0.0) {
       EXPECT_TRUE(report.converged) << report.message;
       EXPECT_NEAR(ratio(0), 1.0, 0.03);
       EXPECT_NEAR(ratio(1), 1.0, 0.015);
       EXPECT_NEAR(ratio(2), 1.0, 0.015);
-      if (strong) {
-        EXPECT_GE(report.downweighted_samples, job.num_spikes);
-        EXPECT_LE(report.downweighted_samples, 4 * job.num_spikes);
-        EXPECT_TRUE(report.model_fit.has_value());
-        if (report.model_fit) {
-          EXPECT_EQ(report.model_fit->verdict, "consistent") << report.model_fit->reason;
-        }
+      EXPECT_GE(report.downweighted_samples, job.num_spikes);
+      EXPECT_LE(report.downweighted_samples, 4 * job.num_spikes);
+      EXPECT_TRUE(report.model_fit.has_value());
+      if (report.model_fit) {
+        EXPECT_EQ(report.model_fit->verdict, "consistent") << report.model_fit->reason;
       }
     }
     return (ratio - 1.0).abs().maxCoeff();
@@ -191,8 +183,6 @@ TEST_P(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements)
   const double plain = worst_error(0.0, "no Huber:");
   EXPECT_GT(plain, 2.0 * huber);
 }
-
-INSTANTIATE_TEST_SUITE_P(Formulations, RobustCalibration, ::testing::Values("weak", "strong"));
 
 }  // namespace
 }  // namespace railvbi

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "railvbi/calibrate/crossing_dynamics.h"
-#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/crossing_input.h"
 #include "railvbi/calibrate/dynamics_residual.h"
 #include "railvbi/calibrate/grouped_qr.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/profile_grid.h"
+#include "railvbi/calibrate/smoother_options.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/calibrate/theta_layout.h"
 #include "railvbi/core/matrix_pool.h"

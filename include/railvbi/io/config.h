@@ -135,7 +135,6 @@ struct CalibrationConfig {
   // false: `run` neither smooths nor calibrates, whatever run.stages says (the older key).
   bool run_smoother = true;
   double grid_spacing_m = 0.25;     // the profile's knot spacing
-  double dynamics_sigma = 1e-3;     // trust in the force balance (m/s^2 per degree of freedom)
   // The expected second difference of the profile's coefficients: the calibrator's prior, ten
   // times looser than German low-disturbance track (5e-5 biased mc low by 0.9 std at 5% noise;
   // docs/validation.md). The reported profile is under the spectrum's prior instead.
@@ -152,8 +151,8 @@ struct CalibrationConfig {
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-10;
   double std_tolerance = 1e-3;
-  // Threads of the smoother's and calibrator's residual evaluations, of the weak calibrator's
-  // overlapped set-up and of the profile-likelihood scans (0: the hardware's).
+  // Threads of the calibrator's passes over the crossings, of its stages' set-up beside the
+  // coarse stage and of the profile-likelihood scans (0: the hardware's).
   int threads = 0;
   // > 0: Huber loss on the whitened measurement residuals, quadratic within this many sigma.
   double huber_scale = 0.0;
@@ -163,22 +162,19 @@ struct CalibrationConfig {
   // The Huber scale for measured crossings (none with a recorded covariance) when huber_scale
   // is 0: measured data have spikes and dropouts that simulations lack. 0: plain least squares.
   double measured_huber_scale = 3.0;
-  // How `calibrate` ties the states to the model: "weak" (every sample's states are unknowns
-  // under the soft force balance of dynamics_sigma; variable projection over sparse Cholesky)
-  // or "strong" (output error: the states are the model's exact response from each crossing's
-  // first two samples; docs/calibration.md).
+  // How the smoother and the calibrator tie the states to the model: "strong" (output error: the
+  // states are the model's exact response from each crossing's first two samples;
+  // docs/calibration.md), the only one since the weak formulation was retired (issue 24).
   std::string formulation = "strong";
   // > 0: the calibrator's (and the smoother's) model has at most this many modes per span, fewer
   // than estimator.modes_per_span where that has more (the filters keep theirs): the car body
   // hardly feels the higher ones, whose phases ripple the cost in E (docs/calibration.md). 0: the
   // estimator's.
   int modes_per_span = 4;
-  // The strong formulation's recurrence steps per measurement interval (the weak one and the
-  // smoother ignore it): the
-  // Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
+  // The recurrence's steps per measurement interval: the Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
   // 0.4 std at 1%); 2 leaves a quarter of it at twice the recurrence's time.
   int substeps = 2;
-  // The strong formulation's profile-likelihood intervals of each parameter (lower68 ..
+  // The calibrator's profile-likelihood intervals of each parameter (lower68 ..
   // upper95 in parameters.json; two one-sided scans per parameter, each point re-minimizing the
   // others: about 1 s on the default job).
   bool profile_intervals = true;
@@ -186,12 +182,12 @@ struct CalibrationConfig {
   // estimator's: the reduced cost is multimodal in E at the 1% scale with 8 modes per span
   // (the high modes' phases), smooth with 2 (docs/calibration.md).
   int coarse_modes_per_span = 2;
-  // The strong formulation's reported profile: the posterior at the calibrated parameters under
+  // The reported profile: the posterior at the calibrated parameters under
   // the German spectrum's shape with its level estimated from the data (spectrum), or under
   // roughness_sigma_m, the parameters' own (roughness) (docs/calibration.md, The reported profile).
   ReportedProfilePrior reported_profile_prior = ReportedProfilePrior::kSpectrum;
-  // The profile's standard deviations (R_std_m; about half the smoother's time on long
-  // crossings). false: R_std_m is NaN.
+  // The reported profile and its standard deviations (R_std_m). false: the profile is the
+  // roughness prior's posterior mean and R_std_m is NaN (a search that only reads the cost).
   bool profile_std = true;
   // `calibrate`: which parameters are free (any of k, mc, E, c, zeta, mb, Jc) and the prior's
   // standard deviation of each one's log-multiplier (0.25: about 25%).

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/smoother_options.h"
 #include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "railvbi/calibrate/calibration_outcome.h"
-#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/crossing_input.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
 #include "railvbi/io/output_folder.h"

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/crossing_input.h"
 #include "railvbi/calibrate/smoother_outcome.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
@@ -13,21 +13,14 @@
 
 namespace railvbi {
 
-// Solves `problem`: Ceres for the smoother, variable projection when it calibrates.
-SolverReport SolveProblem(CrossingProblem* problem);
-
-// Solves `problem` and reads back its profile, the profile's standard deviations and the
-// solver's report.
-SmootherOutcome SolveAndReport(CrossingProblem* problem);
-
 // The crossings' inputs of one problem, each started from its filter estimate (the paper's
 // filter on the same model).
 std::vector<CrossingInput> CrossingInputs(const Config& config,
                                           const std::vector<SmoothingCrossing>& crossings);
 
 // The batch smoother with the parameters fixed (MODEL.md 9) over one or several crossings
-// sharing one profile. R_std_m is NaN where the covariance could not be computed (said in
-// report.message).
+// sharing one profile: the calibrator (RunCalibration) with every parameter held, one linear
+// least-squares solve.
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings);
 
 }  // namespace railvbi

@@ -1,7 +1,7 @@
 #ifndef RAILVBI_PIPELINE_SMOOTHER_START_H_
 #define RAILVBI_PIPELINE_SMOOTHER_START_H_
 
-#include "railvbi/calibrate/crossing_problem.h"
+#include "railvbi/calibrate/crossing_input.h"
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/model/modal_basis.h"
 
