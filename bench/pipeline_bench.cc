@@ -205,7 +205,7 @@ void BM_CalibrateOuterLoop(benchmark::State& state) {
   for (auto _ : state) {
     OutputErrorProblem problem(model, inputs, options);
     const ceres::Solver::Summary summary =
-        SolveParameters(&problem, ParameterSolverOptionsOf(config.calibration));
+        SolveParameters(&problem, config.calibration.solver);
     final_cost = summary.final_cost;
     iterations = static_cast<int>(summary.iterations.size()) - 1;
     linearizations = problem.linearizations();

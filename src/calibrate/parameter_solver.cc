@@ -13,15 +13,15 @@
 
 namespace railvbi {
 
-ceres::Solver::Options ParameterSolverOptions::CeresOptions() const {
+ceres::Solver::Options CeresOptionsOf(const ParameterSolverOptions& options) {
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.linear_solver_type = ceres::DENSE_QR;
-  o.max_num_iterations = max_iterations;
-  o.function_tolerance = function_tolerance;
-  o.gradient_tolerance = gradient_tolerance;
-  o.parameter_tolerance = parameter_tolerance;
+  o.max_num_iterations = options.max_iterations;
+  o.function_tolerance = options.function_tolerance;
+  o.gradient_tolerance = options.gradient_tolerance;
+  o.parameter_tolerance = options.parameter_tolerance;
   o.num_threads = 1;  // one residual block: the inner problem's passes have threads of their own
   o.logging_type = VLOG_IS_ON(1) ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
@@ -29,7 +29,7 @@ ceres::Solver::Options ParameterSolverOptions::CeresOptions() const {
 }
 
 bool ParameterSolverOptions::IsValid(std::string* why) const {
-  if (!CeresOptions().IsValid(why)) return false;
+  if (!CeresOptionsOf(*this).IsValid(why)) return false;
   if (!(std_tolerance >= 0.0)) {
     *why = "std_tolerance = " + std::to_string(std_tolerance) + ", expected >= 0";
     return false;
@@ -60,7 +60,7 @@ ceres::Solver::Summary SolveParameters(OutputErrorProblem* problem,
     ceres_problem.SetManifold(theta.data(),
                               new ceres::SubsetManifold(problem->layout().size(), held));
   }
-  ceres::Solver::Options solver_options = options.CeresOptions();
+  ceres::Solver::Options solver_options = CeresOptionsOf(options);
   StdRelativeStop stop(problem, options.std_tolerance);
   if (options.std_tolerance > 0.0) solver_options.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;

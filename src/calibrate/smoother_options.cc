@@ -45,8 +45,6 @@ bool SmootherOptions::IsValid(std::string* why) const {
                << "' is not among the calibrated parameters\n";
     }
   }
-  if (max_iterations < 1)
-    problems << "calibration.max_iterations must be >= 1, found " << max_iterations << "\n";
   const std::string text = problems.str();
   if (why != nullptr) *why = text;
   return text.empty();

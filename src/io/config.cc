@@ -186,7 +186,7 @@ bool CalibrationConfig::IsValid(std::string* why) const {
   if (more.str().empty()) {
     std::string solver_why;
     if (!SmootherOptionsOf(*this).IsValid(&solver_why)) more << solver_why;
-    if (more.str().empty() && !ParameterSolverOptionsOf(*this).IsValid(&solver_why))
+    if (more.str().empty() && !solver.IsValid(&solver_why))
       more << ParameterSolverKey(solver_why) << " invalid (Ceres: " << solver_why << ")\n";
   }
   return Done(more, why);

@@ -141,11 +141,11 @@ void VisitCalibration(V& v, CalibrationConfig& p) {
   v.Value("grid_spacing_m", &p.grid_spacing_m);
   v.Value("roughness_sigma_m", &p.roughness_sigma_m);
   v.Value("initial_bridge_sigma_m", &p.initial_bridge_sigma_m);
-  v.Value("max_iterations", &p.max_iterations);
-  v.Value("function_tolerance", &p.function_tolerance);
-  v.Value("gradient_tolerance", &p.gradient_tolerance);
-  v.Value("parameter_tolerance", &p.parameter_tolerance);
-  v.Value("std_tolerance", &p.std_tolerance);
+  v.Value("max_iterations", &p.solver.max_iterations);
+  v.Value("function_tolerance", &p.solver.function_tolerance);
+  v.Value("gradient_tolerance", &p.solver.gradient_tolerance);
+  v.Value("parameter_tolerance", &p.solver.parameter_tolerance);
+  v.Value("std_tolerance", &p.solver.std_tolerance);
   v.Value("huber_scale", &p.huber_scale);
   v.Value("max_reweightings", &p.max_reweightings);
   v.Value("measured_huber_scale", &p.measured_huber_scale);

@@ -20,7 +20,6 @@ SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration) {
   options.grid_spacing_m = calibration.grid_spacing_m;
   options.roughness_sigma_m = calibration.roughness_sigma_m;
   options.initial_bridge_sigma_m = calibration.initial_bridge_sigma_m;
-  options.max_iterations = calibration.max_iterations;
   options.huber_scale = calibration.huber_scale;
   options.substeps = calibration.substeps;
   options.num_threads = calibration.threads;
@@ -31,16 +30,6 @@ SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration) {
       options.per_crossing.push_back(*p);
   for (const auto& [name, sigma] : calibration.prior_sigma)
     if (const std::optional<ModelParameter> p = ParameterNamed(name)) options.prior_sigma(*p) = sigma;
-  return options;
-}
-
-ParameterSolverOptions ParameterSolverOptionsOf(const CalibrationConfig& calibration) {
-  ParameterSolverOptions options;
-  options.max_iterations = calibration.max_iterations;
-  options.function_tolerance = calibration.function_tolerance;
-  options.gradient_tolerance = calibration.gradient_tolerance;
-  options.parameter_tolerance = calibration.parameter_tolerance;
-  options.std_tolerance = calibration.std_tolerance;
   return options;
 }
 

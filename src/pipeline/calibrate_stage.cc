@@ -250,7 +250,7 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                         const std::vector<CrossingInput>& inputs,
                                         const SmootherOptions& smoother_options) {
   const SmootherOptions& options = smoother_options;
-  const ParameterSolverOptions solve_options = ParameterSolverOptionsOf(config.calibration);
+  const ParameterSolverOptions& solve_options = config.calibration.solver;
   const bool held = options.calibrated.empty();  // the smoother
   // The fine problem does not depend on the coarse stage's theta: built beside it (the coarse
   // stage's sensitivity pass, one crossing's, leaves a core idle).

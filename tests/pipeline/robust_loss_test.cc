@@ -154,7 +154,7 @@ TEST(RobustCalibration, HuberKeepsTheCalibratedParametersOnSpikedMeasurements) {
     Config config = c;
     config.calibration.huber_scale = huber_scale;
     // The negative control needs only to show the damage: 10 steps (it does not converge).
-    if (huber_scale == 0.0) config.calibration.max_iterations = 10;
+    if (huber_scale == 0.0) config.calibration.solver.max_iterations = 10;
     const CalibrationOutcome out = RunCalibration(config, {input});
     const SolverReport& report = out.smoother.report;
     const Eigen::Array3d ratio(out.estimate(kSpringK) / truth(kSpringK),

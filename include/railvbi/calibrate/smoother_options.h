@@ -28,7 +28,6 @@ struct SmootherOptions {
   std::vector<ModelParameter> per_crossing;
   ParameterVector prior_sigma = ParameterVector::Constant(0.25);
   double huber_scale = 0.0;  // > 0: Huber loss on the whitened measurement residuals
-  int max_iterations = 50;
   // Threads of the residual evaluations and of the profile-likelihood scans (0: the hardware's).
   int num_threads = 0;
   // The recurrence's steps per measurement interval: the Newmark recurrence errs by O(dt^2),

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "railvbi/calibrate/parameter_solver_options.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/estimate/unknown_input_filter.h"
@@ -143,14 +144,10 @@ struct CalibrationConfig {
   // the first two samples, as the train enters. Loose (1e-4 m, the old value), every mode keeps
   // a free vibration that fits the noise and ripples the cost in E (docs/calibration.md).
   double initial_bridge_sigma_m = 1e-7;
-  // Ceres' minimization of the calibrator's reduced cost (ParameterSolverOptions): its
-  // iterations, its own stops, and the stop when the Gauss-Newton step is within std_tolerance of
-  // every free parameter's std (the one that decides; docs/calibration.md, Solver).
-  int max_iterations = 50;
-  double function_tolerance = 1e-12;
-  double gradient_tolerance = 1e-10;
-  double parameter_tolerance = 1e-10;
-  double std_tolerance = 1e-3;
+  // Ceres' minimization of the calibrator's reduced cost: its iterations, its own stops, and the
+  // stop when the Gauss-Newton step is within std_tolerance of every free parameter's std (the
+  // one that decides); the keys calibration.max_iterations, function_tolerance, ...
+  ParameterSolverOptions solver;
   // Threads of the calibrator's passes over the crossings, of its stages' set-up beside the
   // coarse stage and of the profile-likelihood scans (0: the hardware's).
   int threads = 0;

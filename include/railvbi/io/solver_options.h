@@ -4,7 +4,6 @@
 #include <string>
 
 #include "railvbi/calibrate/smoother_options.h"
-#include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/estimate/unknown_input_filter.h"
 #include "railvbi/io/config.h"
 
@@ -20,8 +19,6 @@ UnknownInputFilterOptions FilterOptionsOf(const FilterConfig& filter);
 // raises it for measured crossings (EffectiveHuberScale).
 SmootherOptions SmootherOptionsOf(const CalibrationConfig& calibration);
 
-// Ceres' options for the calibrator's parameters from calibration.*.
-ParameterSolverOptions ParameterSolverOptionsOf(const CalibrationConfig& calibration);
 // The calibration.* key that ParameterSolverOptions::IsValid's message `why` is about (Ceres
 // names its own options: max_num_iterations is calibration.max_iterations).
 std::string ParameterSolverKey(const std::string& why);
