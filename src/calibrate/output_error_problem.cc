@@ -22,6 +22,14 @@
 #include "railvbi/core/thread_count.h"
 
 namespace railvbi {
+namespace {
+
+// The inner problem is taken as singular at a theta (that point refused) when R's smallest
+// diagonal is below this fraction of its largest: a few thousand times the double precision's
+// rounding, on a problem whose priors span 1e12 in scale (the gauge against the roughness).
+constexpr double kRankCut = 1e-13;
+
+}  // namespace
 
 OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
                                        const std::vector<CrossingInput>& crossings,
@@ -185,7 +193,7 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   AddPriorRows(&L, &b);
   if (!(L.sweep ? L.sweep->Factorize() : L.qr.Factorize(threads))) return nullptr;
   const Eigen::VectorXd diagonal = L.AbsDiagonal();
-  if (!(diagonal.minCoeff() > 1e-13 * diagonal.maxCoeff())) return nullptr;
+  if (!(diagonal.minCoeff() > kRankCut * diagonal.maxCoeff())) return nullptr;
   // z = R^-1 (Q^T b)_1 and the residual A z - b = -Q [0; (Q^T b)_2].
   Eigen::MatrixXd y = b;
   if (L.sweep) L.b = std::move(b);

@@ -14,6 +14,13 @@
 #include "output_error_linearization.h"
 
 namespace railvbi {
+namespace {
+
+// The null draws' seed: fixed, so that the model-fit test of the same data says the same every
+// time (its p-values are then a property of the data, not of the draw).
+constexpr unsigned kNullDrawsSeed = 20201;
+
+}  // namespace
 
 std::vector<Eigen::MatrixX2d> OutputErrorProblem::MeasurementRows(
     const Eigen::VectorXd& residual) const {
@@ -77,7 +84,7 @@ double OutputErrorProblem::ReweightForHuber(double scale, int* downweighted) {
 
 std::vector<std::vector<Eigen::MatrixX2d>> OutputErrorProblem::NullResiduals(int draws) const {
   CHECK(at_) << "residuals before a solve";
-  std::mt19937_64 rng(20201);
+  std::mt19937_64 rng(kNullDrawsSeed);
   std::normal_distribution<double> normal;
   std::vector<std::vector<Eigen::MatrixX2d>> out;
   for (int d = 0; d < draws; ++d) {

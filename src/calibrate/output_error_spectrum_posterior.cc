@@ -19,8 +19,12 @@
 
 namespace railvbi {
 
+namespace {
+
 // The search's centre: the German low-disturbance level (the data move it by decades).
-constexpr double kGermanLowAv_m2radpm = 4.032e-7;
+double LevelSearchCentre() { return GermanSpectrum(TrackSpectrumKind::kGermanLow).Av_m2radpm; }
+
+}  // namespace
 
 // The coefficients' posterior under the spectrum prior: its level, mean and what the reported
 // profile's stds are formed from.
@@ -66,7 +70,7 @@ OutputErrorProblem::SpectrumPosteriorDense(const Eigen::SparseMatrix<double>& G,
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) M(i - 1 + a, i - 1 + b) -= w * stencil[a] * stencil[b];
   std::optional<SpectrumPosterior> posterior =
-      PosteriorWithEstimatedLevel(M, h, G, kGermanLowAv_m2radpm);
+      PosteriorWithEstimatedLevel(M, h, G, LevelSearchCentre());
   if (!posterior) return std::nullopt;
   SpectrumPosteriorOfCoefficients out;
   out.level = {posterior->Av, posterior->at_bound, posterior->evaluations};
@@ -136,7 +140,7 @@ OutputErrorProblem::SpectrumPosteriorBySweep(const Eigen::SparseMatrix<double>& 
     return SpectrumLevelPoint{(G * mean).squaredNorm() + variance.head(spectrum_rows).sum(), value};
   };
   const std::optional<SpectrumLevel> level =
-      FindSpectrumLevel(evaluate, rows, kGermanLowAv_m2radpm);
+      FindSpectrumLevel(evaluate, rows, LevelSearchCentre());
   if (!level) return std::nullopt;
   SpectrumPosteriorOfCoefficients out;
   out.level = *level;

@@ -21,6 +21,8 @@ namespace {
 // this, and subtracts that predicted decrease: the estimate's error is a fraction of it, far
 // below the profile likelihood's thresholds (0.5 and 1.92).
 constexpr double kProfiledCostTolerance = 2e-2;
+// ... or after this many Gauss-Newton steps (from the covariance's prediction of the others).
+constexpr int kProfiledCostMaxSteps = 6;
 
 }  // namespace
 
@@ -46,7 +48,7 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
   for (Eigen::Index i = 0; i < p; ++i)
     if (i != j) others.push_back(i);
   double estimate = 0.0;
-  for (int iteration = 0; iteration < 6; ++iteration) {
+  for (int iteration = 0; iteration < kProfiledCostMaxSteps; ++iteration) {
     // One thread: the profile scans run concurrently (LikelihoodIntervals).
     const std::unique_ptr<Linearization> L = Linearize(theta, true, 1);
     if (!L) return std::nullopt;

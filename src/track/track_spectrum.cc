@@ -66,6 +66,15 @@ double GermanAv_m2radpm(TrackSpectrumKind kind) {
   return kind == TrackSpectrumKind::kGermanLow ? kGermanLowAv_m2radpm : kGermanHighAv_m2radpm;
 }
 
+}  // namespace
+
+GermanSpectrumConstants GermanSpectrum(TrackSpectrumKind kind) {
+  CHECK(IsGerman(kind)) << "not a German spectrum: " << static_cast<int>(kind);
+  return {kGermanOr_radpm, kGermanOc_radpm, GermanAv_m2radpm(kind)};
+}
+
+namespace {
+
 // Av of an FRA class in m^2 rad/m.
 double FraAv_m2radpm(TrackSpectrumKind kind) {
   const int index = static_cast<int>(kind) - static_cast<int>(TrackSpectrumKind::kFra1);

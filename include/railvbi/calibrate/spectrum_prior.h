@@ -7,6 +7,8 @@
 #include <functional>
 #include <optional>
 
+#include "railvbi/track/track_spectrum.h"
+
 namespace railvbi {
 
 // Which prior the calibrator's reported profile (R_m, R_std_m) is the posterior under: the track
@@ -18,8 +20,8 @@ enum class ReportedProfilePrior { kSpectrum, kRoughness };
 // S(Omega) = Av Oc^2 / ((Omega^2 + Or^2)(Omega^2 + Oc^2)) (one-sided, m^2/(rad/m)), with its
 // corners; the level Av is left to the data (SpectrumPosterior).
 struct SpectrumShape {
-  double Or_radpm = 0.0206;
-  double Oc_radpm = 0.8246;
+  double Or_radpm = GermanSpectrum(TrackSpectrumKind::kGermanLow).Or_radpm;
+  double Oc_radpm = GermanSpectrum(TrackSpectrumKind::kGermanLow).Oc_radpm;
 };
 
 // The prior's rows on a profile's values v at knots of spacing h: one row per interior knot, the

@@ -29,6 +29,14 @@ const char* TrackSpectrumName(TrackSpectrumKind kind);
 // "chinese_hsr | german_low | ... | fra_6", for messages.
 std::string ValidTrackSpectrumNames();
 
+// The German high-speed spectrum's constants, S(Omega) = Av Oc^2 / ((Omega^2 + Or^2)(Omega^2 +
+// Oc^2)) in m^2/(rad/m): its two corner wavenumbers and the level of `kind` (german_low or
+// german_high; CHECKs that it is one of them).
+struct GermanSpectrumConstants {
+  double Or_radpm = 0.0, Oc_radpm = 0.0, Av_m2radpm = 0.0;
+};
+GermanSpectrumConstants GermanSpectrum(TrackSpectrumKind kind);
+
 struct WavelengthBand {
   double min_wavelength_m = 0.0;
   double max_wavelength_m = 0.0;
