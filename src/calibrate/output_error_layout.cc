@@ -157,71 +157,81 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
 }
 
 void OutputErrorProblem::OrderRows() {
-  const int C = num_crossings(), K = num_coefficients_;
+  if (factorization_ == InnerFactorization::kStaircase) {
+    OrderRowsInStaircases();
+    return;
+  }
+  stage_begin_ = SweepStageBegins(factorization_);
+  stage_knots_ = StageKnots(stage_begin_);
+  if (factorization_ == InnerFactorization::kJointSweep) {
+    OrderRowsInOneSweep();
+  } else {
+    OrderRowsInEachCrossingsSweep();
+  }
   // The knots the sweep that carries the gauge reads at each stage (GaugeStages): the joint
   // sweep's every crossing's, otherwise the first crossing's.
-  std::vector<std::vector<int>> gauge_knots;
-  if (factorization_ != InnerFactorization::kStaircase) {
-    stage_begin_ = SweepStageBegins(factorization_);
-    stage_knots_ = StageKnots(stage_begin_);
-    gauge_knots = stage_knots_[0];
-    for (int c = 1; c < C && factorization_ == InnerFactorization::kJointSweep; ++c) {
-      for (size_t s = 0; s < gauge_knots.size(); ++s) {
-        std::vector<int>& knots = gauge_knots[s];
-        knots.insert(knots.end(), stage_knots_[c][s].begin(), stage_knots_[c][s].end());
-        std::sort(knots.begin(), knots.end());
-        knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
-      }
+  std::vector<std::vector<int>> gauge_knots = stage_knots_[0];
+  for (int c = 1; c < num_crossings() && factorization_ == InnerFactorization::kJointSweep; ++c) {
+    for (size_t s = 0; s < gauge_knots.size(); ++s) {
+      std::vector<int>& knots = gauge_knots[s];
+      knots.insert(knots.end(), stage_knots_[c][s].begin(), stage_knots_[c][s].end());
+      std::sort(knots.begin(), knots.end());
+      knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
     }
   }
-  if (factorization_ == InnerFactorization::kJointSweep) {
-    // One sweep on all of z, its rows numbered in Linearize's order.
-    std::vector<Eigen::Index> all(nz_);
-    std::iota(all.begin(), all.end(), Eigen::Index{0});
-    groups_.assign(1, {});
-    groups_[0].columns = all;
-    sweep_column_.assign(C, all);
-    group_row0_.assign(C, 0);
-    row_position_.resize(rows_);
-    std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
-    gauge_stages_ = GaugeStages(gauge_knots);
-    return;
-  }
-  if (factorization_ == InnerFactorization::kSweep) {
-    // A group per crossing: its measurement rows, (the first's) the roughness and gauge rows,
-    // its start rows, each in Linearize's order (with one crossing, that order itself); on the
-    // knots its steps read (the first's: all, for the roughness and the gauge) and its own start
-    // states.
-    const Eigen::Index roughness_row = measurement_rows_, start_row = roughness_row + K;
-    const Eigen::Index start_rows = 2 * (n_ - 2);
-    row_position_.resize(rows_);
-    group_row0_.assign(C, 0);
-    groups_.assign(C, {});
-    sweep_column_.assign(C, std::vector<Eigen::Index>(nz_, -1));
-    Eigen::Index position = 0;
-    const auto place = [&](Eigen::Index first, Eigen::Index count) {
-      for (Eigen::Index row = first; row < first + count; ++row) row_position_[row] = position++;
-    };
-    for (int c = 0; c < C; ++c) {
-      group_row0_[c] = position;
-      place(measurement_row0_[c], 2 * (measured_[c].rows() - 2));
-      if (c == 0) place(roughness_row, K);
-      place(start_row + c * start_rows, start_rows);
-      std::vector<char> reads(nz_, 0);
-      for (const auto& residual : residuals_[c])
-        for (const int knot : residual->knots()) reads[KnotColumn(knot)] = 1;
-      for (Eigen::Index j = 0; j < 2 * n_; ++j) reads[QIndex(c, 0) + j] = 1;
-      if (c == 0) std::fill(reads.begin(), reads.begin() + K, 1);
-      for (Eigen::Index j = 0; j < nz_; ++j) {
-        if (!reads[j]) continue;
-        sweep_column_[c][j] = static_cast<Eigen::Index>(groups_[c].columns.size());
-        groups_[c].columns.push_back(j);
-      }
+  gauge_stages_ = GaugeStages(gauge_knots);
+}
+
+void OutputErrorProblem::OrderRowsInOneSweep() {
+  const int C = num_crossings();
+  // One sweep on all of z, its rows numbered in Linearize's order.
+  std::vector<Eigen::Index> all(nz_);
+  std::iota(all.begin(), all.end(), Eigen::Index{0});
+  groups_.assign(1, {});
+  groups_[0].columns = all;
+  sweep_column_.assign(C, all);
+  group_row0_.assign(C, 0);
+  row_position_.resize(rows_);
+  std::iota(row_position_.begin(), row_position_.end(), Eigen::Index{0});
+}
+
+void OutputErrorProblem::OrderRowsInEachCrossingsSweep() {
+  const int C = num_crossings(), K = num_coefficients_;
+  // A group per crossing: its measurement rows, (the first's) the roughness and gauge rows,
+  // its start rows, each in Linearize's order (with one crossing, that order itself); on the
+  // knots its steps read (the first's: all, for the roughness and the gauge) and its own start
+  // states.
+  const Eigen::Index roughness_row = measurement_rows_, start_row = roughness_row + K;
+  const Eigen::Index start_rows = 2 * (n_ - 2);
+  row_position_.resize(rows_);
+  group_row0_.assign(C, 0);
+  groups_.assign(C, {});
+  sweep_column_.assign(C, std::vector<Eigen::Index>(nz_, -1));
+  Eigen::Index position = 0;
+  const auto place = [&](Eigen::Index first, Eigen::Index count) {
+    for (Eigen::Index row = first; row < first + count; ++row) row_position_[row] = position++;
+  };
+  for (int c = 0; c < C; ++c) {
+    group_row0_[c] = position;
+    place(measurement_row0_[c], 2 * (measured_[c].rows() - 2));
+    if (c == 0) place(roughness_row, K);
+    place(start_row + c * start_rows, start_rows);
+    std::vector<char> reads(nz_, 0);
+    for (const auto& residual : residuals_[c])
+      for (const int knot : residual->knots()) reads[KnotColumn(knot)] = 1;
+    for (Eigen::Index j = 0; j < 2 * n_; ++j) reads[QIndex(c, 0) + j] = 1;
+    if (c == 0) std::fill(reads.begin(), reads.begin() + K, 1);
+    for (Eigen::Index j = 0; j < nz_; ++j) {
+      if (!reads[j]) continue;
+      sweep_column_[c][j] = static_cast<Eigen::Index>(groups_[c].columns.size());
+      groups_[c].columns.push_back(j);
     }
-    CHECK_EQ(position, rows_);
-    gauge_stages_ = GaugeStages(gauge_knots);
-    return;
   }
+  CHECK_EQ(position, rows_);
+}
+
+void OutputErrorProblem::OrderRowsInStaircases() {
+  const int C = num_crossings(), K = num_coefficients_;
   // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
   // crossing's group) and first nonzero column, the rows in Linearize's order: a measurement row
   // reads the states, which depend on the knots the axles have reached (their largest index so

@@ -80,6 +80,17 @@ struct OutputErrorProblem::StepTerms {
   std::vector<std::vector<Eigen::VectorXd>> r0;
 };
 
+// Row d (a car-body channel) of the second difference x[2] - 2 x[1] + x[0] of three consecutive
+// steps' values (the states, or their derivatives in z or theta): over dt^2, that channel's
+// acceleration at the middle step, what a measurement row compares with the measured sample.
+template <class Matrix>
+auto SecondDifference(const Matrix (&x)[3], Eigen::Index d) {
+  return x[2].row(d) - 2.0 * x[1].row(d) + x[0].row(d);
+}
+inline double SecondDifference(const Eigen::VectorXd (&x)[3], Eigen::Index d) {
+  return x[2](d) - 2.0 * x[1](d) + x[0](d);
+}
+
 // The stage (of `begin`'s) that holds step k: the last one beginning at or before it (stages may
 // be empty).
 inline int StageOf(const std::vector<size_t>& begin, size_t k) {

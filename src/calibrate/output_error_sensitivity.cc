@@ -65,7 +65,7 @@ bool OutputErrorProblem::AddSensitivity(Linearization* lin) const {
         const double weight = sqrt_weights_[c](static_cast<Eigen::Index>(k + 1) / substeps_ - 1);
         for (int d = 0; d < 2; ++d, ++row)
           E.row(row_position_[row]) =
-              weight * w(d) * inv_dt2 * (S[2].row(d) - 2.0 * S[1].row(d) + S[0].row(d));
+              weight * w(d) * inv_dt2 * SecondDifference(S, d);
       }
       std::swap(q[0], q[1]);
       std::swap(q[1], q[2]);

@@ -108,15 +108,13 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
           const Eigen::Index at = row_local_[row];
           if (from < hi) {
             const auto carried = Eigen::seq(from, hi - 1);
-            A.row(at)(carried) =
-                wd * (knots_of[2].row(d)(carried) - 2.0 * knots_of[1].row(d)(carried) +
-                      knots_of[0].row(d)(carried));
+            A.row(at)(carried) = wd * SecondDifference(knots_of, d)(carried);
           }
           if (!carries_starts) continue;
           A.row(at).segment(StartColumn(c), 2 * n) =
-              wd * (starts_of[2].row(d) - 2.0 * starts_of[1].row(d) + starts_of[0].row(d));
+              wd * SecondDifference(starts_of, d);
           b(row_position_[row]) =
-              MeasurementRhs(c, j / substeps_, d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
+              MeasurementRhs(c, j / substeps_, d, SecondDifference(phi, d));
         }
       }
       for (Eigen::MatrixXd* rotated : {knots_of, starts_of}) {
@@ -127,6 +125,11 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
       std::swap(phi[1], phi[2]);
     }
   });
+}
+
+Eigen::Index OutputErrorProblem::MeasurementRow(int crossing, size_t step, int channel) const {
+  return measurement_row0_[crossing] +
+         2 * static_cast<Eigen::Index>((step + 1) / substeps_ - 1) + channel;
 }
 
 double OutputErrorProblem::MeasurementRhs(int crossing, int sample, int channel,
@@ -218,44 +221,53 @@ void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) co
 std::vector<SweepQR::Stage> OutputErrorProblem::CrossingStages(int c, const StepTerms& terms,
                                                                int threads, const Linearization& L,
                                                                Eigen::VectorXd* b) const {
+  AddMeasurementRhs(c, terms, L, b);
+  const std::vector<Eigen::Matrix2d> free_map = FreeVibrationMaps(c, L);
+  // Each stage's rows and transition, from its own pass (the stages side by side). Its local
+  // state: the states coupled before its first step and again at or after it (the car body, the
+  // modes of the spans the axles are on or have just left), at its first two steps; a state first
+  // coupled within the stage reads z's start states through free_map; a span's modes drop out
+  // once no later step couples them; the knots its steps read are its columns of z. A stage
+  // before the crossing's first step or after its last (the joint sweep's) is empty.
+  std::vector<SweepQR::Stage> stages(stage_begin_[c].size() - 1);
+  ParallelFor(static_cast<int>(stages.size()), threads,
+              [&](int s) { stages[s] = CrossingStage(c, s, terms, L, free_map); });
+  return stages;
+}
+
+void OutputErrorProblem::AddMeasurementRhs(int c, const StepTerms& terms, const Linearization& L,
+                                           Eigen::VectorXd* b) const {
   const int n = n_;
   const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
-  const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
   const std::vector<size_t>& until = coupled_until_[c];
-  const std::vector<size_t>& first = first_coupled_[c];
   const size_t num_steps = steps.size();
-  const CrossingDynamics& dynamics = *dynamics_[c];
-  const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
-  const Eigen::Vector2d& w = measurement_info_[c];
-  const std::vector<size_t>& begin = stage_begin_[c];
-  const int S = static_cast<int>(begin.size()) - 1;
-  // A measurement row's number (Linearize's order) from its step; a row's number in the sweep.
-  const auto measurement_row = [&](size_t k, int d) {
-    return measurement_row0_[c] + 2 * static_cast<Eigen::Index>((k + 1) / substeps_ - 1) + d;
-  };
-  const auto sweep_row = [&](Eigen::Index row) { return row_position_[row] - group_row0_[c]; };
-  const auto column = [&](Eigen::Index j) { return sweep_column_[c][j]; };
-
   // One pass at zero z for what the rest of the recurrence drives (phi: b's measurement rows).
-  {
-    Eigen::VectorXd phi[3] = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
-                              Eigen::VectorXd::Zero(n)};
-    std::vector<char> alive(n);
-    SplitRecurrenceStep::Scratch scratch;
-    for (size_t k = 0; k < num_steps; ++k) {
-      for (int i = 0; i < n; ++i) alive[i] = until[i] > k + 1;
-      steps[k].Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
-      steps[k].SubtractSolved(terms.r0[c][k], &scratch, phi[2]);
-      if ((k + 1) % substeps_ == 0) {
-        for (int d = 0; d < 2; ++d) {
-          (*b)(row_position_[measurement_row(k, d)]) = MeasurementRhs(
-              c, static_cast<int>((k + 1) / substeps_), d, phi[2](d) - 2.0 * phi[1](d) + phi[0](d));
-        }
+  Eigen::VectorXd phi[3] = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                            Eigen::VectorXd::Zero(n)};
+  std::vector<char> alive(n);
+  SplitRecurrenceStep::Scratch scratch;
+  for (size_t k = 0; k < num_steps; ++k) {
+    for (int i = 0; i < n; ++i) alive[i] = until[i] > k + 1;
+    steps[k].Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
+    steps[k].SubtractSolved(terms.r0[c][k], &scratch, phi[2]);
+    if ((k + 1) % substeps_ == 0) {
+      for (int d = 0; d < 2; ++d) {
+        (*b)(row_position_[MeasurementRow(c, k, d)]) =
+            MeasurementRhs(c, static_cast<int>((k + 1) / substeps_), d, SecondDifference(phi, d));
       }
-      std::swap(phi[0], phi[1]);
-      std::swap(phi[1], phi[2]);
     }
+    std::swap(phi[0], phi[1]);
+    std::swap(phi[1], phi[2]);
   }
+}
+
+std::vector<Eigen::Matrix2d> OutputErrorProblem::FreeVibrationMaps(int c,
+                                                                   const Linearization& L) const {
+  const int n = n_;
+  const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+  const std::vector<size_t>& first = first_coupled_[c];
+  const std::vector<size_t>& begin = stage_begin_[c];
+  const size_t num_steps = steps.size();
   // A state first coupled after the crossing's first steps vibrates freely until then: free_map
   // is the map from its (q_0, q_1) to its first two steps' values in the stage it enters, by its
   // own row of each step's recurrence.
@@ -274,96 +286,104 @@ std::vector<SweepQR::Stage> OutputErrorProblem::CrossingStages(int c, const Step
       F.row(1) = next;
     }
   }
+  return free_map;
+}
 
-  // Each stage's rows and transition, from its own pass (the stages side by side). Its local
-  // state: the states coupled before its first step and again at or after it (the car body, the
-  // modes of the spans the axles are on or have just left), at its first two steps; a state first
-  // coupled within the stage reads z's start states through free_map; a span's modes drop out
-  // once no later step couples them; the knots its steps read are its columns of z. A stage
-  // before the crossing's first step or after its last (the joint sweep's) is empty.
-  std::vector<SweepQR::Stage> stages(S);
-  ParallelFor(S, threads, [&](int s) {
-    const size_t k0 = begin[s], k1 = begin[s + 1];
-    const bool last = k1 >= num_steps;
-    std::vector<int> local, entering, next_local;
-    for (int i = 0; i < n; ++i) {
-      if (first[i] < k0 && until[i] > k0 && k0 < num_steps) {
-        local.push_back(i);
-      } else if (first[i] >= k0 && first[i] < k1) {
-        entering.push_back(i);
+SweepQR::Stage OutputErrorProblem::CrossingStage(int c, int s, const StepTerms& terms,
+                                                 const Linearization& L,
+                                                 const std::vector<Eigen::Matrix2d>& free_map) const {
+  const int n = n_;
+  const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
+  const std::vector<std::unique_ptr<DynamicsResidual>>& residuals = residuals_[c];
+  const std::vector<size_t>& until = coupled_until_[c];
+  const std::vector<size_t>& first = first_coupled_[c];
+  const size_t num_steps = steps.size();
+  const CrossingDynamics& dynamics = *dynamics_[c];
+  const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
+  const Eigen::Vector2d& w = measurement_info_[c];
+  const std::vector<size_t>& begin = stage_begin_[c];
+  const auto sweep_row = [&](Eigen::Index row) { return row_position_[row] - group_row0_[c]; };
+  const auto column = [&](Eigen::Index j) { return sweep_column_[c][j]; };
+  const size_t k0 = begin[s], k1 = begin[s + 1];
+  const bool last = k1 >= num_steps;
+  std::vector<int> local, entering, next_local;
+  for (int i = 0; i < n; ++i) {
+    if (first[i] < k0 && until[i] > k0 && k0 < num_steps) {
+      local.push_back(i);
+    } else if (first[i] >= k0 && first[i] < k1) {
+      entering.push_back(i);
+    }
+    if (!last && first[i] < k1 && until[i] > k1) next_local.push_back(i);
+  }
+  const std::vector<int>& knots = stage_knots_[c][s];
+  const Eigen::Index nl = static_cast<Eigen::Index>(local.size()),
+                     ne = static_cast<Eigen::Index>(entering.size()),
+                     nk = static_cast<Eigen::Index>(knots.size());
+  // The pass's columns: the local states' first and second step, the entering states' likewise,
+  // the knots.
+  const Eigen::Index knot0 = 2 * nl + 2 * ne, width = knot0 + nk;
+  Eigen::MatrixXd q[3] = {Eigen::MatrixXd::Zero(n, width), Eigen::MatrixXd::Zero(n, width),
+                          Eigen::MatrixXd::Zero(n, width)};
+  std::vector<char> in_use(n, 0);
+  for (Eigen::Index a = 0; a < nl; ++a) {  // x_s = [q_k0; q_k0+1 - q_k0]: well apart
+    q[0](local[a], a) = q[1](local[a], a) = q[1](local[a], nl + a) = 1.0;
+    in_use[local[a]] = 1;
+  }
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    q[0](entering[e], 2 * nl + e) = q[1](entering[e], 2 * nl + ne + e) = 1.0;
+    in_use[entering[e]] = 1;
+  }
+  SweepQR::Stage stage;
+  Eigen::MatrixXd rows(2 * static_cast<Eigen::Index>((k1 - k0) / substeps_ + 1), width);
+  Eigen::Index row = 0;
+  SplitRecurrenceStep::Scratch scratch;
+  for (size_t k = k0; k < k1; ++k) {
+    steps[k].Advance(q[0], q[1], 0, width, &in_use, &scratch, q[2]);
+    const std::vector<int>& step_knots = residuals[k]->knots();
+    for (size_t i = 0; i < step_knots.size(); ++i) {
+      const Eigen::Index at =
+          knot0 + (std::lower_bound(knots.begin(), knots.end(), step_knots[i]) - knots.begin());
+      steps[k].SubtractSolved(terms.J_knots[c][k].col(i), &scratch, q[2].col(at));
+    }
+    if ((k + 1) % substeps_ == 0) {
+      const double weight = sqrt_weights_[c]((k + 1) / substeps_ - 1);
+      for (int d = 0; d < 2; ++d, ++row) {
+        rows.row(row) = weight * w(d) * inv_dt2 * SecondDifference(q, d);
+        stage.row_index.push_back(sweep_row(MeasurementRow(c, k, d)));
       }
-      if (!last && first[i] < k1 && until[i] > k1) next_local.push_back(i);
     }
-    const std::vector<int>& knots = stage_knots_[c][s];
-    const Eigen::Index nl = static_cast<Eigen::Index>(local.size()),
-                       ne = static_cast<Eigen::Index>(entering.size()),
-                       nk = static_cast<Eigen::Index>(knots.size());
-    // The pass's columns: the local states' first and second step, the entering states' likewise,
-    // the knots.
-    const Eigen::Index knot0 = 2 * nl + 2 * ne, width = knot0 + nk;
-    Eigen::MatrixXd q[3] = {Eigen::MatrixXd::Zero(n, width), Eigen::MatrixXd::Zero(n, width),
-                            Eigen::MatrixXd::Zero(n, width)};
-    std::vector<char> in_use(n, 0);
-    for (Eigen::Index a = 0; a < nl; ++a) {  // x_s = [q_k0; q_k0+1 - q_k0]: well apart
-      q[0](local[a], a) = q[1](local[a], a) = q[1](local[a], nl + a) = 1.0;
-      in_use[local[a]] = 1;
-    }
+    std::swap(q[0], q[1]);
+    std::swap(q[1], q[2]);
+  }
+  Eigen::MatrixXd transition(2 * next_local.size(), width);
+  for (size_t a = 0; a < next_local.size(); ++a) {
+    transition.row(a) = q[0].row(next_local[a]);
+    transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
+  }
+  // In the stage's form: [the local state; z's columns: the entering states' start states
+  // (their two columns turned into those by free_map), the knots read].
+  const Eigen::Index globals = 2 * ne + nk;
+  const auto in_z = [&](const Eigen::MatrixXd& pass) {
+    Eigen::MatrixXd out(pass.rows(), 2 * nl + globals);
+    out.leftCols(2 * nl) = pass.leftCols(2 * nl);
     for (Eigen::Index e = 0; e < ne; ++e) {
-      q[0](entering[e], 2 * nl + e) = q[1](entering[e], 2 * nl + ne + e) = 1.0;
-      in_use[entering[e]] = 1;
+      const Eigen::Matrix2d& F = free_map[entering[e]];
+      const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
+      out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
+      out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
     }
-    SweepQR::Stage& stage = stages[s];
-    Eigen::MatrixXd rows(2 * static_cast<Eigen::Index>((k1 - k0) / substeps_ + 1), width);
-    Eigen::Index row = 0;
-    SplitRecurrenceStep::Scratch scratch;
-    for (size_t k = k0; k < k1; ++k) {
-      steps[k].Advance(q[0], q[1], 0, width, &in_use, &scratch, q[2]);
-      const std::vector<int>& step_knots = residuals[k]->knots();
-      for (size_t i = 0; i < step_knots.size(); ++i) {
-        const Eigen::Index at =
-            knot0 + (std::lower_bound(knots.begin(), knots.end(), step_knots[i]) - knots.begin());
-        steps[k].SubtractSolved(terms.J_knots[c][k].col(i), &scratch, q[2].col(at));
-      }
-      if ((k + 1) % substeps_ == 0) {
-        const double weight = sqrt_weights_[c]((k + 1) / substeps_ - 1);
-        for (int d = 0; d < 2; ++d, ++row) {
-          rows.row(row) = weight * w(d) * inv_dt2 * (q[2].row(d) - 2.0 * q[1].row(d) + q[0].row(d));
-          stage.row_index.push_back(sweep_row(measurement_row(k, d)));
-        }
-      }
-      std::swap(q[0], q[1]);
-      std::swap(q[1], q[2]);
-    }
-    Eigen::MatrixXd transition(2 * next_local.size(), width);
-    for (size_t a = 0; a < next_local.size(); ++a) {
-      transition.row(a) = q[0].row(next_local[a]);
-      transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
-    }
-    // In the stage's form: [the local state; z's columns: the entering states' start states
-    // (their two columns turned into those by free_map), the knots read].
-    const Eigen::Index globals = 2 * ne + nk;
-    const auto in_z = [&](const Eigen::MatrixXd& pass) {
-      Eigen::MatrixXd out(pass.rows(), 2 * nl + globals);
-      out.leftCols(2 * nl) = pass.leftCols(2 * nl);
-      for (Eigen::Index e = 0; e < ne; ++e) {
-        const Eigen::Matrix2d& F = free_map[entering[e]];
-        const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
-        out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
-        out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
-      }
-      out.rightCols(nk) = pass.rightCols(nk);
-      return out;
-    };
-    stage.state_size = static_cast<int>(2 * nl);
-    for (const int i : entering) {
-      stage.columns.push_back(column(QIndex(c, 0) + i));
-      stage.columns.push_back(column(QIndex(c, 1) + i));
-    }
-    for (const int knot : knots) stage.columns.push_back(column(KnotColumn(knot)));
-    stage.rows = in_z(rows.topRows(row));
-    if (!last) stage.transition = in_z(transition);
-  });
-  return stages;
+    out.rightCols(nk) = pass.rightCols(nk);
+    return out;
+  };
+  stage.state_size = static_cast<int>(2 * nl);
+  for (const int i : entering) {
+    stage.columns.push_back(column(QIndex(c, 0) + i));
+    stage.columns.push_back(column(QIndex(c, 1) + i));
+  }
+  for (const int knot : knots) stage.columns.push_back(column(KnotColumn(knot)));
+  stage.rows = in_z(rows.topRows(row));
+  if (!last) stage.transition = in_z(transition);
+  return stage;
 }
 
 std::vector<SweepQR::Stage> OutputErrorProblem::GaugeStages(

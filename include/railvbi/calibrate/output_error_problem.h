@@ -210,6 +210,11 @@ class OutputErrorProblem {
   // sweeps sweep_column_, group_row0_, stage_begin_, stage_knots_ and gauge_stages_ (the rows'
   // structure does not depend on theta).
   void OrderRows();
+  // OrderRows' three layouts: the joint sweep's one group on all of z; a group per crossing, each
+  // its own sweep; the staircases' groups, each row placed by its first nonzero column.
+  void OrderRowsInOneSweep();
+  void OrderRowsInEachCrossingsSweep();
+  void OrderRowsInStaircases();
   // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
   // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
   // sweep's stages; the priors' rows.
@@ -225,6 +230,16 @@ class OutputErrorProblem {
   // stage, its two rows (it does not depend on theta: formed by OrderRows).
   std::vector<SweepQR::Stage> CrossingStages(int crossing, const StepTerms& terms, int threads,
                                              const Linearization& lin, Eigen::VectorXd* b) const;
+  // CrossingStages' pieces: b's measurement rows (a pass at zero z); per state first coupled
+  // after the crossing's start, the map from its start states to its values at the first two
+  // steps of the stage it enters (it vibrates freely until then); one stage's rows and
+  // transition.
+  void AddMeasurementRhs(int crossing, const StepTerms& terms, const Linearization& lin,
+                         Eigen::VectorXd* b) const;
+  std::vector<Eigen::Matrix2d> FreeVibrationMaps(int crossing, const Linearization& lin) const;
+  SweepQR::Stage CrossingStage(int crossing, int stage, const StepTerms& terms,
+                               const Linearization& lin,
+                               const std::vector<Eigen::Matrix2d>& free_map) const;
   std::vector<SweepQR::Stage> GaugeStages(const std::vector<std::vector<int>>& knots_read) const;
   void AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const;
   // The priors' rows in Linearize's order (after the measurements'): the roughness rows (one per
@@ -249,6 +264,9 @@ class OutputErrorProblem {
   // Row `row` (Linearize's number) with `entries` on z added to crossing's sweep.
   void AddSweepRow(Eigen::Index row, int crossing,
                    std::vector<std::pair<Eigen::Index, double>> entries, SweepQR* sweep) const;
+  // The number (Linearize's order) of crossing's measurement row of `channel` at the sample that
+  // step + 1 is.
+  Eigen::Index MeasurementRow(int crossing, size_t step, int channel) const;
   // A measurement row's right-hand side: crossing's sample (1 .. samples - 2) and channel,
   // weighted and whitened, less what the states' response at zero z (phi) gives there.
   double MeasurementRhs(int crossing, int sample, int channel, double phi_second_difference) const;
