@@ -127,6 +127,32 @@ void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Line
   });
 }
 
+namespace {
+
+// A stage pass's matrix (CrossingStage) in the stage's columns. The pass's columns: the nl local
+// states' values at the stage's first step, their second step's, the entering states' first
+// step's, their second step's, then the knots. The stage's: the local state (as the pass's), per
+// entering state its two start states (the two step columns turned into those by its free map),
+// the knots.
+Eigen::MatrixXd InStageColumns(const Eigen::MatrixXd& pass, Eigen::Index nl,
+                               const std::vector<int>& entering,
+                               const std::vector<Eigen::Matrix2d>& free_map) {
+  const Eigen::Index ne = static_cast<Eigen::Index>(entering.size());
+  const Eigen::Index nk = pass.cols() - 2 * nl - 2 * ne;
+  Eigen::MatrixXd out(pass.rows(), pass.cols());
+  out.leftCols(2 * nl) = pass.leftCols(2 * nl);
+  for (Eigen::Index e = 0; e < ne; ++e) {
+    const Eigen::Matrix2d& F = free_map[entering[e]];
+    const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
+    out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
+    out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
+  }
+  out.rightCols(nk) = pass.rightCols(nk);
+  return out;
+}
+
+}  // namespace
+
 Eigen::Index OutputErrorProblem::MeasurementRow(int crossing, size_t step, int channel) const {
   return measurement_row0_[crossing] +
          2 * static_cast<Eigen::Index>((step + 1) / substeps_ - 1) + channel;
@@ -360,29 +386,14 @@ SweepQR::Stage OutputErrorProblem::CrossingStage(int c, int s, const StepTerms& 
     transition.row(a) = q[0].row(next_local[a]);
     transition.row(next_local.size() + a) = q[1].row(next_local[a]) - q[0].row(next_local[a]);
   }
-  // In the stage's form: [the local state; z's columns: the entering states' start states
-  // (their two columns turned into those by free_map), the knots read].
-  const Eigen::Index globals = 2 * ne + nk;
-  const auto in_z = [&](const Eigen::MatrixXd& pass) {
-    Eigen::MatrixXd out(pass.rows(), 2 * nl + globals);
-    out.leftCols(2 * nl) = pass.leftCols(2 * nl);
-    for (Eigen::Index e = 0; e < ne; ++e) {
-      const Eigen::Matrix2d& F = free_map[entering[e]];
-      const auto first_step = pass.col(2 * nl + e), second_step = pass.col(2 * nl + ne + e);
-      out.col(2 * nl + 2 * e) = F(0, 0) * first_step + F(1, 0) * second_step;
-      out.col(2 * nl + 2 * e + 1) = F(0, 1) * first_step + F(1, 1) * second_step;
-    }
-    out.rightCols(nk) = pass.rightCols(nk);
-    return out;
-  };
   stage.state_size = static_cast<int>(2 * nl);
   for (const int i : entering) {
     stage.columns.push_back(column(QIndex(c, 0) + i));
     stage.columns.push_back(column(QIndex(c, 1) + i));
   }
   for (const int knot : knots) stage.columns.push_back(column(KnotColumn(knot)));
-  stage.rows = in_z(rows.topRows(row));
-  if (!last) stage.transition = in_z(transition);
+  stage.rows = InStageColumns(rows.topRows(row), nl, entering, free_map);
+  if (!last) stage.transition = InStageColumns(transition, nl, entering, free_map);
   return stage;
 }
 
