@@ -18,25 +18,10 @@
 #include "railvbi/io/parameters_files.h"
 #include "railvbi/io/smoother_files.h"
 #include "railvbi/io/solver_options.h"
-#include "railvbi/pipeline/compare_stage.h"
-#include "railvbi/pipeline/estimator_model.h"
-#include "railvbi/pipeline/smoother_stage.h"
-#include "railvbi/pipeline/smoother_start.h"
+#include "railvbi/pipeline/calibration_setup.h"
 
 namespace railvbi {
 namespace {
-
-ParameterVector Values(const VehicleParams& v, const BridgeParams& b) {
-  ParameterVector p;
-  p(kSpringK) = v.spring_front_Npm;
-  p(kBodyMassMc) = v.body_mass_kg;
-  p(kModulusE) = b.youngs_modulus_Pa;
-  p(kDamperC) = v.damper_front_Nspm;
-  p(kDampingZeta) = b.damping_ratio;
-  p(kBridgeMassMb) = b.mass_per_length_kgpm;
-  p(kPitchInertiaJc) = v.body_pitch_inertia_kgm2;
-  return p;
-}
 
 // The report's calibrated parameters as the figure takes them (SI units).
 CalibratedParameters FigureData(const CalibrationOutcome& o, const ParameterReport& r,
@@ -77,8 +62,9 @@ void ReportParameters(const OutputErrorProblem& problem, const SmootherOptions& 
 }
 
 // The estimates every crossing uses.
-void ReadEstimates(const OutputErrorProblem& problem, const Config& config, CalibrationOutcome* out) {
-  out->nominal = EstimatorParameterValues(config);
+void ReadEstimates(const OutputErrorProblem& problem, const ParameterVector& nominal,
+                   CalibrationOutcome* out) {
+  out->nominal = nominal;
   out->estimate = out->nominal.array() * problem.CrossingTheta(0).array().exp();
   if (problem.layout().size() > kNumModelParameters) {
     for (int c = 0; c < problem.num_crossings(); ++c)
@@ -215,10 +201,11 @@ std::vector<std::vector<Eigen::MatrixX2d>> FullWeightRows(
 // several times the errors (docs/calibration.md, The reported profile). False when the
 // posterior cannot be factorized (solver.json says so): the profile is then the roughness
 // prior's.
-bool ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& config,
+bool ReportUnderSpectrumPrior(const OutputErrorProblem& problem,
+                              const std::pair<double, double>& evaluated_range,
                               SmootherOutcome* out) {
   const SpectrumShape shape;
-  const auto [x0, x1] = EvaluatedRange(config);
+  const auto [x0, x1] = evaluated_range;
   const std::optional<OutputErrorProblem::SpectrumProfile> profile =
       problem.ProfileUnderSpectrumPrior(shape, x0, x1);
   if (!profile) {
@@ -234,51 +221,34 @@ bool ReportUnderSpectrumPrior(const OutputErrorProblem& problem, const Config& c
   return true;
 }
 
-// The crossings' inputs on a model of fewer modes: their starts projected onto its basis.
-std::vector<CrossingInput> CoarseInputs(const std::vector<CrossingInput>& inputs,
-                                        const VbiModel& model, const VbiModel& coarse) {
-  std::vector<CrossingInput> coarse_inputs = inputs;
-  for (CrossingInput& in : coarse_inputs)
-    in.start = ProjectStart(in.start, *model.bridge_basis(), *coarse.bridge_basis());
-  return coarse_inputs;
-}
-
-// The strong-constraint calibrator (OutputErrorProblem), from the coarse stage's theta when
-// calibration.coarse_modes_per_span asks for one: the high modes' phases, which a percent of E
-// turns by radians over a crossing, make the fine cost rippled in E; the coarse one is smooth.
-CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& model,
-                                        const std::vector<CrossingInput>& inputs,
-                                        const SmootherOptions& smoother_options) {
-  const SmootherOptions& options = smoother_options;
-  const ParameterSolverOptions& solve_options = config.calibration.solver;
+// The calibrator (OutputErrorProblem) of `setup`, from the coarse stage's theta when there is
+// one: the high modes' phases, which a percent of E turns by radians over a crossing, make the
+// fine cost rippled in E; the coarse one is smooth.
+CalibrationOutcome CalibrateOutputError(const CalibrationSetup& setup) {
+  const SmootherOptions& options = setup.options;
   const bool held = options.calibrated.empty();  // the smoother
   // The fine problem does not depend on the coarse stage's theta: built beside it (the coarse
   // stage's sensitivity pass, one crossing's, leaves a core idle).
-  auto building = BuildBeside(options.num_threads, [&model, &inputs, &options] {
-    return std::make_unique<OutputErrorProblem>(model, inputs, options);
+  auto building = BuildBeside(options.num_threads, [&setup] {
+    return std::make_unique<OutputErrorProblem>(setup.model, setup.inputs, setup.options);
   });
   std::vector<CeresSolveRecord> solves;
   std::optional<Eigen::VectorXd> coarse_theta;
   std::vector<Eigen::VectorXd> coarse_weights;
   std::string coarse_note;
-  const int coarse_modes = config.calibration.coarse_modes_per_span;
-  if (!held && coarse_modes > 0 && coarse_modes < config.estimator.modes_per_span) {
-    Config coarse_config = config;
-    coarse_config.estimator.modes_per_span = coarse_modes;
-    const VbiModel coarse = MakeEstimatorModel(coarse_config, true);
+  if (setup.coarse_model) {
     // On the samples alone: it only starts the fine stage, whose substeps remove its bias.
     SmootherOptions coarse_options = options;
     coarse_options.substeps = 1;
-    OutputErrorProblem coarse_problem(coarse, CoarseInputs(inputs, model, coarse), coarse_options);
-    SolveRobustly(&coarse_problem, options.huber_scale, config.calibration.max_reweightings,
-                  solve_options, "coarse (" + std::to_string(coarse_modes) + " modes per span)",
-                  &solves, nullptr);
+    OutputErrorProblem coarse_problem(*setup.coarse_model, setup.coarse_inputs, coarse_options);
+    const std::string modes = std::to_string(setup.coarse_modes_per_span) + " modes per span";
+    SolveRobustly(&coarse_problem, options.huber_scale, setup.max_reweightings, setup.solver,
+                  "coarse (" + modes + ")", &solves, nullptr);
     if (solves.back().usable && coarse_problem.has_solution()) {
       coarse_theta = coarse_problem.theta();
       if (options.huber_scale > 0.0) coarse_weights = coarse_problem.measurement_weights();
     }
-    coarse_note = "; coarse stage (" + std::to_string(coarse_modes) +
-                  " modes per span): " + solves.back().termination_type;
+    coarse_note = "; coarse stage (" + modes + "): " + solves.back().termination_type;
   }
   const std::unique_ptr<OutputErrorProblem> fine = building.get();
   OutputErrorProblem& problem = *fine;
@@ -286,9 +256,8 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
   if (!coarse_weights.empty()) problem.set_measurement_weights(coarse_weights);
   int downweighted = -1;
   const size_t first_fine = solves.size();
-  const RobustSolve robust =
-      SolveRobustly(&problem, options.huber_scale, config.calibration.max_reweightings,
-                    solve_options, "fine", &solves, &downweighted);
+  const RobustSolve robust = SolveRobustly(&problem, options.huber_scale, setup.max_reweightings,
+                                           setup.solver, "fine", &solves, &downweighted);
   CalibrationOutcome out;
   SolverReport& r = out.smoother.report;
   SummarizeSolves(solves, first_fine, held, &r);
@@ -318,17 +287,17 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
                                FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();
   const auto start = std::chrono::steady_clock::now();
-  if (!config.calibration.profile_std) {
+  if (!setup.profile_std) {
     out.smoother.R_std_m = Eigen::VectorXd::Constant(knots, std::nan(""));
     r.message += "; the roughness prior's profile, R_std_m not computed (calibration.profile_std: "
                  "false)";
-  } else if (config.calibration.reported_profile_prior != ReportedProfilePrior::kSpectrum ||
-             !ReportUnderSpectrumPrior(problem, config, &out.smoother)) {
+  } else if (setup.reported_profile_prior != ReportedProfilePrior::kSpectrum ||
+             !ReportUnderSpectrumPrior(problem, setup.evaluated_range, &out.smoother)) {
     out.smoother.R_std_m = problem.ProfileStdAtKnots();  // the roughness prior's
   }
-  ReadEstimates(problem, config, &out);
+  ReadEstimates(problem, setup.nominal, &out);
   if (!held) ReportParameters(problem, options, &out);
-  if (config.calibration.profile_intervals && out.report)
+  if (setup.profile_intervals && out.report)
     AddLikelihoodIntervals(LikelihoodIntervals(problem, out.report->theta_std, options.num_threads),
                            &*out.report);
   r.covariance_time_s =
@@ -338,33 +307,9 @@ CalibrationOutcome CalibrateOutputError(const Config& config, const VbiModel& mo
 
 }  // namespace
 
-ParameterVector EstimatorParameterValues(const Config& config) {
-  return Values(EstimatorVehicle(config), EstimatorBridge(config));
-}
-
-ParameterVector TrueParameterValues(const Config& config) {
-  return Values(config.vehicle, config.bridge);
-}
-
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings) {
-  SmootherOptions options = SmootherOptionsOf(config.calibration);
-  options.huber_scale = EffectiveHuberScale(config, crossings);
-  const int modes = config.calibration.modes_per_span;
-  CalibrationOutcome out;
-  if (modes > 0 && modes < config.estimator.modes_per_span) {
-    // The calibrator's own model order: the filters' starts projected onto its basis.
-    Config own = config;
-    own.estimator.modes_per_span = modes;
-    own.calibration.modes_per_span = 0;
-    const VbiModel filters_model = MakeEstimatorModel(config, true);
-    const VbiModel model = MakeEstimatorModel(own, true);
-    out = CalibrateOutputError(
-        own, model, CoarseInputs(CrossingInputs(config, crossings), filters_model, model), options);
-  } else {
-    out = CalibrateOutputError(config, MakeEstimatorModel(config, true),
-                           CrossingInputs(config, crossings), options);
-  }
+  CalibrationOutcome out = CalibrateOutputError(ResolveCalibration(config, crossings));
   out.smoother.report.measurement_sigma = MeasurementSigmas(crossings);
   out.smoother.report.missing_samples = MissingSamples(crossings);
   out.smoother.report.message += CrossingNotes(crossings);

@@ -7,15 +7,20 @@
 
 namespace railvbi {
 
-std::vector<CrossingInput> CrossingInputs(const Config& config,
+std::vector<CrossingInput> CrossingInputs(const VbiModel& filters_model,
                                           const std::vector<SmoothingCrossing>& crossings) {
-  const int n = MakeEstimatorModel(config, true).num_dofs();
   std::vector<CrossingInput> inputs;
   for (const SmoothingCrossing& c : crossings) {
     inputs.push_back({&c.crossing, c.measurement_covariance,
-                      StartFromFilter(c.filter, n, config.vehicle.axle_spacing_m())});
+                      StartFromFilter(c.filter, filters_model.num_dofs(),
+                                      filters_model.vehicle().axle_spacing_m())});
   }
   return inputs;
+}
+
+std::vector<CrossingInput> CrossingInputs(const Config& config,
+                                          const std::vector<SmoothingCrossing>& crossings) {
+  return CrossingInputs(MakeEstimatorModel(config, true), crossings);
 }
 
 SmootherOutcome RunSmoother(const Config& config, const std::vector<SmoothingCrossing>& crossings) {

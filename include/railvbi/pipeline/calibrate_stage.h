@@ -11,22 +11,17 @@
 #include "railvbi/estimate/method_estimate.h"
 #include "railvbi/io/config.h"
 #include "railvbi/io/output_folder.h"
+#include "railvbi/pipeline/calibration_setup.h"
 #include "railvbi/pipeline/smoothing_inputs.h"
 #include "railvbi/simulate/crossing.h"
 
 namespace railvbi {
 
-// The nominal value of every model parameter in `config`'s estimator model (k: each spring,
-// c: each damper, SI units).
-ParameterVector EstimatorParameterValues(const Config& config);
-// The truth's values (the config's vehicle and bridge, before the estimator's factors).
-ParameterVector TrueParameterValues(const Config& config);
-
 // The batch smoother with calibration.parameters free (MODEL.md 9) over one or several
 // crossings (one profile, shared parameters), started from the filters: first with
-// calibration.coarse_modes_per_span modes, then from there with the estimator's.
-// With calibration.modes_per_span the calibrator uses that many modes per span instead of the
-// estimator's (the filters' starts projected onto them).
+// calibration.coarse_modes_per_span modes, then from there with at most
+// calibration.modes_per_span (the filters' starts projected onto their bases). The config is
+// resolved once (ResolveCalibration).
 CalibrationOutcome RunCalibration(const Config& config,
                                   const std::vector<SmoothingCrossing>& crossings);
 

@@ -14,7 +14,9 @@
 namespace railvbi {
 
 // The crossings' inputs of one problem, each started from its filter estimate (the paper's
-// filter on the same model).
+// filter on `filters_model`, the estimator's model, or on `config`'s).
+std::vector<CrossingInput> CrossingInputs(const VbiModel& filters_model,
+                                          const std::vector<SmoothingCrossing>& crossings);
 std::vector<CrossingInput> CrossingInputs(const Config& config,
                                           const std::vector<SmoothingCrossing>& crossings);
 
