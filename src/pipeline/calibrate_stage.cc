@@ -221,6 +221,24 @@ bool ReportUnderSpectrumPrior(const OutputErrorProblem& problem,
   return true;
 }
 
+// solver.json's linear_solver: how the inner problem was factorized and what moved theta.
+std::string LinearSolverName(const OutputErrorProblem& problem) {
+  using Factorization = OutputErrorProblem::InnerFactorization;
+  const Factorization factorization = problem.factorization();
+  std::string name =
+      factorization == Factorization::kStaircase
+          ? "output error: staircase Householder QR of the inner problem"
+      : problem.num_crossings() == 1
+          ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
+      : factorization == Factorization::kJointSweep
+          ? "output error: Householder QR of the inner problem, swept over the track's stages, "
+            "the crossings side by side"
+          : "output error: Householder QR of the inner problem, swept over each crossing's "
+            "stages, the crossings' triangles stacked";
+  if (!problem.FreeParameters().empty()) name += "; the parameters by Ceres' Levenberg-Marquardt";
+  return name;
+}
+
 // The calibrator (OutputErrorProblem) of `setup`, from the coarse stage's theta when there is
 // one: the high modes' phases, which a percent of E turns by radians over a crossing, make the
 // fine cost rippled in E; the coarse one is smooth.
@@ -264,19 +282,7 @@ CalibrationOutcome CalibrateOutputError(const CalibrationSetup& setup) {
   r.converged = r.converged && robust.settled;
   r.message += robust.note + coarse_note;
   r.downweighted_samples = downweighted;
-  using Factorization = OutputErrorProblem::InnerFactorization;
-  const Factorization factorization = problem.factorization();
-  r.linear_solver =
-      factorization == Factorization::kStaircase
-          ? "output error: staircase Householder QR of the inner problem"
-      : problem.num_crossings() == 1
-          ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
-      : factorization == Factorization::kJointSweep
-          ? "output error: Householder QR of the inner problem, swept over the track's stages, "
-            "the crossings side by side"
-          : "output error: Householder QR of the inner problem, swept over each crossing's "
-            "stages, the crossings' triangles stacked";
-  if (!held) r.linear_solver += "; the parameters by Ceres' Levenberg-Marquardt";
+  r.linear_solver = LinearSolverName(problem);
   r.num_parameters = problem.num_unknowns() + static_cast<int>(problem.FreeParameters().size());
   r.num_residuals = problem.num_residuals();
   const int knots = problem.grid().num_knots();
