@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libceres-dev libsuitesparse-dev libeigen3-dev libgflags-dev libgoogle-glog-dev libyaml-cpp-dev
+  libceres-dev libeigen3-dev libgflags-dev libgoogle-glog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libplplot-dev libbenchmark-dev
 )
 
