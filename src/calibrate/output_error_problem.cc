@@ -227,6 +227,11 @@ Eigen::VectorXd OutputErrorProblem::coefficients() const {
   return at_->z.head(num_coefficients_).reverse();
 }
 
+std::pair<Eigen::VectorXd, Eigen::VectorXd> OutputErrorProblem::StartStates(int crossing) const {
+  CHECK(at_) << "the start states before a solve";
+  return {at_->z.segment(QIndex(crossing, 0), n_), at_->z.segment(QIndex(crossing, 1), n_)};
+}
+
 std::optional<double> OutputErrorProblem::CostAt(const Eigen::VectorXd& theta) {
   std::unique_ptr<Linearization> lin = Linearize(theta, true, threads_);
   if (!lin) return std::nullopt;

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 #include <memory>
 #include <random>
 #include <string>
@@ -17,6 +20,8 @@
 #include "railvbi/calibrate/linearization_callback.h"
 #include "railvbi/calibrate/parameter_solver.h"
 #include "railvbi/calibrate/projected_cost_function.h"
+#include "railvbi/calibrate/refined_kinematics.h"
+#include "railvbi/calibrate/smoother_grid.h"
 #include "railvbi/core/interpolation.h"
 #include "railvbi/io/config_yaml.h"
 #include "railvbi/io/solver_options.h"
@@ -159,6 +164,200 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
     minus(problem->layout().Index(free[j])) -= h;
     const double numeric = (*problem->CostAt(plus) - *problem->CostAt(minus)) / (2 * h);
     EXPECT_NEAR(gradient(j), numeric, 1e-4 * std::abs(numeric) + 1e-6) << "parameter " << j;
+  }
+}
+
+// The inner problem's cost evaluated independently of its assembly and factorization: each
+// crossing's states simulated forward from the solution's start states by its own
+// DynamicsResidual (r_k = 0 solved for q_{k+1} from its Jacobian), the car body's accelerations
+// their second differences over dt^2 against the measurements, whitened and weighted; the
+// roughness, gauge and start-state priors written out from their definitions. Half the sum of
+// squares, with theta's prior.
+class IndependentCost {
+ public:
+  IndependentCost(const VbiModel& model, const std::vector<CrossingInput>& inputs,
+                  const SmootherOptions& options, const OutputErrorProblem& problem,
+                  const std::vector<Eigen::VectorXd>& weights)
+      : inputs_(inputs), options_(options), weights_(weights), grid_(problem.grid()),
+        layout_(problem.layout()) {
+    for (const CrossingInput& in : inputs) {
+      dynamics_.push_back(std::make_unique<CrossingDynamics>(
+          model, RefinedKinematics(*in.crossing, options.substeps)));
+      const int n = dynamics_.back()->num_dofs();
+      std::vector<std::unique_ptr<DynamicsResidual>> steps;
+      for (int j = 1; j + 1 < dynamics_.back()->num_samples(); ++j)
+        steps.push_back(std::make_unique<DynamicsResidual>(
+            *dynamics_.back(), j, grid_, Eigen::VectorXd::Ones(n), layout_,
+            static_cast<int>(residuals_.size())));
+      residuals_.push_back(std::move(steps));
+    }
+    std::tie(gauge_mean_, gauge_slope_) = GaugeTargets(StartCoefficients(grid_, inputs));
+  }
+
+  // Per crossing the whitened, weighted measurement residuals (samples - 2) x 2 of the states
+  // simulated from q0, q1 on the profile `c` at `theta`.
+  std::vector<Eigen::MatrixX2d> MeasurementResiduals(
+      const Eigen::VectorXd& theta, const Eigen::VectorXd& c,
+      const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& starts) const {
+    std::vector<Eigen::MatrixX2d> out;
+    for (size_t x = 0; x < inputs_.size(); ++x) {
+      const CrossingDynamics& dynamics = *dynamics_[x];
+      const int n = dynamics.num_dofs(), m = options_.substeps;
+      std::vector<Eigen::VectorXd> q = {starts[x].first, starts[x].second};
+      Eigen::VectorXd r(n);
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_next(n, n);
+      for (const auto& residual : residuals_[x]) {
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+        std::vector<const double*> blocks = {q[q.size() - 2].data(), q.back().data(),
+                                             zero.data(), theta.data()};
+        for (const int knot : residual->knots()) blocks.push_back(&c(knot));
+        std::vector<double*> jacobians(blocks.size(), nullptr);
+        jacobians[2] = J_next.data();
+        EXPECT_TRUE(residual->Evaluate(blocks.data(), r.data(), jacobians.data()));
+        q.push_back(-J_next.lu().solve(r));  // the residual is linear in q_{k+1}
+      }
+      const Crossing& crossing = *inputs_[x].crossing;
+      const Eigen::Vector2d w = inputs_[x].measurement_covariance.diagonal().cwiseSqrt().cwiseInverse();
+      const double dt = dynamics.dt_s();
+      Eigen::MatrixX2d e(crossing.num_samples() - 2, 2);
+      for (int k = 1; k + 1 < crossing.num_samples(); ++k) {
+        const int j = k * m;
+        const Eigen::VectorXd a = (q[j + 1] - 2.0 * q[j] + q[j - 1]) / (dt * dt);
+        const double weight = std::sqrt(weights_[x](k - 1));
+        e(k - 1, 0) = weight * w(0) * (a(0) - crossing.yc_dd_mps2(k));
+        e(k - 1, 1) = weight * w(1) * (a(1) - crossing.theta_dd_radps2(k));
+      }
+      out.push_back(e);
+    }
+    return out;
+  }
+
+  double Cost(const Eigen::VectorXd& theta, const Eigen::VectorXd& c,
+              const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& starts) const {
+    double sum = 0.0;
+    for (const Eigen::MatrixX2d& e : MeasurementResiduals(theta, c, starts)) sum += e.squaredNorm();
+    const Eigen::Index K = c.size();
+    for (Eigen::Index i = 1; i + 1 < K; ++i)
+      sum += std::pow((c(i - 1) - 2.0 * c(i) + c(i + 1)) / options_.roughness_sigma_m, 2);
+    const auto [mean, slope] = GaugeTargets(c);
+    sum += std::pow((mean - gauge_mean_) / options_.gauge_sigma_m, 2) +
+           std::pow(static_cast<double>(K) * (slope - gauge_slope_) / options_.gauge_sigma_m, 2);
+    for (size_t x = 0; x < inputs_.size(); ++x) {
+      const Eigen::MatrixXd& filter_q = inputs_[x].start.q;
+      const Eigen::VectorXd q0 = filter_q.row(0).transpose();
+      const Eigen::VectorXd q1 = q0 + (filter_q.row(1).transpose() - q0) / options_.substeps;
+      const Eigen::Index bridge = q0.size() - 2;  // the car body's two states have no prior
+      sum += ((starts[x].first - q0).tail(bridge).squaredNorm() +
+              (starts[x].second - q1).tail(bridge).squaredNorm()) /
+             std::pow(options_.initial_bridge_sigma_m, 2);
+    }
+    for (const CalibratedParameter& p : layout_.Free(options_.calibrated))
+      sum += std::pow(theta(layout_.Index(p)) / options_.prior_sigma(p.parameter), 2);
+    return 0.5 * sum;
+  }
+
+ private:
+  const std::vector<CrossingInput>& inputs_;
+  SmootherOptions options_;
+  std::vector<Eigen::VectorXd> weights_;
+  const ProfileGrid& grid_;
+  const ThetaLayout& layout_;
+  std::vector<std::unique_ptr<CrossingDynamics>> dynamics_;
+  std::vector<std::vector<std::unique_ptr<DynamicsResidual>>> residuals_;
+  double gauge_mean_ = 0.0, gauge_slope_ = 0.0;
+};
+
+// Each factorization's solution against IndependentCost: its residuals and cost those of the
+// states simulated from its start states, and its (profile, start states) the minimum of that
+// cost: along random directions in them the cost's slope is nil against its curvature. One
+// crossing (2 spans on the samples; 3 spans, spans entered and left mid-crossing, two steps per
+// sample, the robust loss's weights with lost samples), two crossings (each crossing's sweep and
+// the joint one).
+TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
+  for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
+    Config config = WrongStartSmallJob();
+    config.bridge.spans = spans;
+    Config faster = config;
+    faster.run.speed_kmh = 330.0;
+    faster.run.tail_s = 0.4;
+    faster.run.start_x_m = config.run.start_x_m + 12.0;
+    faster.measurement.seed = 4;
+    const SmallProblem s(config), second(faster);
+    std::vector<SmoothingCrossing> crossings = s.crossings;
+    if (num_crossings == 2) crossings.push_back(second.crossings[0]);
+    const std::vector<CrossingInput> inputs = CrossingInputs(s.config, crossings);
+    SmootherOptions options = s.options;
+    options.substeps = spans == 2 ? 1 : 2;
+    const VbiModel model = MakeEstimatorModel(s.config, true);
+    std::vector<OutputErrorProblem::InnerFactorization> factorizations = {
+        OutputErrorProblem::InnerFactorization::kSweep};
+    if (num_crossings == 2)
+      factorizations.push_back(OutputErrorProblem::InnerFactorization::kJointSweep);
+    for (const auto factorization : factorizations) {
+      OutputErrorProblem problem(model, inputs, options);
+      problem.set_factorization(factorization);
+      std::vector<Eigen::VectorXd> weights = problem.measurement_weights();
+      if (spans == 3) {
+        std::mt19937 rng(9);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (Eigen::VectorXd& w : weights)
+          for (Eigen::Index k = 0; k < w.size(); ++k)
+            w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+        problem.set_measurement_weights(weights);
+      }
+      const std::string what = std::to_string(spans) + " spans, " +
+                               std::to_string(num_crossings) + " crossings" +
+                               (factorization == OutputErrorProblem::InnerFactorization::kSweep
+                                    ? ", each crossing's sweep"
+                                    : ", joint sweep");
+      Eigen::VectorXd theta = problem.theta();
+      theta(kSpringK) = 0.05;
+      theta(kBodyMassMc) = -0.03;
+      theta(kModulusE) = 0.04;
+      const std::optional<double> cost = problem.CostAt(theta);
+      ASSERT_TRUE(cost) << what;
+      const IndependentCost independent(model, inputs, options, problem, weights);
+      const Eigen::VectorXd c = problem.ProfileCoefficients();
+      std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> starts;
+      for (int x = 0; x < num_crossings; ++x) starts.push_back(problem.StartStates(x));
+      const std::vector<Eigen::MatrixX2d> expected =
+          independent.MeasurementResiduals(theta, c, starts);
+      for (int x = 0; x < num_crossings; ++x) {
+        const Eigen::MatrixX2d e = problem.WhitenedMeasurementResiduals()[x];
+        EXPECT_LE((e - expected[x]).cwiseAbs().maxCoeff(), 1e-6 * expected[x].cwiseAbs().maxCoeff())
+            << what << ", crossing " << x;
+      }
+      const double at = independent.Cost(theta, c, starts);
+      EXPECT_NEAR(at, *cost, 1e-7 * *cost) << what;
+      std::printf("%s: cost %.9g, independently %.9g\n", what.c_str(), *cost, at);
+      // The minimum: the slope along a direction (central differences, exact for a quadratic but
+      // for the rounding) against the rise one std of the profile along it brings.
+      std::mt19937 rng(17);
+      std::normal_distribution<double> normal(0.0, 1.0);
+      for (int trial = 0; trial < 3; ++trial) {
+        Eigen::VectorXd dc(c.size());
+        for (Eigen::Index i = 0; i < dc.size(); ++i) dc(i) = normal(rng);
+        std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> ds = starts;
+        for (auto& [q0, q1] : ds) {
+          for (Eigen::Index i = 0; i < q0.size(); ++i) q0(i) = normal(rng), q1(i) = normal(rng);
+        }
+        const auto along = [&](double h) {
+          std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> moved = starts;
+          for (size_t x = 0; x < moved.size(); ++x) {
+            moved[x].first += h * ds[x].first;
+            moved[x].second += h * ds[x].second;
+          }
+          return independent.Cost(theta, c + h * dc, moved);
+        };
+        // A step that raises the cost by about one: h^2 = 2 / curvature.
+        const double probe = 1e-9, rise = along(probe) + along(-probe) - 2.0 * at;
+        const double h = std::sqrt(2.0 * probe * probe / std::max(rise, 1e-300));
+        const double slope = (along(h) - along(-h)) / 2.0;  // per h
+        const double curvature = along(h) + along(-h) - 2.0 * at;
+        EXPECT_GT(curvature, 0.5) << what;
+        EXPECT_LT(std::abs(slope), 1e-3 * curvature) << what << ", direction " << trial;
+      }
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "railvbi/calibrate/crossing_dynamics.h"
@@ -92,6 +93,10 @@ class OutputErrorProblem {
   int num_crossings() const { return static_cast<int>(dynamics_.size()); }
   const ProfileGrid& grid() const { return grid_; }
   Eigen::VectorXd ProfileAtKnots() const { return grid_.Values(coefficients()); }
+  // The solution's inner unknowns: the profile's B-spline coefficients (knot order) and
+  // crossing's states at its first two steps.
+  Eigen::VectorXd ProfileCoefficients() const { return coefficients(); }
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> StartStates(int crossing) const;
   // The profile's standard deviation at every knot, marginal over the free parameters.
   Eigen::VectorXd ProfileStdAtKnots() const;
   // The profile at the solution's theta under the track spectrum's prior of `shape`
