@@ -31,12 +31,11 @@ namespace railvbi {
 // q_0 and q_1, the profile's B-spline coefficients). The inner problem, min over z of the
 // whitened measurement residuals and the priors on z (roughness, gauge, the bridge at its start
 // state), is a linear least-squares problem solved by Householder QR (no normal equations: the
-// gauge and the priors span 1e12 in scale), in staircase form (StaircaseQR): a state depends
-// only on the knots the axles have reached, so with the rows backwards in time and the knots
-// backwards in x each row starts where its crossing's axles had got to. theta takes
-// Levenberg-Marquardt steps on the reduced cost (variable projection, Kaufman's Jacobian from the
-// sensitivity recursion of the states to theta), under the Gaussian prior of SmootherOptions:
-// Ceres' trust region takes them (SolveParameters, parameter_solver.h).
+// gauge and the priors span 1e12 in scale), swept over the crossings' stages (SweepQR; the
+// staircases of the single-shooting matrix are the tests' reference: InnerFactorization). theta
+// takes Ceres' Levenberg-Marquardt steps on the reduced cost (SolveParameters,
+// parameter_solver.h: variable projection, Kaufman's Jacobian from the sensitivity recursion of
+// the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
   // The inner problem's factorization, all exact: staircases over the whole single-shooting

@@ -26,11 +26,10 @@ struct SolverReport {
   std::string message;  // Ceres' own words
   // Every ceres::Solve, in order (the coarse stage's, the robust loss's reweightings').
   std::vector<CeresSolveRecord> solves;
-  // The residuals' test at the solution: the strong formulation's only. The weak one's states
-  // absorb part of the noise and of any misfit, so its residuals cannot be tested.
+  // The residuals' test at the solution (the samples the robust loss keeps at full weight).
   std::optional<ModelFit> model_fit;
   // The reported profile's prior: the track spectrum's shape with its level estimated from the
-  // data (the strong formulation's; OutputErrorProblem::ProfileUnderSpectrumPrior).
+  // data (OutputErrorProblem::ProfileUnderSpectrumPrior), when the profile is reported under it.
   struct ProfilePrior {
     double Or_radpm = 0.0, Oc_radpm = 0.0;
     double Av_m2radpm = 0.0;
@@ -44,8 +43,7 @@ struct SolverReport {
     std::string source;
   };
   std::vector<MeasurementSigma> measurement_sigma;
-  // With the strong calibrator's robust loss: the samples it set below full weight (-1: no
-  // robust loss, or the weak formulation's, which Ceres applies inside).
+  // With the robust loss: the samples it set below full weight (-1: no robust loss).
   int downweighted_samples = -1;
   // Samples lost in the measurements' gaps, left out of the solve (every crossing's).
   int missing_samples = 0;

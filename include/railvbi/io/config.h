@@ -138,7 +138,7 @@ struct CalibrationConfig {
   double grid_spacing_m = 0.25;     // the profile's knot spacing
   // The expected second difference of the profile's coefficients: the calibrator's prior, ten
   // times looser than German low-disturbance track (5e-5 biased mc low by 0.9 std at 5% noise;
-  // docs/validation.md). The reported profile is under the spectrum's prior instead.
+  // docs/calibration.md). The reported profile is under the spectrum's prior instead.
   double roughness_sigma_m = 5e-4;
   // How far the bridge's modal coordinates may be from the start (the filter's: at rest) at
   // the first two samples, as the train enters. Loose (1e-4 m, the old value), every mode keeps
@@ -168,8 +168,9 @@ struct CalibrationConfig {
   // hardly feels the higher ones, whose phases ripple the cost in E (docs/calibration.md). 0: the
   // estimator's.
   int modes_per_span = 4;
-  // The recurrence's steps per measurement interval: the Newmark recurrence errs by O(dt^2); at 1 kHz that biased E by +0.05% (3 std at 0.1% noise,
-  // 0.4 std at 1%); 2 leaves a quarter of it at twice the recurrence's time.
+  // The recurrence's steps per measurement interval: the Newmark recurrence errs by O(dt^2); at
+  // 1 kHz that biased E by +0.05% (3 std at 0.1% noise, 0.4 std at 1%), and 2 halved it
+  // (docs/calibration.md).
   int substeps = 2;
   // The calibrator's profile-likelihood intervals of each parameter (lower68 ..
   // upper95 in parameters.json; two one-sided scans per parameter, each point re-minimizing the
