@@ -137,24 +137,7 @@ bool SweepQR::Factorize() {
   CHECK(!stages.empty()) << "SweepQR: no stage";
   CHECK_EQ(stages.back().transition.rows(), 0) << "SweepQR: the last stage has no next state";
   const int S = static_cast<int>(stages.size());
-  // The rows' numbers a permutation of [0, rows), the columns inside z.
-  std::vector<char> numbered(rows_, 0);
-  const auto number = [&](Eigen::Index row) {
-    CHECK(row >= 0 && row < rows_ && !numbered[row])
-        << "SweepQR: row number " << row << " out of range or taken twice";
-    numbered[row] = 1;
-  };
-  const auto inside = [&](Eigen::Index j) {
-    CHECK(j >= 0 && j < cols_) << "SweepQR: column " << j << " outside z's " << cols_;
-  };
-  for (const Stage& stage : stages) {
-    for (const Eigen::Index row : stage.row_index) number(row);
-    for (const Eigen::Index j : stage.columns) inside(j);
-  }
-  for (const GlobalRow& row : sparse_rows_) {
-    number(row.row_index);
-    for (const auto& entry : row.entries) inside(entry.first);
-  }
+  CheckRowsAndColumns();
   // Each column is eliminated at the first stage that reads it (0 when none does).
   std::vector<int> due(cols_, S);
   for (int s = S - 1; s >= 0; --s)
@@ -171,78 +154,105 @@ bool SweepQR::Factorize() {
   steps_.assign(S, {});
   position_.assign(cols_, -1);
   column_at_.assign(cols_, -1);
-  Eigen::Index next_position = 0;
-  Eigen::MatrixXd frontier(0, 0);  // over [x_{s+1}; frontier_columns]
-  std::vector<Eigen::Index> frontier_columns;
-  std::vector<Eigen::Index> slot(cols_, -1);  // a global column's place in the stacked matrix
-  for (int s = S - 1; s >= 0; --s) {
-    const Stage& stage = (*stages_)[s];
-    Step& step = steps_[s];
-    const int d = stage.state_size;
-    // The stacked matrix's global columns: the frontier's, the stage's, the joining rows'.
-    std::vector<Eigen::Index> global = frontier_columns;
-    global.insert(global.end(), stage.columns.begin(), stage.columns.end());
-    for (const int g : rows_at[s])
-      for (const auto& entry : sparse_rows_[g].entries) global.push_back(entry.first);
-    if (s == 0) {  // everything left, also columns no row reads (zero columns of A)
-      for (Eigen::Index j = 0; j < cols_; ++j)
-        if (position_[j] < 0) global.push_back(j);
-    }
-    std::sort(global.begin(), global.end());
-    global.erase(std::unique(global.begin(), global.end()), global.end());
-    step.eliminated_columns.clear();
-    step.frontier_columns.clear();
-    for (const Eigen::Index j : global)
-      (due[j] == s || s == 0 ? step.eliminated_columns : step.frontier_columns).push_back(j);
-    const Eigen::Index E = static_cast<Eigen::Index>(step.eliminated_columns.size());
-    const Eigen::Index width = E + d + static_cast<Eigen::Index>(step.frontier_columns.size());
-    for (Eigen::Index i = 0; i < E; ++i) slot[step.eliminated_columns[i]] = i;
-    for (size_t i = 0; i < step.frontier_columns.size(); ++i)
-      slot[step.frontier_columns[i]] = E + d + static_cast<Eigen::Index>(i);
+  Sweep sweep;
+  sweep.slot.assign(cols_, -1);
+  for (int s = S - 1; s >= 0; --s)
+    if (!FactorizeStage(s, due, rows_at[s], &sweep)) return false;
+  CHECK_EQ(sweep.next_position, cols_) << "SweepQR: a column left uneliminated";
+  return true;
+}
 
-    step.state_size = d;
-    step.frontier_in = frontier.rows();
-    const StackedRows& stacked = (*stacked_)[s];
-    step.appended = stacked.row_index;
-    for (const int g : rows_at[s]) step.appended.push_back(sparse_rows_[g].row_index);
-    step.height = step.frontier_in + stacked.rows.rows() -
-                  static_cast<Eigen::Index>(stacked.row_index.size()) +
-                  static_cast<Eigen::Index>(step.appended.size());
-    const Eigen::Index height = step.height;
-    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(height, width);
-    // The frontier, carried back through x_{s+1} = T_s [x_s; z(columns_s)].
-    const auto scatter = [&](const Eigen::MatrixXd& block, Eigen::Index row0) {
-      W.block(row0, E, block.rows(), d) += block.leftCols(d);
-      for (size_t i = 0; i < stage.columns.size(); ++i)
-        W.block(row0, slot[stage.columns[i]], block.rows(), 1) += block.col(d + i);
-    };
-    if (step.frontier_in > 0) {
-      const Eigen::Index next_d = stage.transition.rows();
-      if (next_d > 0) scatter(frontier.leftCols(next_d) * stage.transition, 0);
-      for (size_t i = 0; i < frontier_columns.size(); ++i)
-        W.col(slot[frontier_columns[i]]).head(step.frontier_in) += frontier.col(next_d + i);
-    }
-    scatter(stacked.rows, step.frontier_in);
-    Eigen::Index row = step.frontier_in + stacked.rows.rows();
-    for (const int g : rows_at[s]) {
-      for (const auto& [j, value] : sparse_rows_[g].entries) W(row, slot[j]) += value;
-      ++row;
-    }
-    if (height < E) return false;
-    step.qr.compute(W);
-    const Eigen::Index rank_rows = std::min(height, width);
-    step.eliminated = E;
-    step.frontier_out = rank_rows - E;
-    const Eigen::MatrixXd R = step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
-    step.final_rows = R.topRows(E);
-    frontier = R.block(E, E, step.frontier_out, width - E);
-    frontier_columns = step.frontier_columns;
-    for (const Eigen::Index j : step.eliminated_columns) {
-      position_[j] = next_position;
-      column_at_[next_position++] = j;
-    }
+void SweepQR::CheckRowsAndColumns() const {
+  // The rows' numbers a permutation of [0, rows), the columns inside z.
+  std::vector<char> numbered(rows_, 0);
+  const auto number = [&](Eigen::Index row) {
+    CHECK(row >= 0 && row < rows_ && !numbered[row])
+        << "SweepQR: row number " << row << " out of range or taken twice";
+    numbered[row] = 1;
+  };
+  const auto inside = [&](Eigen::Index j) {
+    CHECK(j >= 0 && j < cols_) << "SweepQR: column " << j << " outside z's " << cols_;
+  };
+  for (const Stage& stage : *stages_) {
+    for (const Eigen::Index row : stage.row_index) number(row);
+    for (const Eigen::Index j : stage.columns) inside(j);
   }
-  CHECK_EQ(next_position, cols_) << "SweepQR: a column left uneliminated";
+  for (const GlobalRow& row : sparse_rows_) {
+    number(row.row_index);
+    for (const auto& entry : row.entries) inside(entry.first);
+  }
+}
+
+bool SweepQR::FactorizeStage(int s, const std::vector<int>& due, const std::vector<int>& rows_at,
+                             Sweep* sweep) {
+  Eigen::MatrixXd& frontier = sweep->frontier;
+  std::vector<Eigen::Index>& frontier_columns = sweep->frontier_columns;
+  std::vector<Eigen::Index>& slot = sweep->slot;
+  const Stage& stage = (*stages_)[s];
+  Step& step = steps_[s];
+  const int d = stage.state_size;
+  // The stacked matrix's global columns: the frontier's, the stage's, the joining rows'.
+  std::vector<Eigen::Index> global = frontier_columns;
+  global.insert(global.end(), stage.columns.begin(), stage.columns.end());
+  for (const int g : rows_at)
+    for (const auto& entry : sparse_rows_[g].entries) global.push_back(entry.first);
+  if (s == 0) {  // everything left, also columns no row reads (zero columns of A)
+    for (Eigen::Index j = 0; j < cols_; ++j)
+      if (position_[j] < 0) global.push_back(j);
+  }
+  std::sort(global.begin(), global.end());
+  global.erase(std::unique(global.begin(), global.end()), global.end());
+  step.eliminated_columns.clear();
+  step.frontier_columns.clear();
+  for (const Eigen::Index j : global)
+    (due[j] == s || s == 0 ? step.eliminated_columns : step.frontier_columns).push_back(j);
+  const Eigen::Index E = static_cast<Eigen::Index>(step.eliminated_columns.size());
+  const Eigen::Index width = E + d + static_cast<Eigen::Index>(step.frontier_columns.size());
+  for (Eigen::Index i = 0; i < E; ++i) slot[step.eliminated_columns[i]] = i;
+  for (size_t i = 0; i < step.frontier_columns.size(); ++i)
+    slot[step.frontier_columns[i]] = E + d + static_cast<Eigen::Index>(i);
+
+  step.state_size = d;
+  step.frontier_in = frontier.rows();
+  const StackedRows& stacked = (*stacked_)[s];
+  step.appended = stacked.row_index;
+  for (const int g : rows_at) step.appended.push_back(sparse_rows_[g].row_index);
+  step.height = step.frontier_in + stacked.rows.rows() -
+                static_cast<Eigen::Index>(stacked.row_index.size()) +
+                static_cast<Eigen::Index>(step.appended.size());
+  const Eigen::Index height = step.height;
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(height, width);
+  // The frontier, carried back through x_{s+1} = T_s [x_s; z(columns_s)].
+  const auto scatter = [&](const Eigen::MatrixXd& block, Eigen::Index row0) {
+    W.block(row0, E, block.rows(), d) += block.leftCols(d);
+    for (size_t i = 0; i < stage.columns.size(); ++i)
+      W.block(row0, slot[stage.columns[i]], block.rows(), 1) += block.col(d + i);
+  };
+  if (step.frontier_in > 0) {
+    const Eigen::Index next_d = stage.transition.rows();
+    if (next_d > 0) scatter(frontier.leftCols(next_d) * stage.transition, 0);
+    for (size_t i = 0; i < frontier_columns.size(); ++i)
+      W.col(slot[frontier_columns[i]]).head(step.frontier_in) += frontier.col(next_d + i);
+  }
+  scatter(stacked.rows, step.frontier_in);
+  Eigen::Index row = step.frontier_in + stacked.rows.rows();
+  for (const int g : rows_at) {
+    for (const auto& [j, value] : sparse_rows_[g].entries) W(row, slot[j]) += value;
+    ++row;
+  }
+  if (height < E) return false;
+  step.qr.compute(W);
+  const Eigen::Index rank_rows = std::min(height, width);
+  step.eliminated = E;
+  step.frontier_out = rank_rows - E;
+  const Eigen::MatrixXd R = step.qr.matrixQR().topRows(rank_rows).triangularView<Eigen::Upper>();
+  step.final_rows = R.topRows(E);
+  frontier = R.block(E, E, step.frontier_out, width - E);
+  frontier_columns = step.frontier_columns;
+  for (const Eigen::Index j : step.eliminated_columns) {
+    position_[j] = sweep->next_position;
+    column_at_[sweep->next_position++] = j;
+  }
   return true;
 }
 

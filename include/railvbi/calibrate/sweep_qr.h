@@ -159,6 +159,20 @@ class SweepQR {
     Eigen::MatrixXd final_rows;  // eliminated x (all the stacked columns)
   };
 
+  // Factorize's pieces: the rows' numbers a permutation and the columns inside z (CHECKs); one
+  // stage's step (its stacked matrix and QR), given each column's stage (`due`) and the sparse
+  // rows that join there, carrying the sweep's state back to the stage before. False when the
+  // stage has fewer rows than the columns it eliminates.
+  struct Sweep {
+    Eigen::MatrixXd frontier = Eigen::MatrixXd(0, 0);  // over [x_{s+1}; frontier_columns]
+    std::vector<Eigen::Index> frontier_columns;
+    std::vector<Eigen::Index> slot;  // a global column's place in the stacked matrix
+    Eigen::Index next_position = 0;
+  };
+  void CheckRowsAndColumns() const;
+  bool FactorizeStage(int s, const std::vector<int>& due, const std::vector<int>& rows_at,
+                      Sweep* sweep);
+
   Eigen::Index cols_;
   Eigen::Index rows_ = 0;
   std::shared_ptr<std::vector<Stage>> stages_ = std::make_shared<std::vector<Stage>>();
