@@ -227,6 +227,10 @@ class OutputErrorProblem {
                      StepTerms* terms) const;
   void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
                      Eigen::VectorXd* b) const;
+  // One crossing's pass over the staircase's columns [lo, hi) (the start states' and phi's too
+  // when `carries_starts`): FillStaircase's crossings and pieces side by side.
+  void FillStaircasePiece(const StepTerms& terms, int crossing, Eigen::Index lo, Eigen::Index hi,
+                          bool carries_starts, Linearization* lin, Eigen::VectorXd* b) const;
   // A crossing's part of each sweep stage (its own states, its start states and knots; z's
   // columns numbered as its sweep's), and the gauge's part, in the first crossing's sweep (or
   // the joint one): its two running sums over the knots (each added at the first of
