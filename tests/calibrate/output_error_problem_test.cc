@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <tuple>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -167,6 +168,57 @@ TEST(OutputErrorProblem, TwoCrossingsGradientAndThreads) {
   }
 }
 
+// The factorizations' cases: one crossing of the wrong-start small job on `spans` spans, or two
+// (the second faster, with other noise, starting 12 m on, more than a stage, and ending further
+// along, with knots of its own at the end); two steps per sample interval on 3 spans.
+struct FactorizationCase {
+  FactorizationCase(int spans, int num_crossings, std::optional<double> roughness_sigma_m)
+      : first(std::make_unique<SmallProblem>(Job(spans, roughness_sigma_m, false))),
+        second(std::make_unique<SmallProblem>(Job(spans, roughness_sigma_m, true))),
+        model(MakeEstimatorModel(first->config, true)) {
+    crossings = first->crossings;
+    if (num_crossings == 2) crossings.push_back(second->crossings[0]);
+    inputs = CrossingInputs(first->config, crossings);  // points into `crossings`
+    options = first->options;
+    options.substeps = spans == 2 ? 1 : 2;
+  }
+  static Config Job(int spans, std::optional<double> roughness_sigma_m, bool faster) {
+    Config config = WrongStartSmallJob();
+    config.bridge.spans = spans;
+    if (roughness_sigma_m) config.calibration.roughness_sigma_m = *roughness_sigma_m;
+    if (faster) {
+      config.run.speed_kmh = 330.0;
+      config.run.tail_s = 0.4;
+      config.run.start_x_m += 12.0;
+      config.measurement.seed = 4;
+    }
+    return config;
+  }
+  std::unique_ptr<SmallProblem> first, second;
+  VbiModel model;
+  std::vector<SmoothingCrossing> crossings;
+  std::vector<CrossingInput> inputs;
+  SmootherOptions options;
+};
+
+// theta with the shared k, mc, E off the estimator's by +5%, -3%, +4% (log-multipliers).
+Eigen::VectorXd OffTheta(const OutputErrorProblem& problem) {
+  Eigen::VectorXd theta = problem.theta();
+  theta(problem.layout().Index(kSpringK, 0)) = 0.05;
+  theta(problem.layout().Index(kBodyMassMc, 0)) = -0.03;
+  theta(problem.layout().Index(kModulusE, 0)) = 0.04;
+  return theta;
+}
+
+// The robust loss's weights on every sample, a few lost (0).
+std::vector<Eigen::VectorXd> SpreadWeights(std::vector<Eigen::VectorXd> weights) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Eigen::VectorXd& w : weights)
+    for (Eigen::Index k = 0; k < w.size(); ++k) w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+  return weights;
+}
+
 // The inner problem's cost evaluated independently of its assembly and factorization: each
 // crossing's states simulated forward from the solution's start states by its own
 // DynamicsResidual (r_k = 0 solved for q_{k+1} from its Jacobian), the car body's accelerations
@@ -275,20 +327,10 @@ class IndependentCost {
 // the joint one).
 TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
   for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
-    Config config = WrongStartSmallJob();
-    config.bridge.spans = spans;
-    Config faster = config;
-    faster.run.speed_kmh = 330.0;
-    faster.run.tail_s = 0.4;
-    faster.run.start_x_m = config.run.start_x_m + 12.0;
-    faster.measurement.seed = 4;
-    const SmallProblem s(config), second(faster);
-    std::vector<SmoothingCrossing> crossings = s.crossings;
-    if (num_crossings == 2) crossings.push_back(second.crossings[0]);
-    const std::vector<CrossingInput> inputs = CrossingInputs(s.config, crossings);
-    SmootherOptions options = s.options;
-    options.substeps = spans == 2 ? 1 : 2;
-    const VbiModel model = MakeEstimatorModel(s.config, true);
+    const FactorizationCase f(spans, num_crossings, std::nullopt);
+    const std::vector<CrossingInput>& inputs = f.inputs;
+    const SmootherOptions& options = f.options;
+    const VbiModel& model = f.model;
     std::vector<OutputErrorProblem::InnerFactorization> factorizations = {
         OutputErrorProblem::InnerFactorization::kSweep};
     if (num_crossings == 2)
@@ -298,11 +340,7 @@ TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
       problem.set_factorization(factorization);
       std::vector<Eigen::VectorXd> weights = problem.measurement_weights();
       if (spans == 3) {
-        std::mt19937 rng(9);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
-        for (Eigen::VectorXd& w : weights)
-          for (Eigen::Index k = 0; k < w.size(); ++k)
-            w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
+        weights = SpreadWeights(weights);
         problem.set_measurement_weights(weights);
       }
       const std::string what = std::to_string(spans) + " spans, " +
@@ -310,10 +348,7 @@ TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
                                (factorization == OutputErrorProblem::InnerFactorization::kSweep
                                     ? ", each crossing's sweep"
                                     : ", joint sweep");
-      Eigen::VectorXd theta = problem.theta();
-      theta(kSpringK) = 0.05;
-      theta(kBodyMassMc) = -0.03;
-      theta(kModulusE) = 0.04;
+      const Eigen::VectorXd theta = OffTheta(problem);
       const std::optional<double> cost = problem.CostAt(theta);
       ASSERT_TRUE(cost) << what;
       const IndependentCost independent(model, inputs, options, problem, weights);
@@ -379,25 +414,12 @@ TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
 // agreed to 2e-14 in the cost.
 TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
   for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
-    Config config = WrongStartSmallJob();
-    config.bridge.spans = spans;
     // The tolerances below were measured with the tighter profile prior (the looser default,
     // 5e-4, leaves the long waves less determined and both factorizations' rounding there larger).
-    config.calibration.roughness_sigma_m = 5e-5;
-    Config faster = config;
-    faster.run.speed_kmh = 330.0;
-    faster.run.tail_s = 0.4;  // further along the track: knots of its own at the end
-    // Starting 12 m on (the stages are 10 m long at the first crossing's speed): the joint
-    // sweep's first stage without it.
-    faster.run.start_x_m = config.run.start_x_m + 12.0;
-    faster.measurement.seed = 4;
-    const SmallProblem s(config), second(faster);
-    std::vector<SmoothingCrossing> crossings = s.crossings;
-    if (num_crossings == 2) crossings.push_back(second.crossings[0]);
-    const std::vector<CrossingInput> inputs = CrossingInputs(s.config, crossings);
-    SmootherOptions options = s.options;
-    options.substeps = spans == 2 ? 1 : 2;
-    const VbiModel model = MakeEstimatorModel(s.config, true);
+    const FactorizationCase f(spans, num_crossings, 5e-5);
+    const std::vector<CrossingInput>& inputs = f.inputs;
+    const SmootherOptions& options = f.options;
+    const VbiModel& model = f.model;
     OutputErrorProblem staircase(model, inputs, options);
     staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
     // With two crossings, the sweeps per crossing (triangles stacked) and the joint sweep.
@@ -407,18 +429,9 @@ TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
     const std::string which =
         std::to_string(spans) + " spans, " + std::to_string(num_crossings) + " crossings";
     if (spans == 3) {  // the robust loss's weights, lost samples among them
-      std::vector<Eigen::VectorXd> weights = staircase.measurement_weights();
-      std::mt19937 rng(9);
-      std::uniform_real_distribution<double> unit(0.0, 1.0);
-      for (Eigen::VectorXd& w : weights)
-        for (Eigen::Index k = 0; k < w.size(); ++k)
-          w(k) = k % 97 == 5 ? 0.0 : 0.2 + 0.8 * unit(rng);
-      staircase.set_measurement_weights(weights);
+      staircase.set_measurement_weights(SpreadWeights(staircase.measurement_weights()));
     }
-    Eigen::VectorXd theta = staircase.theta();
-    theta(kSpringK) = 0.05;
-    theta(kBodyMassMc) = -0.03;
-    theta(kModulusE) = 0.04;
+    const Eigen::VectorXd theta = OffTheta(staircase);
     const std::optional<double> expected = staircase.CostAt(theta);
     ASSERT_TRUE(expected) << which;
     const Eigen::VectorXd profile = staircase.ProfileAtKnots(),
