@@ -9,26 +9,8 @@
 
 namespace railvbi {
 
-void GroupedQR::Start(Eigen::Index cols, std::vector<Group> groups, MatrixPool* pool) {
-  cols_ = cols;
-  groups_ = std::move(groups);
-  CheckGroups();
-  factors_.clear();
-  factors_.resize(groups_.size());
-  group_row_.assign(groups_.size(), 0);
-  rows_ = 0;
-  for (int g = 0; g < num_groups(); ++g) {
-    const std::vector<Eigen::Index>& first_column = groups_[g].first_column;
-    const Eigen::Index rows = static_cast<Eigen::Index>(first_column.size());
-    group_row_[g] = rows_;
-    rows_ += rows;
-    factors_[g].staircase.Start(LocalColumns(g), first_column, pool->Take(rows, LocalColumns(g)));
-  }
-  StartStack(pool);
-}
-
-void GroupedQR::StartSweeps(Eigen::Index cols, std::vector<Group> groups,
-                            std::vector<std::unique_ptr<SweepQR>> sweeps, MatrixPool* pool) {
+void GroupedQR::Start(Eigen::Index cols, std::vector<Group> groups,
+                      std::vector<std::unique_ptr<SweepQR>> sweeps, MatrixPool* pool) {
   cols_ = cols;
   groups_ = std::move(groups);
   CheckGroups();
@@ -87,13 +69,10 @@ void GroupedQR::StartStack(MatrixPool* pool) {
 bool GroupedQR::Factorize(int threads) {
   // The groups side by side, each on its share of the threads.
   const int G = num_groups();
-  const int per_group = std::max(1, threads / G);
   std::vector<char> factorized(G, 1);
   ParallelFor(G, threads, [&](int g) {
     Factor& factor = factors_[g];
-    if (!factor.sweep) {
-      factor.staircase.Factorize(per_group);
-    } else if (factor.sweep->Factorize()) {
+    if (factor.sweep->Factorize()) {
       factor.ordered = factor.sweep->InColumnOrder();
     } else {
       factorized[g] = 0;
@@ -120,7 +99,6 @@ bool GroupedQR::Factorize(int threads) {
 }
 
 void GroupedQR::Release(MatrixPool* pool) {
-  for (Factor& factor : factors_) pool->Return(factor.staircase.ReleaseStorage());
   pool->Return(stacked_.ReleaseStorage());
   factors_.clear();
   groups_.clear();
@@ -131,13 +109,11 @@ Eigen::Block<const Eigen::MatrixXd> GroupedQR::RBlock() const {
 }
 
 void GroupedQR::Factor::ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const {
-  if (!sweep) return staircase.ApplyQTranspose(x);
   sweep->ApplyQTranspose(x);
   ordered.ApplyQTranspose(x.topRows(sweep->cols()));
 }
 
 void GroupedQR::Factor::ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const {
-  if (!sweep) return staircase.ApplyQ(x);
   ordered.ApplyQ(x.topRows(sweep->cols()));
   sweep->ApplyQ(x);
 }

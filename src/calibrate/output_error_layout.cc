@@ -157,10 +157,6 @@ void OutputErrorProblem::set_factorization(InnerFactorization factorization) {
 }
 
 void OutputErrorProblem::OrderRows() {
-  if (factorization_ == InnerFactorization::kStaircase) {
-    OrderRowsInStaircases();
-    return;
-  }
   stage_begin_ = SweepStageBegins(factorization_);
   stage_knots_ = StageKnots(stage_begin_);
   if (factorization_ == InnerFactorization::kJointSweep) {
@@ -228,77 +224,6 @@ void OutputErrorProblem::OrderRowsInEachCrossingsSweep() {
     }
   }
   CHECK_EQ(position, rows_);
-}
-
-void OutputErrorProblem::OrderRowsInStaircases() {
-  const int C = num_crossings(), K = num_coefficients_;
-  // Each row's crossing (its group when grouped; -1: the roughness and gauge rows, the first
-  // crossing's group) and first nonzero column, the rows in Linearize's order: a measurement row
-  // reads the states, which depend on the knots the axles have reached (their largest index so
-  // far), the roughness rows three knots, the gauge rows every knot, the start rows one state
-  // (its column counted from the crossing's first start state).
-  std::vector<int> crossing_of;
-  std::vector<Eigen::Index> first, start_offset;
-  const auto add = [&](int c, Eigen::Index column, Eigen::Index offset) {
-    crossing_of.push_back(c);
-    first.push_back(column);
-    start_offset.push_back(offset);
-  };
-  for (int c = 0; c < C; ++c) {
-    int reached = 0;
-    for (size_t k = 0; k < residuals_[c].size(); ++k) {
-      for (const int knot : residuals_[c][k]->knots()) reached = std::max(reached, knot);
-      if ((k + 1) % substeps_ == 0) {
-        for (int d = 0; d < 2; ++d) add(c, KnotColumn(reached), -1);
-      }
-    }
-  }
-  for (int i = 1; i + 1 < K; ++i) add(-1, KnotColumn(i + 1), -1);
-  for (int g = 0; g < 2; ++g) add(-1, 0, -1);
-  for (int c = 0; c < C; ++c)
-    for (int s = 0; s < 2; ++s)
-      for (int j = 2; j < n_; ++j) add(c, -1, n_ * s + j);
-  CHECK_EQ(static_cast<Eigen::Index>(first.size()), rows_);
-  // One group per crossing when there are several and each has as many rows as its columns.
-  const Eigen::Index local_columns = K + 2 * n_;
-  std::vector<Eigen::Index> group_rows(C, 0);
-  for (const int c : crossing_of) ++group_rows[std::max(c, 0)];
-  const bool by_crossing =
-      C > 1 && *std::min_element(group_rows.begin(), group_rows.end()) >= local_columns;
-  groups_.assign(by_crossing ? C : 1, {});
-  for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
-    std::vector<Eigen::Index>& columns = groups_[g].columns;
-    columns.resize(K);
-    std::iota(columns.begin(), columns.end(), Eigen::Index{0});
-    const Eigen::Index own = by_crossing ? QIndex(g, 0) : K,
-                       count = by_crossing ? 2 * n_ : 2 * n_ * C;
-    for (Eigen::Index j = own; j < own + count; ++j) columns.push_back(j);
-  }
-  row_group_.resize(rows_);
-  for (Eigen::Index i = 0; i < rows_; ++i) {
-    const int c = std::max(crossing_of[i], 0);
-    row_group_[i] = GroupOf(c);
-    if (start_offset[i] >= 0) first[i] = StartColumn(c) + start_offset[i];
-  }
-  // Each group's rows sorted by their first column: its staircase; the groups one after another.
-  row_local_.resize(rows_);
-  row_position_.resize(rows_);
-  Eigen::Index group_row = 0;
-  for (int g = 0; g < static_cast<int>(groups_.size()); ++g) {
-    std::vector<Eigen::Index> order;
-    for (Eigen::Index i = 0; i < rows_; ++i)
-      if (row_group_[i] == g) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(),
-                     [&first](Eigen::Index a, Eigen::Index b) { return first[a] < first[b]; });
-    std::vector<Eigen::Index>& first_column = groups_[g].first_column;
-    first_column.resize(order.size());
-    for (size_t position = 0; position < order.size(); ++position) {
-      row_local_[order[position]] = static_cast<Eigen::Index>(position);
-      row_position_[order[position]] = group_row + static_cast<Eigen::Index>(position);
-      first_column[position] = first[order[position]];
-    }
-    group_row += static_cast<Eigen::Index>(order.size());
-  }
 }
 
 }  // namespace railvbi

@@ -21,8 +21,7 @@ namespace railvbi {
 // The inner problem at one theta: A z = b in least squares, its QR, the solution and, with the
 // sensitivity, the reduced Jacobian of the free parameters.
 // Its columns are in z's order (KnotColumn, QIndex); its rows in the factorization's layout
-// (row_position_: GroupedQR's, its groups' rows in staircase order or, for the sweeps, in
-// Linearize's own).
+// (row_position_: GroupedQR's groups one after another, each in Linearize's order).
 struct OutputErrorProblem::Linearization {
   explicit Linearization(MatrixPool* from) : pool(from) {}
   ~Linearization() { qr.Release(pool); }

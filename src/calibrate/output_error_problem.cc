@@ -38,8 +38,7 @@ OutputErrorProblem::OutputErrorProblem(const VbiModel& nominal,
       grid_(SmootherGrid(nominal, crossings, options)),
       layout_(static_cast<int>(crossings.size()), options.per_crossing),
       theta_(Eigen::VectorXd::Zero(layout_.size())),
-      pool_((crossings.size() > 1 ? crossings.size() + 1 : 1) *
-            (3 + ThreadCount(options.num_threads))) {
+      pool_(3 + ThreadCount(options.num_threads)) {
   for (const CalibratedParameter& p : FreeParameters()) free_.push_back(layout_.Index(p));
   num_coefficients_ = grid_.num_knots();
   substeps_ = options.substeps;
@@ -164,31 +163,26 @@ std::unique_ptr<OutputErrorProblem::Linearization> OutputErrorProblem::Linearize
   StepTerms terms;
   if (!EvaluateSteps(theta, threads, &L, &terms)) return nullptr;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows_);
-  if (factorization_ != InnerFactorization::kStaircase) {
-    // Each crossing's stages; the first's sweep (or the joint one) carries the gauge.
-    const int C = num_crossings();
-    std::vector<std::vector<SweepQR::Stage>> parts(C);
-    for (int c = 0; c < C; ++c) parts[c] = CrossingStages(c, terms, threads, L, &b);
-    const bool joint = factorization_ == InnerFactorization::kJointSweep || C == 1;
-    std::vector<std::unique_ptr<SweepQR>> sweeps;
-    for (int c = 0; c < (joint ? 1 : C); ++c) {
-      sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
-      for (size_t s = 0; s < parts[c].size(); ++s) {
-        std::vector<SweepQR::Stage> side;
-        for (int p = joint ? 0 : c; p < (joint ? C : c + 1); ++p)
-          side.push_back(std::move(parts[p][s]));
-        if (c == 0) side.push_back(gauge_stages_[s]);
-        sweeps.back()->AddStage(SweepQR::SideBySide(std::move(side)));
-      }
+  // Each crossing's stages; the first's sweep (or the joint one) carries the gauge.
+  const int C = num_crossings();
+  std::vector<std::vector<SweepQR::Stage>> parts(C);
+  for (int c = 0; c < C; ++c) parts[c] = CrossingStages(c, terms, threads, L, &b);
+  const bool joint = factorization_ == InnerFactorization::kJointSweep || C == 1;
+  std::vector<std::unique_ptr<SweepQR>> sweeps;
+  for (int c = 0; c < (joint ? 1 : C); ++c) {
+    sweeps.push_back(std::make_unique<SweepQR>(groups_[c].columns.size()));
+    for (size_t s = 0; s < parts[c].size(); ++s) {
+      std::vector<SweepQR::Stage> side;
+      for (int p = joint ? 0 : c; p < (joint ? C : c + 1); ++p)
+        side.push_back(std::move(parts[p][s]));
+      if (c == 0) side.push_back(gauge_stages_[s]);
+      sweeps.back()->AddStage(SweepQR::SideBySide(std::move(side)));
     }
-    if (joint) {
-      L.sweep = std::move(sweeps.front());
-    } else {
-      L.qr.StartSweeps(nz_, groups_, std::move(sweeps), &pool_);
-    }
+  }
+  if (joint) {
+    L.sweep = std::move(sweeps.front());
   } else {
-    L.qr.Start(nz_, groups_, &pool_);  // zero where a row may be nonzero
-    FillStaircase(terms, threads, &L, &b);
+    L.qr.Start(nz_, groups_, std::move(sweeps), &pool_);
   }
   AddPriorRows(&L, &b);
   if (!(L.sweep ? L.sweep->Factorize() : L.qr.Factorize(threads))) return nullptr;

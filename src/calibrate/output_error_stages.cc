@@ -1,5 +1,5 @@
 // The output-error problem's stage assembly: the measurement and prior rows of the inner
-// problem, as the staircase's matrix or as the sweeps' stages.
+// problem as the sweeps' stages.
 
 #include "railvbi/calibrate/output_error_problem.h"
 
@@ -17,120 +17,6 @@
 #include "railvbi/core/parallel_for.h"
 
 namespace railvbi {
-
-void OutputErrorProblem::FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
-                                       Eigen::VectorXd* b_out) const {
-  const int n = n_, K = num_coefficients_, C = num_crossings();
-  // The states as affine functions of z, q_k = Phi_k z + phi_k, by the recurrence r_k = 0; the
-  // knots' part of Phi_k is zero left of the knots reached (the columns run backwards in x), so
-  // only its trailing `active` columns are carried. The crossings' passes are independent (their
-  // own rows, their own states' columns), and so are the columns of a crossing's pass: with more
-  // threads than crossings, each crossing's columns are taken in `parts` pieces side by side.
-  const int parts = std::max(1, threads / C);
-  // The pieces of the columns: knot column j (knot K - 1 - j) is carried from when the axles
-  // reach its knot, for about (j + 1) / K of the steps, the start states' 2n columns and phi's
-  // for all of them (the last piece's, after its knot columns).
-  std::vector<Eigen::Index> split(parts + 1, K);
-  split[0] = 0;
-  {
-    const double total = 0.5 * K * (K + 1.0) + (2.0 * n + 1.0) * K;
-    double work = 0.0;
-    int piece = 1;
-    for (Eigen::Index j = 0; j < K && piece < parts; ++j) {
-      work += j + 1.0;
-      if (work >= piece * total / parts) split[piece++] = j + 1;
-    }
-  }
-  ParallelFor(C * parts, threads, [&](int task) {
-    const int c = task / parts, part = task % parts;
-    FillStaircasePiece(terms, c, split[part], split[part + 1], part + 1 == parts, lin, b_out);
-  });
-}
-
-void OutputErrorProblem::FillStaircasePiece(const StepTerms& terms, int c, Eigen::Index lo,
-                                            Eigen::Index hi, bool carries_starts,
-                                            Linearization* lin, Eigen::VectorXd* b_out) const {
-  Linearization& L = *lin;
-  Eigen::VectorXd& b = *b_out;
-  const int n = n_, K = num_coefficients_;
-  const Eigen::VectorXd zero_q = Eigen::VectorXd::Zero(n);
-  const std::vector<std::vector<Eigen::MatrixXd>>& J_knots = terms.J_knots;
-  const std::vector<std::vector<Eigen::VectorXd>>& r0 = terms.r0;
-  const std::vector<std::vector<size_t>>& coupled_until = coupled_until_;
-  Eigen::Index row = measurement_row0_[c];  // in Linearize's order; row_local_ places it
-  Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(c));
-  const CrossingDynamics& dynamics = *dynamics_[c];
-  const double inv_dt2 = 1.0 / (dynamics.dt_s() * dynamics.dt_s());
-  const Eigen::Vector2d& w = measurement_info_[c];
-  const std::vector<SplitRecurrenceStep>& steps = L.steps[c];
-  const size_t num_steps = steps.size();
-  Eigen::MatrixXd knots_of[3] = {Eigen::MatrixXd::Zero(n, K), Eigen::MatrixXd::Zero(n, K),
-                                 Eigen::MatrixXd::Zero(n, K)};
-  const Eigen::Index num_starts = carries_starts ? 2 * n : 0;
-  Eigen::MatrixXd starts_of[3] = {Eigen::MatrixXd::Zero(n, num_starts),
-                                  Eigen::MatrixXd::Zero(n, num_starts),
-                                  Eigen::MatrixXd::Zero(n, num_starts)};
-  Eigen::VectorXd phi[3] = {zero_q, zero_q, zero_q};
-  if (carries_starts) {
-    starts_of[0].leftCols(n).setIdentity();
-    starts_of[1].rightCols(n).setIdentity();
-  }
-  // The states whose rows of knots_of have been coupled to the knots (the others are zero),
-  // and of all the states those still read later.
-  std::vector<char> reads_knots(n, 0), alive(n, 1);
-  SplitRecurrenceStep::Scratch scratch;
-  Eigen::Index active = 0;
-  for (size_t k = 0; k < num_steps; ++k) {
-    const std::vector<int>& knots = residuals_[c][k]->knots();
-    const SplitRecurrenceStep& step = steps[k];
-    for (int i = 0; i < n; ++i) alive[i] = coupled_until[c][i] > k + 1;
-    // Phi_{k+1} = T_previous Phi_{k-1} + T_current Phi_k - J_next^-1 J_c, likewise phi; in
-    // the blocks the step couples (the bridge modes of spans without an axle are free), on
-    // the rows still alive and this piece's columns.
-    for (const int knot : knots) active = std::max<Eigen::Index>(active, knot + 1);
-    const Eigen::Index from = std::max(K - active, lo);
-    for (const int i : step.coupled()) reads_knots[i] = 1;
-    for (int i = 0; i < n; ++i) reads_knots[i] = reads_knots[i] && alive[i];
-    if (from < hi)
-      step.Advance(knots_of[0], knots_of[1], from, hi - from, &reads_knots, &scratch,
-                   knots_of[2]);
-    for (size_t i = 0; i < knots.size(); ++i) {
-      const Eigen::Index column = KnotColumn(knots[i]);
-      if (column >= lo && column < hi)
-        step.SubtractSolved(J_knots[c][k].col(i), &scratch, knots_of[2].col(column));
-    }
-    if (carries_starts) {
-      step.Advance(starts_of[0], starts_of[1], 0, 2 * n, &alive, &scratch, starts_of[2]);
-      step.Advance(phi[0], phi[1], 0, 1, &alive, &scratch, phi[2]);
-      step.SubtractSolved(r0[c][k], &scratch, phi[2]);
-    }
-    // The car-body accelerations measured at sample k are the second differences of the
-    // states at steps j - 1, j, j + 1, for j = k * substeps.
-    const int j = static_cast<int>(k) + 1;
-    if (j % substeps_ == 0) {
-      const double weight = sqrt_weights_[c](j / substeps_ - 1);
-      for (int d = 0; d < 2; ++d, ++row) {
-        const double wd = weight * w(d) * inv_dt2;
-        const Eigen::Index at = row_local_[row];
-        if (from < hi) {
-          const auto carried = Eigen::seq(from, hi - 1);
-          A.row(at)(carried) = wd * SecondDifference(knots_of, d)(carried);
-        }
-        if (!carries_starts) continue;
-        A.row(at).segment(StartColumn(c), 2 * n) =
-            wd * SecondDifference(starts_of, d);
-        b(row_position_[row]) =
-            MeasurementRhs(c, j / substeps_, d, SecondDifference(phi, d));
-      }
-    }
-    for (Eigen::MatrixXd* rotated : {knots_of, starts_of}) {
-      std::swap(rotated[0], rotated[1]);
-      std::swap(rotated[1], rotated[2]);
-    }
-    std::swap(phi[0], phi[1]);
-    std::swap(phi[1], phi[2]);
-  }
-}
 
 namespace {
 
@@ -200,13 +86,8 @@ std::vector<OutputErrorProblem::PriorRow> OutputErrorProblem::PriorRows() const 
   Eigen::MatrixX2d gauge;
   Eigen::Vector2d targets;
   GaugeRows(&gauge, &targets);
-  for (int g = 0; g < 2; ++g) {
-    PriorRow row{0, {}, targets(g)};
-    // The sweeps carry the gauge in their stages (GaugeStages): no entries here.
-    if (factorization_ == InnerFactorization::kStaircase)
-      for (int i = 0; i < K; ++i) row.entries.emplace_back(KnotColumn(i), gauge(i, g));
-    rows.push_back(std::move(row));
-  }
+  // The sweeps carry the gauge in their stages (GaugeStages): its two rows here have no entries.
+  for (int g = 0; g < 2; ++g) rows.push_back({0, {}, targets(g)});
   const double inv_bridge = 1.0 / options_.initial_bridge_sigma_m;
   for (int c = 0; c < num_crossings(); ++c) {
     for (int s = 0; s < 2; ++s) {
@@ -228,22 +109,12 @@ void OutputErrorProblem::AddSweepRow(Eigen::Index row, int crossing,
 
 void OutputErrorProblem::AddPriorRows(Linearization* lin, Eigen::VectorXd* b) const {
   Linearization& L = *lin;
-  const int K = num_coefficients_;
   Eigen::Index row = measurement_rows_;
   for (PriorRow& prior : PriorRows()) {
     (*b)(row_position_[row]) = prior.rhs;
-    if (factorization_ != InnerFactorization::kStaircase) {
-      if (!prior.entries.empty()) {
-        AddSweepRow(row, prior.crossing, std::move(prior.entries),
-                    L.sweep ? L.sweep.get() : &L.qr.GroupSweep(prior.crossing));
-      }
-    } else {
-      Eigen::MatrixXd& A = L.qr.GroupMatrix(GroupOf(prior.crossing));
-      for (const auto& [j, value] : prior.entries) {
-        const Eigen::Index local =
-            j < K ? j : StartColumn(prior.crossing) + (j - QIndex(prior.crossing, 0));
-        A(row_local_[row], local) = value;
-      }
+    if (!prior.entries.empty()) {
+      AddSweepRow(row, prior.crossing, std::move(prior.entries),
+                  L.sweep ? L.sweep.get() : &L.qr.GroupSweep(prior.crossing));
     }
     ++row;
   }

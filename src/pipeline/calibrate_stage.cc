@@ -226,9 +226,7 @@ std::string LinearSolverName(const OutputErrorProblem& problem) {
   using Factorization = OutputErrorProblem::InnerFactorization;
   const Factorization factorization = problem.factorization();
   std::string name =
-      factorization == Factorization::kStaircase
-          ? "output error: staircase Householder QR of the inner problem"
-      : problem.num_crossings() == 1
+      problem.num_crossings() == 1
           ? "output error: Householder QR of the inner problem, swept over the crossing's stages"
       : factorization == Factorization::kJointSweep
           ? "output error: Householder QR of the inner problem, swept over the track's stages, "

@@ -1,7 +1,7 @@
 // The grouped QR against Eigen's dense Householder QR of the whole matrix: random groups, as
-// crossings on the profile's knots and their own start states (staircases on the shared columns
-// and their own; or sweeps, RandomSweepProblem, on knot ranges that overlap in part), the same
-// least-squares solution and residual, R^T R = A^T A, Q orthogonal and Q^T A = [R; 0].
+// crossings on the profile's knots and their own start states (sweeps, RandomSweepProblem, on
+// knot ranges that overlap in part), the same least-squares solution and residual,
+// R^T R = A^T A, Q orthogonal and Q^T A = [R; 0].
 
 #include "railvbi/calibrate/grouped_qr.h"
 
@@ -17,45 +17,6 @@
 
 namespace railvbi {
 namespace {
-
-struct GroupedMatrix {
-  Eigen::MatrixXd whole;                // in GroupedQR's row layout
-  std::vector<Eigen::MatrixXd> local;   // each group's rows on its local columns
-  std::vector<GroupedQR::Group> groups;
-};
-
-// `groups` groups of `rows` rows each, on `shared` shared columns and `own` own columns each;
-// each group a staircase on its local columns (its first rows dense, like the gauge rows).
-GroupedMatrix RandomGroups(int groups, Eigen::Index rows, Eigen::Index shared, Eigen::Index own,
-                           unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  std::uniform_int_distribution<int> jump(0, 3);
-  GroupedMatrix m;
-  const Eigen::Index cols = shared + groups * own, local_cols = shared + own;
-  m.whole = Eigen::MatrixXd::Zero(groups * rows, cols);
-  for (int g = 0; g < groups; ++g) {
-    GroupedQR::Group group;
-    const Eigen::Index own_column = shared + g * own;
-    group.columns.resize(shared);
-    std::iota(group.columns.begin(), group.columns.end(), 0);
-    for (Eigen::Index j = 0; j < own; ++j) group.columns.push_back(own_column + j);
-    Eigen::MatrixXd local = Eigen::MatrixXd::Zero(rows, local_cols);
-    Eigen::Index first = 0;
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      // The first rows keep column 0 so that rows >= local columns reach every column.
-      if (i >= local_cols / 2 && jump(rng) == 0) first = std::min(local_cols - 1, first + 1);
-      group.first_column.push_back(first);
-      for (Eigen::Index j = first; j < local_cols; ++j) local(i, j) = normal(rng);
-    }
-    const Eigen::Index row0 = g * rows;
-    m.whole.block(row0, 0, rows, shared) = local.leftCols(shared);
-    m.whole.block(row0, own_column, rows, own) = local.rightCols(own);
-    m.local.push_back(local);
-    m.groups.push_back(group);
-  }
-  return m;
-}
 
 // The factorization of `whole` (in qr's row layout) against the dense one.
 void ExpectEqualsTheDenseQR(const GroupedQR& qr, const Eigen::MatrixXd& whole) {
@@ -93,37 +54,6 @@ void ExpectEqualsTheDenseQR(const GroupedQR& qr, const Eigen::MatrixXd& whole) {
   EXPECT_LT((back - v).norm(), 1e-12 * v.norm());
 }
 
-class GroupedQRTest : public ::testing::TestWithParam<std::tuple<int, int, int, int>> {};
-
-TEST_P(GroupedQRTest, EqualsTheDenseQROfTheWholeMatrix) {
-  const auto [groups, rows, shared, own] = GetParam();
-  const GroupedMatrix m = RandomGroups(groups, rows, shared, own, 7u + groups + rows);
-  MatrixPool pool(16);
-  GroupedQR qr;
-  qr.Start(m.whole.cols(), m.groups, &pool);
-  for (int g = 0; g < groups; ++g) {
-    Eigen::MatrixXd& to_fill = qr.GroupMatrix(g);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      const Eigen::Index first = m.groups[g].first_column[i];
-      to_fill.row(i).tail(to_fill.cols() - first) = m.local[g].row(i).tail(to_fill.cols() - first);
-    }
-  }
-  ASSERT_TRUE(qr.Factorize(2));
-  ExpectEqualsTheDenseQR(qr, m.whole);
-  qr.Release(&pool);
-  EXPECT_EQ(pool.num_spare(), static_cast<size_t>(groups > 1 ? groups + 1 : 1));
-}
-
-INSTANTIATE_TEST_SUITE_P(Shapes, GroupedQRTest,
-                         ::testing::Values(std::make_tuple(1, 80, 30, 6),  // one group: no stack
-                                           std::make_tuple(2, 60, 25, 4),
-                                           std::make_tuple(5, 90, 70, 8),  // panels of 64 and more
-                                           std::make_tuple(10, 50, 20, 3),
-                                           // Wide enough for the trailing columns to be split
-                                           // between the two threads.
-                                           std::make_tuple(1, 400, 300, 10),
-                                           std::make_tuple(3, 300, 200, 8)));
-
 // Groups factorized by their sweeps: each a random multiple-shooting problem on its knots and its
 // own start states, group g's knots `shift` g further along (so the groups share only some of
 // them, and the first and last knots are one group's alone); stages of 1 and of several.
@@ -154,7 +84,7 @@ TEST(GroupedQR, SweepGroupsEqualTheDenseQROfTheWholeMatrix) {
     }
     MatrixPool pool(4);
     GroupedQR qr;
-    qr.StartSweeps(cols, groups, std::move(sweeps), &pool);
+    qr.Start(cols, groups, std::move(sweeps), &pool);
     // Rows added after the start, as the calibrator adds its priors'.
     for (int g = 0; g < kGroups; ++g)
       for (const auto& [at, entries] : problems[g].sparse) qr.GroupSweep(g).AddRow(at, entries);

@@ -396,113 +396,77 @@ TEST(OutputErrorProblem, TheSolutionMinimizesTheIndependentlyEvaluatedCost) {
   }
 }
 
-// The inner problem factorized by the sweeps over each crossing's stages (the default) and by
-// the staircase QRs of the whole single-shooting matrix: the same problem, so the same cost,
-// profile and its stds (also under the spectrum prior), residuals and their null draws,
-// gradient and covariance of the parameters, and the same calibration. One crossing on 2 spans
-// with the recurrence on the samples, and on 3 spans (spans entered and left mid-crossing, modes
-// that enter through their free vibration) with two steps per sample interval and the robust
-// loss's weights on the samples (a few lost); two crossings (a second one faster, with other
-// noise, starting further along and ending further along: each crossing's sweep, their triangles
-// stacked, and the joint sweep over both) on 2 spans and, with the weights, on 3.
-// The bars are the two evaluations' rounding, not the factorizations': each forms the
-// measurement rows (second differences of states, over dt^2) along its own path (the sweep from
-// every stage's start, the staircase from the crossing's), whose rounding is about
-// eps / (omega dt)^2. Measured on one crossing: the cost 4e-12 relative at one step per interval,
-// 1.6e-10 at two; the profile 6e-9 and 7e-8 (its long waves are weakly determined); the
-// calibrated parameters 1e-11; with the stages made one long one (a temporary change) the two
-// agreed to 2e-14 in the cost.
-TEST(OutputErrorProblem, SweepEqualsTheStaircaseFactorization) {
-  for (const auto& [spans, num_crossings] : {std::pair{2, 1}, {3, 1}, {2, 2}, {3, 2}}) {
+// Two crossings (the second faster, with other noise, starting further along and ending further
+// along) factorized both ways: each crossing's sweep, their triangles stacked, and the joint sweep
+// over both: the same problem, so the same cost, profile and its stds (also under the spectrum
+// prior), residuals and their null draws, gradient and covariance of the parameters, and the
+// same calibration; on 2 spans with the recurrence on the samples and on 3 (spans entered and
+// left mid-crossing, modes that enter through their free vibration) with two steps per sample
+// interval and the robust loss's weights (a few samples lost). (Each one's residuals and cost
+// against an independent evaluation, and its solution that cost's minimum:
+// TheSolutionMinimizesTheIndependentlyEvaluatedCost.) The bars are the two paths' rounding of
+// forming the rows (second differences of states over dt^2, about eps / (omega dt)^2, each from
+// its own stages' starts).
+TEST(OutputErrorProblem, TheTwoSweepsOfSeveralCrossingsAgree) {
+  for (const int spans : {2, 3}) {
     // The tolerances below were measured with the tighter profile prior (the looser default,
-    // 5e-4, leaves the long waves less determined and both factorizations' rounding there larger).
-    const FactorizationCase f(spans, num_crossings, 5e-5);
-    const std::vector<CrossingInput>& inputs = f.inputs;
-    const SmootherOptions& options = f.options;
-    const VbiModel& model = f.model;
-    OutputErrorProblem staircase(model, inputs, options);
-    staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
-    // With two crossings, the sweeps per crossing (triangles stacked) and the joint sweep.
-    std::vector<OutputErrorProblem::InnerFactorization> sweeps = {
-        OutputErrorProblem::InnerFactorization::kSweep};
-    if (num_crossings == 2) sweeps.push_back(OutputErrorProblem::InnerFactorization::kJointSweep);
-    const std::string which =
-        std::to_string(spans) + " spans, " + std::to_string(num_crossings) + " crossings";
+    // 5e-4, leaves the long waves less determined and the rounding there larger).
+    const FactorizationCase f(spans, 2, 5e-5);
+    const std::string which = std::to_string(spans) + " spans";
+    OutputErrorProblem joint(f.model, f.inputs, f.options);
+    // The constructor's choice for two crossings on a short bridge: the joint sweep (its
+    // estimated work a fraction of the stacked triangles').
+    ASSERT_EQ(joint.factorization(), OutputErrorProblem::InnerFactorization::kJointSweep) << which;
+    OutputErrorProblem own(f.model, f.inputs, f.options);
+    own.set_factorization(OutputErrorProblem::InnerFactorization::kSweep);
     if (spans == 3) {  // the robust loss's weights, lost samples among them
-      staircase.set_measurement_weights(SpreadWeights(staircase.measurement_weights()));
+      own.set_measurement_weights(SpreadWeights(own.measurement_weights()));
+      joint.set_measurement_weights(own.measurement_weights());
     }
-    const Eigen::VectorXd theta = OffTheta(staircase);
-    const std::optional<double> expected = staircase.CostAt(theta);
-    ASSERT_TRUE(expected) << which;
-    const Eigen::VectorXd profile = staircase.ProfileAtKnots(),
-                          profile_std = staircase.ProfileStdAtKnots(),
-                          gradient = staircase.ReducedGradient();
-    const Eigen::MatrixXd covariance = *staircase.ParameterCovariance();
-    const std::vector<Eigen::MatrixX2d> residuals = staircase.WhitenedMeasurementResiduals(),
-                                        null_residuals = staircase.NullResiduals(2)[1];
-    const auto spectrum_expected = staircase.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
-    ASSERT_TRUE(spectrum_expected) << which;
-    const ceres::Solver::Summary expected_summary = SolveParameters(&staircase);
-    Eigen::Index own_frontier = 0;
-    for (const OutputErrorProblem::InnerFactorization factorization : sweeps) {
-      OutputErrorProblem sweep(model, inputs, options);
-      // The constructor's choice: one crossing's sweep; for two crossings on a short bridge the
-      // joint sweep (its estimated work a fraction of the stacked triangles').
-      ASSERT_EQ(sweep.factorization(), num_crossings == 1
-                                           ? OutputErrorProblem::InnerFactorization::kSweep
-                                           : OutputErrorProblem::InnerFactorization::kJointSweep)
-          << which;
-      sweep.set_factorization(factorization);
-      const std::string what =
-          which + (factorization == OutputErrorProblem::InnerFactorization::kSweep
-                       ? ", per crossing"
-                       : ", joint");
-      sweep.set_measurement_weights(staircase.measurement_weights());
-      const std::optional<double> cost = sweep.CostAt(theta);
-      ASSERT_TRUE(cost) << what;
-      // The joint sweep's stages are cut at the same track positions: its frontier holds the
-      // knots between the axles once, and each crossing's states (per crossing's own: 84 columns
-      // on 2 spans, the joint's 95; with the second crossing's stages not aligned, about every
-      // knot it reads).
-      if (factorization == OutputErrorProblem::InnerFactorization::kSweep) {
-        own_frontier = sweep.LargestSweepFrontier();
-      } else {
-        EXPECT_LE(sweep.LargestSweepFrontier(), own_frontier + 2 * model.num_dofs()) << what;
-      }
-      EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << what;
-      const auto near = [&](const auto& a, const auto& b, double tolerance, const char* quantity) {
-        ASSERT_EQ(a.size(), b.size()) << quantity;
-        EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
-            << quantity << ", " << what;
-      };
-      near(sweep.ProfileAtKnots(), profile, 5e-7, "profile");
-      near(sweep.ProfileStdAtKnots(), profile_std, 1e-9, "profile std");
-      near(sweep.ReducedGradient(), gradient, 1e-8, "gradient");
-      near(*sweep.ParameterCovariance(), covariance, 1e-9, "covariance");
-      for (int c = 0; c < num_crossings; ++c) {
-        near(sweep.WhitenedMeasurementResiduals()[c], residuals[c], 2e-8, "residuals");
-        near(sweep.NullResiduals(2)[1][c], null_residuals[c], 1e-8, "null residuals");
-      }
-      const auto spectrum = sweep.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
-      ASSERT_TRUE(spectrum) << what;
-      EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << what;
-      near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
-      near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
-      const ceres::Solver::Summary a = SolveParameters(&sweep);
-      // The steps' gain ratios can round apart near the minimum; the minimum is the same.
-      EXPECT_NEAR(a.iterations.size(), expected_summary.iterations.size(), 1) << what;
-      near(sweep.theta(), staircase.theta(), 1e-8, "calibrated theta");
+    const Eigen::VectorXd theta = OffTheta(own);
+    const std::optional<double> expected = own.CostAt(theta), cost = joint.CostAt(theta);
+    ASSERT_TRUE(expected && cost) << which;
+    EXPECT_NEAR(*cost, *expected, 1e-9 * *expected) << which;
+    // The joint sweep's stages are cut at the same track positions: its frontier holds the knots
+    // between the axles once, and each crossing's states (each crossing's own: 84 columns on 2
+    // spans, the joint's 95; with the second crossing's stages not aligned, about every knot it
+    // reads).
+    EXPECT_LE(joint.LargestSweepFrontier(), own.LargestSweepFrontier() + 2 * f.model.num_dofs())
+        << which;
+    const auto near = [&](const auto& a, const auto& b, double tolerance, const char* quantity) {
+      ASSERT_EQ(a.size(), b.size()) << quantity;
+      EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tolerance * b.cwiseAbs().maxCoeff())
+          << quantity << ", " << which;
+    };
+    near(joint.ProfileAtKnots(), own.ProfileAtKnots(), 5e-7, "profile");
+    near(joint.ProfileStdAtKnots(), own.ProfileStdAtKnots(), 1e-9, "profile std");
+    near(joint.ReducedGradient(), own.ReducedGradient(), 1e-8, "gradient");
+    near(*joint.ParameterCovariance(), *own.ParameterCovariance(), 1e-9, "covariance");
+    for (int c = 0; c < 2; ++c) {
+      near(joint.WhitenedMeasurementResiduals()[c], own.WhitenedMeasurementResiduals()[c], 2e-8,
+           "residuals");
+      near(joint.NullResiduals(2)[1][c], own.NullResiduals(2)[1][c], 1e-8, "null residuals");
     }
+    const auto spectrum = joint.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9),
+               spectrum_expected = own.ProfileUnderSpectrumPrior(SpectrumShape(), 0.0, 1e9);
+    ASSERT_TRUE(spectrum && spectrum_expected) << which;
+    EXPECT_NEAR(spectrum->Av, spectrum_expected->Av, 1e-6 * spectrum_expected->Av) << which;
+    near(spectrum->values_m, spectrum_expected->values_m, 3e-7, "spectrum profile");
+    near(spectrum->std_m, spectrum_expected->std_m, 1e-7, "spectrum std");
+    const ceres::Solver::Summary a = SolveParameters(&joint), b = SolveParameters(&own);
+    // The steps' gain ratios can round apart near the minimum; the minimum is the same.
+    EXPECT_NEAR(a.iterations.size(), b.iterations.size(), 1) << which;
+    near(joint.theta(), own.theta(), 1e-8, "calibrated theta");
   }
 }
 
-// The sweep's edges. One crossing whose last span is entered in the last stage's second half
-// (6 spans at 400 km/h and 100 Hz: 2 stages, the last of 124 samples), the bridge vibrating at
-// the start (its modes' free vibration up to where they enter then matters): the same cost,
-// profile and gradient as the staircase's. And a second crossing passing more than two knots per
-// sample (400 km/h at 100 Hz on 0.25 m knots): its measurements alone cannot outnumber them at a
-// stage of its own sweep, so the joint sweep (every crossing's rows together) is used, with the
-// staircases' cost.
+// The sweep's edges, against the independent evaluation (IndependentCost). One crossing whose
+// last span is entered in the last stage's second half (6 spans at 400 km/h and 100 Hz: 2
+// stages, the last of 124 samples), the bridge vibrating at the start (its modes' free vibration
+// up to where they enter then matters): the same cost, and its gradient that of the cost's
+// central differences. And a second crossing passing more than two knots per sample (400 km/h
+// at 100 Hz on 0.25 m knots): its measurements alone cannot outnumber them at a stage of its own
+// sweep, so the joint sweep (every crossing's rows together) is used, with the same cost.
 TEST(OutputErrorProblem, TheSweepsEdges) {
   Config late = WrongStartSmallJob();
   late.bridge.spans = 6;
@@ -516,19 +480,31 @@ TEST(OutputErrorProblem, TheSweepsEdges) {
     q(1, j) = 2e-4 * std::sin(1.3 + j);
   }
   const VbiModel model = MakeEstimatorModel(s.config, true);
-  OutputErrorProblem sweep(model, inputs, s.options), staircase(model, inputs, s.options);
+  OutputErrorProblem sweep(model, inputs, s.options);
   ASSERT_EQ(sweep.factorization(), OutputErrorProblem::InnerFactorization::kSweep);
-  staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
+  const auto independent_cost = [](const OutputErrorProblem& problem, const VbiModel& m,
+                                   const std::vector<CrossingInput>& in,
+                                   const SmootherOptions& options, const Eigen::VectorXd& theta) {
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> starts;
+    for (int c = 0; c < problem.num_crossings(); ++c) starts.push_back(problem.StartStates(c));
+    return IndependentCost(m, in, options, problem, problem.measurement_weights())
+        .Cost(theta, problem.ProfileCoefficients(), starts);
+  };
   Eigen::VectorXd theta = sweep.theta();
   theta(kModulusE) = 0.04;
-  const std::optional<double> cost = sweep.CostAt(theta), expected = staircase.CostAt(theta);
-  ASSERT_TRUE(cost && expected);
-  EXPECT_NEAR(*cost, *expected, 1e-9 * *expected);
-  const Eigen::VectorXd profile = sweep.ProfileAtKnots(), gradient = sweep.ReducedGradient();
-  EXPECT_LE((profile - staircase.ProfileAtKnots()).cwiseAbs().maxCoeff(),
-            5e-7 * profile.cwiseAbs().maxCoeff());
-  EXPECT_LE((gradient - staircase.ReducedGradient()).cwiseAbs().maxCoeff(),
-            1e-8 * gradient.cwiseAbs().maxCoeff());
+  const std::optional<double> cost = sweep.CostAt(theta);
+  ASSERT_TRUE(cost);
+  EXPECT_NEAR(*cost, independent_cost(sweep, model, inputs, s.options, theta), 1e-7 * *cost);
+  const Eigen::VectorXd gradient = sweep.ReducedGradient();
+  for (Eigen::Index j = 0; j < gradient.size(); ++j) {
+    const double h = 1e-5;
+    const int index = sweep.layout().Index(sweep.FreeParameters()[j]);
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus(index) += h;
+    minus(index) -= h;
+    const double numeric = (*sweep.CostAt(plus) - *sweep.CostAt(minus)) / (2 * h);
+    EXPECT_NEAR(gradient(j), numeric, 1e-4 * std::abs(numeric) + 1e-6) << "parameter " << j;
+  }
 
   Config fast = SmallJob();
   fast.run.speed_kmh = 400.0;
@@ -537,14 +513,13 @@ TEST(OutputErrorProblem, TheSweepsEdges) {
   const std::vector<SmoothingCrossing> crossings = {first.crossings[0], second.crossings[0]};
   const VbiModel both_model = MakeEstimatorModel(first.config, true);
   const std::vector<CrossingInput> both_inputs = CrossingInputs(first.config, crossings);
-  OutputErrorProblem both(both_model, both_inputs, first.options),
-      both_staircase(both_model, both_inputs, first.options);
+  OutputErrorProblem both(both_model, both_inputs, first.options);
   EXPECT_EQ(both.factorization(), OutputErrorProblem::InnerFactorization::kJointSweep);
-  both_staircase.set_factorization(OutputErrorProblem::InnerFactorization::kStaircase);
-  const std::optional<double> both_cost = both.CostAt(both.theta()),
-                              both_expected = both_staircase.CostAt(both.theta());
-  ASSERT_TRUE(both_cost && both_expected);
-  EXPECT_NEAR(*both_cost, *both_expected, 1e-9 * *both_expected);
+  const std::optional<double> both_cost = both.CostAt(both.theta());
+  ASSERT_TRUE(both_cost);
+  EXPECT_NEAR(*both_cost,
+              independent_cost(both, both_model, both_inputs, first.options, both.theta()),
+              1e-7 * *both_cost);
 }
 
 // The recurrence's O(dt^2) error, seen through the fit: with the true parameters, the truth's

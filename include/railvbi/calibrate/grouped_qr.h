@@ -16,36 +16,29 @@ namespace railvbi {
 // several crossings has this form: every crossing reads the profile's knots its axles pass, and
 // only its own start states.
 //
-// Each group is factorized on its own columns, the groups in parallel: either as a staircase
-// (a StaircaseQR of a matrix the caller fills) or by a sweep the caller set up (SweepQR on the
-// group's columns, its R then turned into their order: SweepQR::InColumnOrder). The groups'
-// triangles, stacked, are factorized once more (a StaircaseQR, in staircase order). Taken
+// Each group is factorized on its own columns, the groups in parallel, by a sweep the caller set
+// up (SweepQR on the group's columns, its R then turned into their order:
+// SweepQR::InColumnOrder). The groups' triangles, stacked, are factorized once more (a
+// StaircaseQR, in staircase order). Taken
 // together, the rows of all crossings would mix in every reflector and fill every crossing's
 // start-state columns in every row; this way each group's work is one crossing's, and only the
 // triangles meet. With one group the second stage is skipped.
 //
-// Row layout: the rows are numbered group after group, each group's in its own numbering (a
-// staircase group's in its staircase order, a sweep group's as its rows' numbers). Q^T maps that
+// Row layout: the rows are numbered group after group, each group's as its sweep's rows'
+// numbers. Q^T maps that
 // layout to [the stacked stage's rows (the first cols() of them the coordinates of R); each
 // group's rows below its triangle].
 class GroupedQR {
  public:
   struct Group {
     std::vector<Eigen::Index> columns;  // the whole matrix's columns it reads, increasing
-    // A staircase group's rows: per row its first nonzero local column (an index into
-    // columns), nondecreasing, at least as many rows as columns. Empty for a sweep group.
-    std::vector<Eigen::Index> first_column;
   };
 
-  // Staircase groups: sets up their matrices (from `pool`, given back by Release); fill
-  // GroupMatrix(g) right of each row's first local column, then Factorize.
-  void Start(Eigen::Index cols, std::vector<Group> groups, MatrixPool* pool);
-  // Sweep groups: group g's sweep has as many columns as it reads, numbered as in `columns`,
-  // and its stages; rows may still be added to it (GroupSweep) before Factorize.
-  void StartSweeps(Eigen::Index cols, std::vector<Group> groups,
-                   std::vector<std::unique_ptr<SweepQR>> sweeps, MatrixPool* pool);
-  // Group g's rows x columns matrix, zero where a row may be nonzero (staircase groups).
-  Eigen::MatrixXd& GroupMatrix(int g) { return factors_[g].staircase.ToFill(); }
+  // Group g's sweep has as many columns as it reads, numbered as in `columns`, and its stages;
+  // rows may still be added to it (GroupSweep) before Factorize. The stacked stage's matrix comes
+  // from `pool` (given back by Release).
+  void Start(Eigen::Index cols, std::vector<Group> groups,
+             std::vector<std::unique_ptr<SweepQR>> sweeps, MatrixPool* pool);
   SweepQR& GroupSweep(int g) { return *factors_[g].sweep; }
   const SweepQR& GroupSweep(int g) const { return *factors_[g].sweep; }
   // False when a group's sweep fails (SweepQR::Factorize).
@@ -65,15 +58,12 @@ class GroupedQR {
   void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
 
  private:
-  // One group's factorization: its staircase, or its sweep with its R in column order.
+  // One group's factorization: its sweep, with its R in column order.
   struct Factor {
-    StaircaseQR staircase;
     std::unique_ptr<SweepQR> sweep;
     SweepQR::Ordered ordered;
-    Eigen::Index rows() const { return sweep ? sweep->rows() : staircase.rows(); }
-    Eigen::Block<const Eigen::MatrixXd> RBlock() const {
-      return sweep ? ordered.qr.RBlock() : staircase.RBlock();
-    }
+    Eigen::Index rows() const { return sweep->rows(); }
+    Eigen::Block<const Eigen::MatrixXd> RBlock() const { return ordered.qr.RBlock(); }
     void ApplyQTranspose(Eigen::Ref<Eigen::MatrixXd> x) const;
     void ApplyQ(Eigen::Ref<Eigen::MatrixXd> x) const;
   };

@@ -31,16 +31,15 @@ namespace railvbi {
 // q_0 and q_1, the profile's B-spline coefficients). The inner problem, min over z of the
 // whitened measurement residuals and the priors on z (roughness, gauge, the bridge at its start
 // state), is a linear least-squares problem solved by Householder QR (no normal equations: the
-// gauge and the priors span 1e12 in scale), swept over the crossings' stages (SweepQR; the
-// staircases of the single-shooting matrix are the tests' reference: InnerFactorization). theta
+// gauge and the priors span 1e12 in scale), swept over the crossings' stages (SweepQR,
+// InnerFactorization). theta
 // takes Ceres' Levenberg-Marquardt steps on the reduced cost (SolveParameters,
 // parameter_solver.h: variable projection, Kaufman's Jacobian from the sensitivity recursion of
 // the states to theta), under the Gaussian prior of SmootherOptions.
 class OutputErrorProblem {
  public:
-  // The inner problem's factorization, all exact: staircases over the whole single-shooting
-  // matrix (their work grows with the square of a crossing's length); or each crossing by SweepQR
-  // over the crossing cut into stages (multiple shooting: its work grows with the length), with
+  // The inner problem's factorization, both exact: each crossing by SweepQR over the crossing
+  // cut into stages (multiple shooting: its work grows with the length), with
   // several crossings a GroupedQR, one group per crossing, whose stacked triangles are dense over
   // the knots (their work grows with the cube of the profile's length); or one SweepQR over the
   // track for every crossing (kJointSweep): the crossings cut into stages at the same track
@@ -48,9 +47,8 @@ class OutputErrorProblem {
   // there, so the work grows linearly with the length and, per stage, with about the cube of the
   // number of crossings. With one crossing the two sweeps are the same. The constructor takes the
   // sweep for one crossing; for several the joint one when JointSweepIsCheaper or a crossing's
-  // own sweep would be short of rows (SweepsHaveTheRows), each crossing's own otherwise. (The
-  // staircases are the tests' reference.)
-  enum class InnerFactorization { kStaircase, kSweep, kJointSweep };
+  // own sweep would be short of rows (SweepsHaveTheRows), each crossing's own otherwise.
+  enum class InnerFactorization { kSweep, kJointSweep };
   void set_factorization(InnerFactorization factorization);
   InnerFactorization factorization() const { return factorization_; }
 
@@ -146,8 +144,7 @@ class OutputErrorProblem {
   std::vector<std::vector<Eigen::MatrixX2d>> NullResiduals(int draws) const;
   // At the solution, the most columns the inner factorization's sweep carried from one stage back
   // to the one before (its frontier: the crossings' states under the axles and the knots between
-  // them, whatever the bridge's length); with each crossing's own sweep the largest of theirs; 0
-  // for the staircases.
+  // them, whatever the bridge's length); with each crossing's own sweep the largest of theirs.
   Eigen::Index LargestSweepFrontier() const;
   int num_residuals() const { return static_cast<int>(rows_); }
   // How many times the inner problem has been solved (each theta's linearization), for tests
@@ -176,23 +173,12 @@ class OutputErrorProblem {
   Eigen::VectorXd coefficients() const;
   // The knot values as a linear map of the coefficients (knots x coefficients).
   Eigen::MatrixXd ValuesOfCoefficients() const;
-  // z's layout, that of the staircase (StaircaseQR): the profile's coefficients backwards in x,
-  // then each crossing's first two states. A measurement row then starts at the last knot the
-  // axles have reached, and the rows sorted by their start (backwards in time) make a staircase.
+  // z's layout: the profile's coefficients backwards in x, then each crossing's first two states
+  // (a measurement row then starts at the last knot the axles have reached: the stacked
+  // triangles of several crossings' own sweeps are staircases).
   Eigen::Index KnotColumn(int knot) const { return num_coefficients_ - 1 - knot; }
   Eigen::Index QIndex(int crossing, int sample) const {
     return num_coefficients_ + 2 * n_ * crossing + n_ * sample;
-  }
-  // The factorization's groups (GroupedQR): with several crossings, one per crossing (its rows,
-  // its start states' prior; the first's also the roughness and gauge rows), each on the knots
-  // (the sweep's: those the crossing reads; the first's all) and its own start states; with one
-  // crossing (or, for the staircases, a crossing with fewer rows than those columns) a single
-  // group. A crossing's rows are in group GroupOf(c), whose staircase matrix has the crossing's
-  // first start state at column StartColumn(c).
-  bool grouped() const { return groups_.size() > 1; }
-  int GroupOf(int crossing) const { return grouped() ? crossing : 0; }
-  Eigen::Index StartColumn(int crossing) const {
-    return grouped() ? num_coefficients_ : QIndex(crossing, 0);
   }
   // Whether every crossing's sweep has at each stage at least as many rows of its own as columns
   // first read there (then SweepQR::Factorize cannot fail for want of rows). A crossing after
@@ -210,27 +196,21 @@ class OutputErrorProblem {
   // Whether the joint sweep's estimated work per factorization (its stages' dense QRs) is below
   // the stacked triangles' (kJointSweepWorkRatio).
   bool JointSweepIsCheaper() const;
-  // Sets groups_, row_position_ and, for the staircases, row_group_ and row_local_, for the
-  // sweeps sweep_column_, group_row0_, stage_begin_, stage_knots_ and gauge_stages_ (the rows'
-  // structure does not depend on theta).
+  // Sets groups_, row_position_, sweep_column_, group_row0_, stage_begin_, stage_knots_ and
+  // gauge_stages_ (the rows' structure does not depend on theta).
   void OrderRows();
-  // OrderRows' three layouts: the joint sweep's one group on all of z; a group per crossing, each
-  // its own sweep; the staircases' groups, each row placed by its first nonzero column.
+  // OrderRows' two layouts: the joint sweep's one group on all of z; a group per crossing (the
+  // factorization's groups, GroupedQR: its rows, its start states' prior, the first's also the
+  // roughness and gauge rows; on the knots it reads, the first's all, and its own start states),
+  // each its own sweep.
   void OrderRowsInOneSweep();
   void OrderRowsInEachCrossingsSweep();
-  void OrderRowsInStaircases();
   // Linearize's pieces: every step's recurrence and what the passes read of it (false when a
-  // residual cannot be evaluated); the measurement rows and b's by the staircase's pass or the
-  // sweep's stages; the priors' rows.
+  // residual cannot be evaluated); the measurement rows and b's by the sweep's stages; the priors'
+  // rows.
   struct StepTerms;
   bool EvaluateSteps(const Eigen::VectorXd& theta, int threads, Linearization* lin,
                      StepTerms* terms) const;
-  void FillStaircase(const StepTerms& terms, int threads, Linearization* lin,
-                     Eigen::VectorXd* b) const;
-  // One crossing's pass over the staircase's columns [lo, hi) (the start states' and phi's too
-  // when `carries_starts`): FillStaircase's crossings and pieces side by side.
-  void FillStaircasePiece(const StepTerms& terms, int crossing, Eigen::Index lo, Eigen::Index hi,
-                          bool carries_starts, Linearization* lin, Eigen::VectorXd* b) const;
   // A crossing's part of each sweep stage (its own states, its start states and knots; z's
   // columns numbered as its sweep's), and the gauge's part, in the first crossing's sweep (or
   // the joint one): its two running sums over the knots (each added at the first of
@@ -261,7 +241,7 @@ class OutputErrorProblem {
   std::vector<PriorRow> PriorRows() const;
   // ProfileUnderSpectrumPrior's posterior of the coefficients: with a single sweep (one crossing's
   // or the joint one), by the sweep solved again under the spectrum prior at each level of the
-  // search; otherwise (several crossings' sweeps, their triangles stacked; the staircases) from the
+  // search; otherwise (several crossings' sweeps, their triangles stacked) from the
   // inner problem's R reduced to the coefficients' dense information. G: the prior's rows, V:
   // the knot values' map, both on the coefficients.
   struct SpectrumPosteriorOfCoefficients;
@@ -302,16 +282,14 @@ class OutputErrorProblem {
   int n_ = 0;
   int substeps_ = 1;
   int threads_ = 1;  // ThreadCount(options.num_threads)
-  InnerFactorization factorization_ = InnerFactorization::kStaircase;
+  InnerFactorization factorization_ = InnerFactorization::kSweep;
   int num_coefficients_ = 0;
   Eigen::Index nz_ = 0, rows_ = 0, measurement_rows_ = 0;
   std::vector<Eigen::Index> measurement_row0_;  // each crossing's first, in Linearize's order
-  // The factorization's groups, and per row (by its index in Linearize's order) its group, its
-  // place in the group's staircase and its place in the whole row layout (the groups' rows one
-  // group after another).
+  // The factorization's groups, and per row (by its index in Linearize's order) its place in the
+  // whole row layout (the groups' rows one group after another).
   std::vector<GroupedQR::Group> groups_;
-  std::vector<int> row_group_;
-  std::vector<Eigen::Index> row_local_, row_position_;
+  std::vector<Eigen::Index> row_position_;
   // The sweeps: per crossing, z's column -> its sweep's (-1: not read), and its group's first
   // row in the row layout.
   std::vector<std::vector<Eigen::Index>> sweep_column_;
@@ -321,9 +299,9 @@ class OutputErrorProblem {
   std::vector<std::vector<size_t>> stage_begin_;
   std::vector<std::vector<std::vector<int>>> stage_knots_;
   std::vector<SweepQR::Stage> gauge_stages_;  // GaugeStages, per stage
-  // The linearizations' factor matrices, reused: as many as a calibration step holds at once
-  // (the solution, a trial and a shorter one) and the scans' (one per thread), each a matrix per
-  // group and the stacked one. Before at_, which returns its matrices to it when destroyed.
+  // The stacked triangles' matrices of several crossings' own sweeps (GroupedQR), reused: as many
+  // as are alive at once (the solution, a trial, the one replacing it) and the scans' (one per
+  // thread). Before at_, which returns its matrix to it when destroyed.
   mutable MatrixPool pool_;
   mutable std::atomic<int> linearizations_{0};
   std::unique_ptr<Linearization> at_;  // the solution at theta_ (with its sensitivity)
