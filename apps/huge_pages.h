@@ -19,9 +19,9 @@ void RestartWithTransparentHugePages(char** argv);
 // Keeps the memory malloc gets for reuse within the process: blocks up to 32 MB (glibc's
 // largest mmap threshold) come from its heap rather than from a fresh mmap each time, and
 // freed memory is not handed back to the kernel. Why: the solvers allocate and free the same
-// large blocks (CHOLMOD's factor and its copies of the matrix, the inner problems' matrices) at
-// every factorization, and each fresh block's pages fault and are zeroed again; kept, the
-// smoother on the default job took 0.30-0.37 s instead of 0.35-0.47 s (docs/performance.md).
+// large blocks (the inner problems' stage matrices and factors) at every factorization, and each
+// fresh block's pages fault and are zeroed again; kept, the smoother of the time (issue 11) on
+// the default job took 0.30-0.37 s instead of 0.35-0.47 s (docs/performance.md).
 // The cost: the process keeps its peak memory until it exits (a batch program's).
 void KeepFreedMemoryForReuse();
 

@@ -164,7 +164,7 @@ bool CalibrationConfig::IsValid(std::string* why) const {
   }
   if (formulation != "strong") {
     more << "calibration.formulation expected strong (the weak formulation was retired: "
-            "docs/calibration.md, Formulation), found '"
+            "docs/calibration.md, Formulation history), found '"
          << formulation << "'\n";
   }
   if (max_reweightings < 1) {

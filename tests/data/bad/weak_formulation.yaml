@@ -1,0 +1,2 @@
+calibration:
+  formulation: weak
