@@ -21,10 +21,9 @@ CeresSolveRecord RecordOf(const ceres::Solver::Summary& summary, std::string sta
   r.unsuccessful_steps = summary.num_unsuccessful_steps > 0 ? summary.num_unsuccessful_steps : 0;
   r.initial_cost = summary.initial_cost;
   r.final_cost = summary.final_cost;
-  r.total_time_s = summary.total_time_in_seconds;
-  r.minimizer_time_s = summary.minimizer_time_in_seconds;
-  r.residual_evaluation_time_s = summary.residual_evaluation_time_in_seconds;
-  r.jacobian_evaluation_time_s = summary.jacobian_evaluation_time_in_seconds;
+  r.time = {summary.total_time_in_seconds, summary.minimizer_time_in_seconds,
+            summary.residual_evaluation_time_in_seconds,
+            summary.jacobian_evaluation_time_in_seconds};
   return r;
 }
 

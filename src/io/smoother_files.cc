@@ -37,10 +37,10 @@ std::string CeresSolveJson(const CeresSolveRecord& s) {
       << ", \"final_cost\": " << JsonNumber(s.final_cost)
       << ", \"successful_steps\": " << s.successful_steps
       << ", \"unsuccessful_steps\": " << s.unsuccessful_steps
-      << ", \"total_time_s\": " << JsonNumber(s.total_time_s)
-      << ", \"minimizer_time_s\": " << JsonNumber(s.minimizer_time_s)
-      << ", \"residual_evaluation_time_s\": " << JsonNumber(s.residual_evaluation_time_s)
-      << ", \"jacobian_evaluation_time_s\": " << JsonNumber(s.jacobian_evaluation_time_s)
+      << ", \"total_time_s\": " << JsonNumber(s.time.total_s)
+      << ", \"minimizer_time_s\": " << JsonNumber(s.time.minimizer_s)
+      << ", \"residual_evaluation_time_s\": " << JsonNumber(s.time.residual_evaluation_s)
+      << ", \"jacobian_evaluation_time_s\": " << JsonNumber(s.time.jacobian_evaluation_s)
       << ", \"iterations\": [";
   for (size_t i = 0; i < s.iterations.size(); ++i) {
     const CeresSolveRecord::Iteration& it = s.iterations[i];

@@ -166,7 +166,7 @@ void SummarizeSolves(const std::vector<CeresSolveRecord>& solves, size_t first_f
   r->solve_time_s = 0.0;
   for (const CeresSolveRecord& s : solves) {
     r->iterations += s.successful_steps + s.unsuccessful_steps;
-    r->solve_time_s += s.total_time_s;
+    r->solve_time_s += s.time.total_s;
   }
   r->message = parameters_held ? "one linear least-squares solve: every parameter held"
                                : "Ceres: " + last.message;

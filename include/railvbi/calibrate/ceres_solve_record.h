@@ -23,8 +23,10 @@ struct CeresSolveRecord {
   std::vector<Iteration> iterations;  // Ceres' iteration 0 is the start
   int successful_steps = 0, unsuccessful_steps = 0;
   double initial_cost = 0.0, final_cost = 0.0;
-  double total_time_s = 0.0, minimizer_time_s = 0.0, residual_evaluation_time_s = 0.0,
-         jacobian_evaluation_time_s = 0.0;
+  struct Times {
+    double total_s = 0.0, minimizer_s = 0.0, residual_evaluation_s = 0.0,
+           jacobian_evaluation_s = 0.0;
+  } time;
 };
 
 CeresSolveRecord RecordOf(const ceres::Solver::Summary& summary, std::string stage);

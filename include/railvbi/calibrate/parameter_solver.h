@@ -4,7 +4,7 @@
 #include <ceres/solver.h>
 
 #include "railvbi/calibrate/output_error_problem.h"
-#include "railvbi/calibrate/parameter_solver_options.h"
+#include "railvbi/calibrate/smoother_options.h"
 
 namespace railvbi {
 

@@ -8,8 +8,10 @@
 
 namespace railvbi {
 
-// The output-error problem's options (OutputErrorProblem): the smoother's (no parameter free)
-// and the calibrator's.
+// The calibrator's options: its problem's (OutputErrorProblem; the smoother's is the same with no
+// parameter free) and how Ceres solves its parameters (SolveParameters).
+
+// The output-error problem's options.
 struct SmootherOptions {
   double grid_spacing_m = 0.25;
   // The expected second difference of neighbouring profile coefficients (h^2 R''): ten times
@@ -34,6 +36,24 @@ struct SmootherOptions {
   // which biased E by +0.05% at 1 kHz on one (docs/calibration.md).
   int substeps = 2;
 
+  bool IsValid(std::string* why) const;
+};
+
+// How Ceres minimizes the calibrator's reduced cost over theta (SolveParameters; the config's
+// calibration.* keys of the same names, docs/calibration.md, Solver).
+struct ParameterSolverOptions {
+  int max_iterations = 50;
+  // Ceres' own stops: the cost's relative decrease, the gradient's max norm, the step relative
+  // to theta. Tight, so that std_tolerance decides: they say nothing of the estimate's precision.
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-10;
+  // StdRelativeStop: done when the Gauss-Newton step is within this many stds of every free
+  // parameter (0: off).
+  double std_tolerance = 1e-3;
+
+  // Ceres' own Solver::Options::IsValid of the options these make, and std_tolerance >= 0; `why`
+  // names Ceres' option (max_num_iterations for max_iterations).
   bool IsValid(std::string* why) const;
 };
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "railvbi/calibrate/parameter_solver_options.h"
+#include "railvbi/calibrate/smoother_options.h"
 #include "railvbi/calibrate/model_parameters.h"
 #include "railvbi/calibrate/spectrum_prior.h"
 #include "railvbi/estimate/unknown_input_filter.h"

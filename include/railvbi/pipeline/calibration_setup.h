@@ -7,7 +7,6 @@
 
 #include "railvbi/calibrate/crossing_input.h"
 #include "railvbi/calibrate/model_parameters.h"
-#include "railvbi/calibrate/parameter_solver_options.h"
 #include "railvbi/calibrate/smoother_options.h"
 #include "railvbi/io/config.h"
 #include "railvbi/model/vbi_model.h"
