@@ -11,6 +11,8 @@ CeresSolveRecord RecordOf(const ceres::Solver::Summary& summary, std::string sta
   r.stage = std::move(stage);
   r.termination_type = ceres::TerminationTypeToString(summary.termination_type);
   r.usable = summary.IsSolutionUsable();
+  r.converged = summary.termination_type == ceres::CONVERGENCE ||
+                summary.termination_type == ceres::USER_SUCCESS;
   r.message = summary.message;
   for (const ceres::IterationSummary& i : summary.iterations) {
     r.iterations.push_back({i.iteration, i.cost, i.relative_decrease, i.trust_region_radius,

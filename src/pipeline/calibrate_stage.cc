@@ -158,7 +158,7 @@ void SummarizeSolves(const std::vector<CeresSolveRecord>& solves, size_t first_f
   const CeresSolveRecord& last = solves.back();
   r->termination = last.termination_type;
   r->usable = last.usable;
-  r->converged = last.termination_type == "CONVERGENCE" || last.termination_type == "USER_SUCCESS";
+  r->converged = last.converged;
   r->linear = parameters_held;
   r->initial_cost = solves[first_fine].initial_cost;
   r->final_cost = last.final_cost;

@@ -13,6 +13,7 @@ struct CeresSolveRecord {
   std::string stage;             // which solve: "coarse", "fine", "fine, reweighting 1", ...
   std::string termination_type;  // Ceres' name: CONVERGENCE, USER_SUCCESS, NO_CONVERGENCE, ...
   bool usable = false;           // Summary::IsSolutionUsable
+  bool converged = false;        // CONVERGENCE (Ceres' tolerances) or USER_SUCCESS (StdRelativeStop)
   std::string message;           // Ceres' own words
   struct Iteration {
     int iteration = 0;
