@@ -1,5 +1,5 @@
 // The output-error problem's uncertainty: the parameters' covariance, the profile likelihood's
-// re-minimized cost, the profile's standard deviations.
+// re-minimized cost, how much the roughness prior binds, the profile's standard deviations.
 
 #include "railvbi/calibrate/output_error_problem.h"
 
@@ -61,6 +61,15 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
     for (size_t i = 0; i < others.size(); ++i) theta(free_[others[i]]) += step(i);
   }
   return estimate;
+}
+
+double OutputErrorProblem::RoughnessMeanSquare() const {
+  const Eigen::VectorXd c = coefficients();
+  const Eigen::Index interior = c.size() - 2;
+  if (interior < 1) return 0.0;
+  const Eigen::VectorXd second = c.head(interior) - 2.0 * c.segment(1, interior) + c.tail(interior);
+  return second.squaredNorm() / (options_.roughness_sigma_m * options_.roughness_sigma_m) /
+         static_cast<double>(interior);
 }
 
 Eigen::MatrixXd OutputErrorProblem::ValuesOfCoefficients() const {

@@ -109,7 +109,8 @@ Fields ReadSolverFields(const std::string& path) {
   const YAML::Node root = LoadJson(path, "a solver.json");
   Fields fields;
   for (const char* name :
-       {"termination", "iterations", "final_cost", "missing_samples", "downweighted_samples"}) {
+       {"termination", "iterations", "final_cost", "missing_samples", "downweighted_samples",
+        "roughness_mean_square"}) {
     if (root.IsMap() && root[name]) fields.emplace_back(name, ScalarText(root[name]));
   }
   const YAML::Node fit = root.IsMap() ? root["model_fit"] : YAML::Node();

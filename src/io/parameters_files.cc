@@ -109,6 +109,8 @@ std::string ParameterTable(const CalibrationOutcome& o,
   }
   for (const std::string& w : r.warnings) text += "warning: " + w + "\n";
   text += "identifiability: " + r.verdict + "\n";
+  if (!o.smoother.report.roughness_warning.empty())
+    text += "warning: " + o.smoother.report.roughness_warning + "\n";
   if (const auto& fit = o.smoother.report.model_fit) {
     text += "model fit: " + fit->verdict;
     for (const ChannelFit& c : fit->channels) {

@@ -1,5 +1,6 @@
 #include "railvbi/io/smoother_files.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -98,6 +99,8 @@ std::string SolverJson(const SolverReport& r) {
         << ", " << JsonNumber(o->range[1]) << "], \"calibrations\": " << o->calibrations
         << ", \"at_bound\": " << (o->at_bound ? "true" : "false") << "},\n";
   }
+  if (std::isfinite(r.roughness_mean_square))
+    out << "  \"roughness_mean_square\": " << JsonNumber(r.roughness_mean_square) << ",\n";
   if (r.downweighted_samples >= 0)
     out << "  \"downweighted_samples\": " << r.downweighted_samples << ",\n";
   if (r.model_fit) out << "  \"model_fit\": " << ModelFitJson(*r.model_fit) << ",\n";

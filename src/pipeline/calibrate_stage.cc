@@ -106,6 +106,12 @@ auto BuildBeside(int num_threads, Build build) {
                     std::move(build));
 }
 
+// Above this mean square of the roughness prior's rows at the solution the prior binds, and the
+// profile likelihood's parameters are biased, by about -1.3 std of mc per unit of it at 10% noise
+// (5e-5 m: 0.95 and -1.27 std; 1.5e-4 m: 0.17 and -0.20; the default 5e-4 m: 0.017 and none
+// measurable; docs/calibration.md, The profile prior's scale).
+constexpr double kBindingRoughnessMeanSquare = 0.1;
+
 std::string Format(const char* format, double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), format, value);
@@ -287,6 +293,16 @@ CalibrationOutcome CalibrateOutputError(const CalibrationSetup& setup) {
   out.smoother.x_m.resize(knots);
   for (int i = 0; i < knots; ++i) out.smoother.x_m(i) = problem.grid().knot_x(i);
   if (!r.usable || !problem.has_solution()) return out;
+  r.roughness_mean_square = problem.RoughnessMeanSquare();
+  if (!held && r.roughness_mean_square > kBindingRoughnessMeanSquare) {
+    r.roughness_warning = "the roughness prior binds (its rows' mean square " +
+                          Format("%.2g", r.roughness_mean_square) + ", above " +
+                          Format("%g", kBindingRoughnessMeanSquare) +
+                          "): it biases the calibrated parameters; raise "
+                          "calibration.roughness_sigma_m (docs/calibration.md, The profile "
+                          "prior's scale)";
+    r.message += "; " + r.roughness_warning;
+  }
   r.model_fit = AssessModelFit(FullWeightRows(problem, problem.WhitenedMeasurementResiduals()),
                                FullWeightRows(problem, problem.NullResiduals(20)));
   out.smoother.R_m = problem.ProfileAtKnots();

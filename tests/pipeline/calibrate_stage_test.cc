@@ -9,6 +9,7 @@
 
 #include "railvbi/evaluate/profile_metrics.h"
 #include "railvbi/io/config_yaml.h"
+#include "railvbi/io/parameters_files.h"
 #include "railvbi/pipeline/filter_stage.h"
 #include "railvbi/pipeline/run_pipeline.h"
 #include "railvbi/pipeline/simulation.h"
@@ -215,12 +216,24 @@ TEST(Calibration, ReportFlagsEAndMbAsNotSeparatelyDetermined) {
     if (w.find("E and mb are not separately determined") != std::string::npos) flagged = true;
   }
   EXPECT_TRUE(flagged);
-  // The default job's calibrator: still strongly correlated, reported, not flagged.
+  // Issue 25: that set-up's roughness prior (5e-5 m, about the track's own second differences)
+  // binds, which biases the profile likelihood's parameters: solver.json says so.
+  const SolverReport& tight = out.smoother.report;
+  std::printf("roughness mean square: %.3g (5e-5 m)\n", tight.roughness_mean_square);
+  EXPECT_GT(tight.roughness_mean_square, 0.5);
+  EXPECT_THAT(tight.message, ::testing::HasSubstr("the roughness prior binds"));
+  EXPECT_THAT(ParameterTable(out, std::nullopt),
+              ::testing::HasSubstr("warning: the roughness prior binds"));
+  // The default job's calibrator: still strongly correlated, reported, not flagged; its prior
+  // (5e-4 m) loose, nothing said of it.
   Config d = DefaultJob();
   d.calibration.parameters = c.calibration.parameters;
   const CalibrationOutcome now = RunCalibration(d, {s.input});
   ASSERT_TRUE(now.report.has_value());
   EXPECT_GT(now.report->correlation(2, 5), 0.85);  // E, mb
+  std::printf("roughness mean square: %.3g (5e-4 m)\n", now.smoother.report.roughness_mean_square);
+  EXPECT_LT(now.smoother.report.roughness_mean_square, 0.05);
+  EXPECT_THAT(now.smoother.report.message, ::testing::Not(::testing::HasSubstr("binds")));
   // With only k, mc and E free (the default) nothing is flagged, by either calibrator.
   c.calibration.parameters = {"k", "mc", "E"};
   EXPECT_EQ(RunCalibration(c, {s.input}).report->verdict, "all determined");

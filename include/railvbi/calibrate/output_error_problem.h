@@ -121,6 +121,12 @@ class OutputErrorProblem {
   // decrease is below 0.02 (which is then subtracted). Reads the solution without changing it,
   // so calls may run concurrently. Nothing when the inner problem cannot be solved.
   std::optional<double> ProfiledCost(int j, double offset) const;
+  // How much the roughness prior binds at the solution: the mean square of its rows, the
+  // coefficients' second differences over roughness_sigma_m (about 0.01 on the default job; near
+  // 1 when the prior is as tight as the track's own roughness). Profiling the profile out under a
+  // prior that binds biases the parameters, by a share of the log-determinant's gradient that
+  // grows with this (docs/calibration.md, The profile prior's scale).
+  double RoughnessMeanSquare() const;
   // The cost at the solution (the profile's reference).
   double cost() const;
   int num_projected_residuals() const { return static_cast<int>(rows_ + free_.size()); }

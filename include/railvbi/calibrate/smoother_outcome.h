@@ -2,6 +2,7 @@
 #define RAILVBI_CALIBRATE_SMOOTHER_OUTCOME_H_
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct SolverReport {
     std::string source;
   };
   std::vector<MeasurementSigma> measurement_sigma;
+  // OutputErrorProblem::RoughnessMeanSquare at the solution (NaN when there is none), and, when
+  // parameters are free and that prior binds, what that does to them (else empty).
+  double roughness_mean_square = std::numeric_limits<double>::quiet_NaN();
+  std::string roughness_warning;
   // With the robust loss: the samples it set below full weight (-1: no robust loss).
   int downweighted_samples = -1;
   // Samples lost in the measurements' gaps, left out of the solve (every crossing's).
