@@ -27,7 +27,17 @@ target_link_libraries(railvbi PUBLIC Eigen3::Eigen glog::glog yaml-cpp Ceres::ce
                       PRIVATE PkgConfig::PLPLOT)
 
 file(GLOB RAILVBI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cc)
-add_executable(railvbi_app ${RAILVBI_APP_SOURCES})
+# `railvbi --version`: the version and the checkout's commit, looked up at every build.
+set(RAILVBI_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/version.cc)
+add_custom_target(railvbi_version
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DVERSION=${PROJECT_VERSION} -DOUT=${RAILVBI_VERSION_SOURCE}
+                          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+                  BYPRODUCTS ${RAILVBI_VERSION_SOURCE}
+                  COMMENT "railvbi's version and commit")
+add_executable(railvbi_app ${RAILVBI_APP_SOURCES} ${RAILVBI_VERSION_SOURCE})
+add_dependencies(railvbi_app railvbi_version)
+target_include_directories(railvbi_app PRIVATE ${CMAKE_SOURCE_DIR}/apps)
 set_target_properties(railvbi_app PROPERTIES OUTPUT_NAME railvbi)
 target_link_libraries(railvbi_app PRIVATE railvbi gflags)
 # `run` falls back on the source tree's configs/default.yaml.

@@ -18,6 +18,7 @@
 #include "railvbi/core/input_error.h"
 #include "railvbi/core/nearest_name.h"
 #include "railvbi/core/signal_cleanup.h"
+#include "version.h"
 
 DEFINE_string(config, "", "YAML config file");
 DEFINE_string(out, "", "output folder");
@@ -46,7 +47,22 @@ void PrintUsage() {
   std::printf("  %-10s %s\n", "help", "this text, or `railvbi help <command>`");
   std::printf(
       "\nExit codes: 0 success, 1 the computation failed, 2 bad input.\n"
-      "Common flags: --v=1 for per-iteration detail.\n");
+      "Common flags: --v=1 for per-iteration detail; --help (-h) after a command prints its "
+      "help.\n"
+      "railvbi --version prints the version.\n");
+}
+
+void PrintCommandHelp(const Command& c) {
+  std::printf("railvbi %s: %s\n\nusage: %s\n", c.name, c.summary, c.usage);
+}
+
+// Whether the arguments after the command ask for its help (--help or -h anywhere among them).
+bool AsksForHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") return true;
+  }
+  return false;
 }
 
 const Command* FindCommand(const std::string& name) {
@@ -163,10 +179,14 @@ int Main(int argc, char** argv) {
         std::fprintf(stderr, "railvbi help: unknown command '%s'\n", argv[2]);
         return kExitBadInput;
       }
-      std::printf("railvbi %s: %s\n\nusage: %s\n", c->name, c->summary, c->usage);
+      PrintCommandHelp(*c);
       return kExitOk;
     }
     PrintUsage();
+    return kExitOk;
+  }
+  if (name == "--version") {
+    std::printf("%s\n", VersionText());
     return kExitOk;
   }
   const Command* command = FindCommand(name);
@@ -176,6 +196,10 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "railvbi: unknown command '%s'; did you mean '%s'? (railvbi help)\n",
                  name.c_str(), NearestName(name, names).c_str());
     return kExitBadInput;
+  }
+  if (AsksForHelp(argc, argv)) {
+    PrintCommandHelp(*command);
+    return kExitOk;
   }
   try {
     const RepeatedFlags repeated = ParseFlags(*command, argc, argv);

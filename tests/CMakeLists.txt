@@ -11,6 +11,7 @@ foreach(test_source ${RAILVBI_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE railvbi GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RAILVBI_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    RAILVBI_VERSION="${PROJECT_VERSION}"
     RAILVBI_BINARY="$<TARGET_FILE:railvbi_app>")
   add_dependencies(${name} railvbi_app)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -71,6 +71,36 @@ TEST_F(RailvbiCli, HelpListsTheCommands) {
   EXPECT_THAT(one.output, HasSubstr("--out DIR"));
 }
 
+// Issue 26: every command's --help and -h print its help and exit 0, wherever they stand among
+// its flags (the others then ignored, not checked); a misspelt one is still an unknown flag.
+TEST_F(RailvbiCli, EveryCommandsHelpFlagPrintsItsHelp) {
+  for (const char* command :
+       {"modes", "simulate", "filter", "smooth", "calibrate", "compare", "run", "experiment"}) {
+    SCOPED_TRACE(command);
+    const Result help = RunRailvbi(std::string(command) + " --help");
+    EXPECT_EQ(help.exit_code, 0) << help.output;
+    EXPECT_THAT(help.output,
+                AllOf(HasSubstr(std::string("railvbi ") + command + ":"), HasSubstr("usage:")));
+    const Result h = RunRailvbi(std::string(command) + " --config nowhere.yaml -h");
+    EXPECT_EQ(h.exit_code, 0) << h.output;
+    EXPECT_EQ(h.output, help.output);
+  }
+  const Result typo = RunRailvbi("calibrate --hepl");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_THAT(typo.output, HasSubstr("flag --hepl: unknown for `railvbi calibrate`; did you mean"));
+}
+
+// Issue 26: --version prints the project's version (CMakeLists.txt's), and the commit when built
+// from a git checkout.
+TEST_F(RailvbiCli, VersionPrintsTheProjectVersion) {
+  const Result r = RunRailvbi("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr(std::string("railvbi ") + RAILVBI_VERSION));
+  if (fs::exists(fs::path(RAILVBI_SOURCE_DIR) / ".git")) {
+    EXPECT_THAT(r.output, HasSubstr("(git "));
+  }
+}
+
 TEST_F(RailvbiCli, NoCommandOrUnknownCommandIsBadInput) {
   EXPECT_EQ(RunRailvbi("").exit_code, 2);
   const Result r = RunRailvbi("simulat --config x");
