@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages railvbi builds with, only those that are missing (idempotent).
+# `install-deps.sh slurm` also installs Slurm and munge, for scripts/test-slurm.sh.
 # Run as root on Debian 12 (bookworm) or newer.
 set -euo pipefail
 
@@ -8,6 +9,12 @@ packages=(
   libceres-dev libeigen3-dev libgflags-dev libgoogle-glog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libplplot-dev libbenchmark-dev
 )
+for group in "$@"; do
+  case $group in
+    slurm) packages+=(slurm-wlm munge) ;;
+    *) echo "install-deps.sh: unknown group '$group' (known: slurm)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # One test executable per unit: tests/<layer>/<unit>_test.cc -> <layer>_<unit>_test.
 file(GLOB_RECURSE RAILVBI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# railvbi_tests: the program and every test (scripts/test.sh builds it, not the benchmarks).
+add_custom_target(railvbi_tests)
+add_dependencies(railvbi_tests railvbi_app)
 foreach(test_source ${RAILVBI_TEST_SOURCES})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${test_source})
   string(REPLACE "/" "_" name ${rel})
@@ -14,5 +17,6 @@ foreach(test_source ${RAILVBI_TEST_SOURCES})
     RAILVBI_VERSION="${PROJECT_VERSION}"
     RAILVBI_BINARY="$<TARGET_FILE:railvbi_app>")
   add_dependencies(${name} railvbi_app)
+  add_dependencies(railvbi_tests ${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
