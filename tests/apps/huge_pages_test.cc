@@ -95,6 +95,7 @@ HeldRun RunHeldOnAFifo(const std::optional<std::string>& tunables, bool marked =
   waitpid(pid, &status, 0);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
   return run;
 }
 
