@@ -17,7 +17,7 @@
 #include "railvbi/pipeline/experiment_summary.h"
 #include "railvbi/pipeline/sweep_cases.h"
 
-DEFINE_int32(jobs, 0, "cases run at once (0: the machine's cores)");
+DEFINE_int32(jobs, 0, "cases run at once (0: the CPUs it may run on)");
 DEFINE_string(shard, "", "i/n: run every n-th case from the i-th (1 <= i <= n)");
 DEFINE_string(table, "", "print the tables of results.md from DIR's results.csv");
 
@@ -240,7 +240,7 @@ const Command& ExperimentCommand() {
       "       railvbi experiment --merge DIR... --out DIR\n"
       "       railvbi experiment --table DIR\n"
       "  Runs every case of the sweep (docs/experiments.md) as its own `railvbi run` in\n"
-      "  DIR/cases/case-NNNN/, N at a time (default: the machine's cores), and writes\n"
+      "  DIR/cases/case-NNNN/, N at a time (default: the CPUs it may run on), and writes\n"
       "  DIR/{results.csv, results.md, plots/}. A rerun keeps the cases whose folder holds a\n"
       "  finished run of the same resolved config (--force reruns all). --shard runs every n-th\n"
       "  case from the i-th; --merge joins shards' folders; --table prints results.md's tables\n"

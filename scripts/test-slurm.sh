@@ -21,8 +21,6 @@ bash scripts/build.sh railvbi_app
 bin=$root/build/railvbi
 timeout_s=${RAILVBI_SLURM_TIMEOUT:-600}  # for each wait on the scheduler
 
-dir=$(mktemp -d "${TMPDIR:-/tmp}/railvbi-slurm.XXXXXX")
-began=$SECONDS
 log() { echo "[slurm-test] $* ($((SECONDS - began)) s)" >&2; }
 stop_daemon() {  # the pid file's process: TERM, then KILL after 10 s
   local pid_file=$1 pid
@@ -34,9 +32,18 @@ stop_daemon() {  # the pid file's process: TERM, then KILL after 10 s
 }
 cleanup() {
   local status=$?
+  set +e
   if [ "$status" -ne 0 ]; then
     for f in slurmctld.log slurmd.log; do
       [ -f "$dir/$f" ] && { echo "--- $f (last lines)" >&2; tail -20 "$dir/$f" >&2; }
+    done
+  fi
+  # The jobs first (stopping slurmd leaves its running jobs alive), within KillWait and a margin.
+  if [ -f "$dir/slurmctld.pid" ] && [ -n "${SLURM_CONF:-}" ]; then
+    scancel --quiet --user=root 2>/dev/null
+    for _ in $(seq 150); do
+      [ -z "$(squeue -h 2>/dev/null)" ] && break
+      sleep 0.1
     done
   fi
   stop_daemon "$dir/slurmd.pid"
@@ -45,10 +52,29 @@ cleanup() {
   rm -rf "$dir"
   exit "$status"
 }
+fail() { log "FAILED: $*"; exit 1; }
+# Under /tmp, not $TMPDIR: munge's and slurmstepd's sockets in it must stay within the 108
+# bytes of a socket's path. (A /tmp mounted noexec would stop the jobs: Slurm runs their scripts
+# from its spool folder.)
+dir=$(mktemp -d /tmp/railvbi-slurm.XXXXXX)
 trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
-fail() { log "FAILED: $*"; exit 1; }
+began=$SECONDS
+
+# The sweep: 12 cases of the default job (the filter and the calibrator), 4 per shard; its
+# unsharded run, the reference, before the scheduler starts.
+cat > "$dir/sweep.yaml" << EOF
+base: "$root/configs/default.yaml"
+methods: [filter, calibrate]
+repeat: 12
+seed: 26
+set:
+  calibration.profile_intervals: false
+EOF
+"$bin" experiment --config "$dir/sweep.yaml" --out "$dir/unsharded" --jobs "$(nproc)" > "$dir/unsharded.log" 2>&1 ||
+  fail "the unsharded run: $(tail -3 "$dir/unsharded.log")"
+log "the unsharded run: 12 cases"
 
 # munge, private: its own key and socket.
 mungekey --create --keyfile="$dir/munge.key" --force
@@ -58,7 +84,12 @@ munged --force --socket="$dir/munge.socket" --key-file="$dir/munge.key" \
 
 # slurm.conf: this node as `slurmd -C` sees it, ports from this process's id (two test runs on
 # one machine do not meet), everything in $dir.
+port_free() { ! command -v ss > /dev/null || [ -z "$(ss -Htln "sport = :$1")" ]; }
 port=$((20000 + ($$ % 5000) * 2))
+for _ in $(seq 50); do
+  port_free "$port" && port_free $((port + 1)) && break
+  port=$((20000 + RANDOM % 5000 * 2))
+done
 mkdir -p "$dir/state" "$dir/spool"
 node_line=$(slurmd -C | head -1)
 node=$(echo "$node_line" | sed -e 's/^NodeName=\([^ ]*\).*/\1/')
@@ -94,29 +125,20 @@ export SLURM_CONF=$dir/slurm.conf
 slurmctld -f "$SLURM_CONF"
 slurmd -f "$SLURM_CONF"
 log "one-node Slurm: $node_line, ports $port-$((port + 1))"
-for _ in $(seq 300); do
-  [ "$(sinfo -h -o %t 2>/dev/null)" = idle ] && break
-  sleep 0.1
+start=$SECONDS
+while [ "$(sinfo -h -o %t 2>/dev/null)" != idle ] && [ $((SECONDS - start)) -lt "$timeout_s" ]; do
+  sleep 0.2
 done
 [ "$(sinfo -h -o %t)" = idle ] || fail "the node did not come up idle: $(sinfo 2>&1)"
 
-# The sweep: 12 cases of the default job (the filter and the calibrator), 4 per shard.
-cat > "$dir/sweep.yaml" << EOF
-base: $root/configs/default.yaml
-methods: [filter, calibrate]
-repeat: 12
-seed: 26
-set:
-  calibration.profile_intervals: false
-EOF
-"$bin" experiment --config "$dir/sweep.yaml" --out "$dir/unsharded" --jobs "$(nproc)" > "$dir/unsharded.log" 2>&1 ||
-  fail "the unsharded run: $(tail -3 "$dir/unsharded.log")"
-log "the unsharded run: 12 cases"
 
 # Waits until none of the given jobs is pending or running.
-wait_jobs() {
-  local start=$SECONDS
-  while [ -n "$(squeue -h -j "$1" 2>/dev/null)" ]; do
+wait_jobs() {  # a failed squeue (the controller busy) is asked again
+  local start=$SECONDS queued
+  while true; do
+    if queued=$(squeue -h -j "$1" 2>/dev/null); then
+      [ -n "$queued" ] || return 0
+    fi
     [ $((SECONDS - start)) -lt "$timeout_s" ] || fail "jobs $1 still queued after $timeout_s s: $(squeue)"
     sleep 0.5
   done
@@ -161,7 +183,7 @@ rerun=$(ids array "$dir/rerun.ids")
 merge=$(ids merge "$dir/rerun.ids")
 wait_jobs "$rerun,$merge"
 [ "$(job_state "$merge")" = COMPLETED ] || fail "the merge after the rerun ended $(job_state "$merge")"
-kept=$(sed -n 's/.* \([0-9]*\) kept from an earlier run.*/\1/p' "$dir"/run2/slurm-shard-2-"$rerun".log | head -1)
+kept=$(sed -n 's/.* \([0-9]*\) kept from an earlier run.*/\1/p' "$dir"/run2/slurm-shard-2-"$rerun".log 2>/dev/null | head -1 || true)
 [ "${kept:-0}" -ge 1 ] || fail "the rerun of shard 2 kept no finished case: $(head -3 "$dir"/run2/slurm-shard-2-"$rerun".log)"
 cmp <(without_wall "$dir/unsharded/results.csv") <(without_wall "$dir/run2/all/results.csv") ||
   fail "the merged results.csv after the rerun differs from the unsharded run's"
