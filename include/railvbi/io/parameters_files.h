@@ -20,8 +20,8 @@ std::string ParametersJson(const CalibrationOutcome& outcome,
 
 // The calibrated parameters as a table a person reads, one row each: where the calibration
 // started (the estimator's value), the estimate, its std and, when `truth` is given, the truth,
-// the error in percent and in stds; then the warnings, the identifiability verdict, the model
-// fit and a roughness prior that binds (SolverReport::roughness_warning). Empty when the
+// the error in percent and in stds; then the warnings, the identifiability verdict, a roughness
+// prior that binds (SolverReport::roughness_warning) and the model fit. Empty when the
 // covariance could not be computed.
 std::string ParameterTable(const CalibrationOutcome& outcome,
                            const std::optional<ParameterVector>& truth);
