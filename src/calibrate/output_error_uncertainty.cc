@@ -64,12 +64,17 @@ std::optional<double> OutputErrorProblem::ProfiledCost(int j, double offset) con
 }
 
 double OutputErrorProblem::RoughnessMeanSquare() const {
-  const Eigen::VectorXd c = coefficients();
-  const Eigen::Index interior = c.size() - 2;
-  if (interior < 1) return 0.0;
-  const Eigen::VectorXd second = c.head(interior) - 2.0 * c.segment(1, interior) + c.tail(interior);
-  return second.squaredNorm() / (options_.roughness_sigma_m * options_.roughness_sigma_m) /
-         static_cast<double>(interior);
+  CHECK(at_) << "RoughnessMeanSquare before a solve";
+  // The solution's residuals of the roughness rows (PriorRows' first, one per interior knot,
+  // right after the measurements' in Linearize's order).
+  const Eigen::Index rows = num_coefficients_ - 2;
+  if (rows < 1) return 0.0;
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const double r = at_->residual(row_position_[measurement_rows_ + i]);
+    sum += r * r;
+  }
+  return sum / static_cast<double>(rows);
 }
 
 Eigen::MatrixXd OutputErrorProblem::ValuesOfCoefficients() const {
